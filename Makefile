@@ -1,0 +1,44 @@
+# gridnbv top-level commands. See README.md.
+SHELL := /bin/bash
+BUILD ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?=
+
+# Every Debian package the build, tests and benchmarks need.
+DEB_PACKAGES := build-essential cmake pkg-config git \
+  libeigen3-dev libembree-dev libnanoflann-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev \
+  libcli11-dev libspdlog-dev libfmt-dev libassimp-dev libtinyxml2-dev libpng-dev libstb-dev \
+  liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev
+
+.PHONY: deps build test test-asan demo bench clean
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; \
+	done); \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing $$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	else echo "make deps: all packages present"; fi
+
+build:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: deps build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+test-asan: deps
+	$(MAKE) build BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRIDNBV_SANITIZE=ON -DGRIDNBV_BUILD_BENCH=OFF"
+	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
+
+demo: deps build
+	$(BUILD)/bin/gridnbv demo --out out/demo
+
+bench: build
+	@set -e; for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done
+
+clean:
+	rm -rf $(BUILD) build-asan

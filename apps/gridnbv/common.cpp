@@ -1,0 +1,49 @@
+#include "common.hpp"
+
+#include <sstream>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/world/load.hpp"
+
+namespace gridnbv::cli {
+
+void add_world_options(CLI::App& app, CommonOptions& o) {
+  app.add_option("--config", o.config_file, "YAML config file (see gridnbv config --dump)");
+  app.add_option("--meters-per-pixel", o.meters_per_pixel, "scale of a floor-plan bitmap");
+  app.add_option("--unit-scale", o.unit_scale, "scale of mesh coordinates (0.001: mm)");
+  app.add_option("--up-axis", o.up_axis, "up axis of mesh files: z or y");
+  app.add_option("--model-path", o.model_paths, "folder for model:// URIs of SDF worlds (repeatable)");
+}
+
+Config make_config(const CommonOptions& o) {
+  Config c = o.config_file.empty() ? Config{} : load_config(o.config_file);
+  if (o.meters_per_pixel != 0.0) c.floorplan.meters_per_pixel = o.meters_per_pixel;
+  if (o.unit_scale != 0.0) c.mesh.unit_scale = o.unit_scale;
+  if (!o.up_axis.empty()) c.mesh.up_axis = o.up_axis;
+  for (const auto& p : o.model_paths) c.mesh.model_paths.push_back(p);
+  c.validate();
+  return c;
+}
+
+World load_world_for_cli(const std::string& spec, const Config& c) {
+  return load_world(spec, c.world_load());
+}
+
+Pose2 parse_pose(const std::string& text, const std::string& option) {
+  std::stringstream ss(text);
+  std::string tok;
+  std::vector<double> v;
+  while (std::getline(ss, tok, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(tok, &used));
+      if (used != tok.size() || !std::isfinite(v.back())) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw Error(option, "'" + text + "' is not x,y,yaw_deg (numbers)");
+    }
+  }
+  if (v.size() != 2 && v.size() != 3) throw Error(option, "'" + text + "' is not x,y[,yaw_deg]");
+  return {v[0], v[1], v.size() == 3 ? deg2rad(v[2]) : 0.0};
+}
+
+}  // namespace gridnbv::cli

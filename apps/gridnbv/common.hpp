@@ -1,0 +1,32 @@
+#pragma once
+// Options shared by the subcommands of the gridnbv CLI.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "gridnbv/config/config.hpp"
+#include "gridnbv/world/world.hpp"
+
+namespace gridnbv::cli {
+
+struct CommonOptions {
+  std::string config_file;
+  double meters_per_pixel = 0.0;
+  double unit_scale = 0.0;
+  std::string up_axis;
+  std::vector<std::string> model_paths;
+};
+
+// --config and the world-loading options, on a subcommand that loads worlds.
+void add_world_options(CLI::App& app, CommonOptions& o);
+// The config file (if any) with the command-line overrides applied, validated.
+Config make_config(const CommonOptions& o);
+World load_world_for_cli(const std::string& spec, const Config& c);
+// "x,y,yaw_deg" -> Pose2 (yaw in degrees on the command line).
+Pose2 parse_pose(const std::string& text, const std::string& option);
+
+void register_world(CLI::App& app);
+void register_scan(CLI::App& app);
+void register_config(CLI::App& app);
+void register_demo(CLI::App& app);
+
+}  // namespace gridnbv::cli

@@ -1,0 +1,22 @@
+// gridnbv: autonomous 3D exploration of buildings (Strand & Dillmann). One file per subcommand.
+#include <iostream>
+
+#include "common.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"gridnbv: grid-based next-best-view exploration with a rotating 3D laser scanner"};
+  app.require_subcommand(1);
+  gridnbv::cli::register_world(app);
+  gridnbv::cli::register_scan(app);
+  gridnbv::cli::register_config(app);
+  gridnbv::cli::register_demo(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "gridnbv: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,27 @@
+#pragma once
+#include <string>
+
+#include "gridnbv/sensor/rosi.hpp"
+#include "gridnbv/world/load.hpp"
+
+namespace gridnbv {
+
+// Every parameter of gridnbv in one tree (docs/config.md). A YAML config file sets any subset;
+// unknown keys and impossible values are errors naming the file and the key.
+struct Config {
+  RosiSettings scanner;
+  FloorPlanSettings floorplan;
+  MeshLoadSettings mesh;
+
+  WorldLoadSettings world_load() const { return {floorplan, mesh}; }
+  // Throws Error for an impossible value.
+  void validate() const;
+};
+
+// Applies the keys of a YAML text on top of `base` (defaults when omitted).
+Config parse_config(const std::string& yaml_text, const std::string& source, Config base = {});
+Config load_config(const std::string& path, Config base = {});
+// The whole tree as YAML with every key's documentation as a comment.
+std::string dump_config(const Config& c);
+
+}  // namespace gridnbv

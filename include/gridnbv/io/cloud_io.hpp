@@ -1,0 +1,39 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "gridnbv/core/point_cloud.hpp"
+
+namespace gridnbv {
+
+// Point cloud files (docs/point-cloud-io.md). Fields read and written: x y z, line, beam, range,
+// returned, intensity (also read as scalar_intensity or intensities). Other fields (normals,
+// colours, ...) are skipped and named in `ignored_fields`. Every malformed input throws Error
+// naming the file: missing, truncated, a header promising more data than the file holds, a NaN
+// coordinate, an unknown field type, bad compression.
+struct CloudReadResult {
+  PointCloud cloud;
+  std::vector<std::string> ignored_fields;
+};
+
+enum class PlyFormat { kAscii, kBinaryLittleEndian };
+enum class PcdFormat { kAscii, kBinary, kBinaryCompressed };
+
+CloudReadResult read_ply(const std::string& path);
+CloudReadResult read_pcd(const std::string& path);
+void write_ply(const std::string& path, const PointCloud& cloud,
+               PlyFormat format = PlyFormat::kBinaryLittleEndian);
+void write_pcd(const std::string& path, const PointCloud& cloud,
+               PcdFormat format = PcdFormat::kBinaryCompressed);
+
+// By extension (.ply, .pcd). `format` for writing: "" (default binary), "ascii", "binary",
+// "binary_compressed" (PCD only).
+CloudReadResult read_cloud(const std::string& path);
+void write_cloud(const std::string& path, const PointCloud& cloud, const std::string& format = "");
+
+// LZF as PCL's binary_compressed uses it; exposed for tests.
+std::vector<unsigned char> lzf_compress(const unsigned char* in, std::size_t n);
+// False if the stream is corrupt or does not decode to exactly out_n bytes.
+bool lzf_decompress(const unsigned char* in, std::size_t n, unsigned char* out, std::size_t out_n);
+
+}  // namespace gridnbv

@@ -1,0 +1,11 @@
+#pragma once
+#include <string>
+
+#include "gridnbv/world/mesh.hpp"
+
+namespace gridnbv {
+
+// Exports a mesh by extension: .ply (binary little-endian) or .obj. Written atomically.
+void write_mesh(const std::string& path, const TriangleMesh& mesh);
+
+}  // namespace gridnbv

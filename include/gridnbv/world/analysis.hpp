@@ -1,0 +1,14 @@
+#pragma once
+#include "gridnbv/world/ray_caster.hpp"
+#include "gridnbv/world/world.hpp"
+
+namespace gridnbv {
+
+// Floor area of a world without room polygons (a mesh or SDF world), by probing a lattice of
+// `cell_m` cells at `probe_height_m` above floor_z_m: a cell counts if the floor lies right below
+// the probe, seen from above (not from inside a solid), and at least 6 of 8 horizontal rays
+// meet a surface (the probe is enclosed, i.e. inside the building).
+double estimate_floor_area_m2(const World& world, const RayCaster& caster, double cell_m = 0.1,
+                              double probe_height_m = 0.5);
+
+}  // namespace gridnbv

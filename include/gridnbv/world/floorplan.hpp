@@ -1,0 +1,56 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gridnbv/world/world.hpp"
+
+namespace gridnbv {
+
+// How a 2D plan becomes a 3D world (docs/world-format.md, "Floor plans").
+struct FloorPlanSettings {
+  double meters_per_pixel = 0.0;   // plain bitmaps: required (> 0); ROS maps take theirs from YAML
+  double wall_height_m = 2.6;
+  double ceiling_height_m = 2.6;   // 0: no ceiling
+  double door_height_m = 2.0;      // lintel height put over door-wide gaps
+  double door_min_width_m = 0.6;   // a gap narrower than this is no door (and gets no lintel)
+  double door_max_width_m = 1.4;   // a gap wider than this is an open passage, not a door
+  double max_wall_thickness_m = 0.5;  // a door gap is at most this deep
+  // Inside vs outside: gaps in walls narrower than this (broken walls in SLAM maps) do not
+  // connect the building's inside to the free space around it. 0: every gap connects.
+  double seal_gaps_below_m = 1.0;
+  // Plain bitmaps: darkness p = (255 - gray) / 255 (inverted when negate); p > occupied: wall,
+  // p < free: free, else unknown. The defaults are map_server's.
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  bool negate = false;
+};
+
+// A classified plan: row 0 is the image's top row; cell (col, row) has its centre at
+// origin + R(yaw) * ((col + 0.5) * res, (height - row - 0.5) * res), as in ROS map_server.
+struct OccupancyPlan {
+  enum Cell : std::uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
+  int width = 0;
+  int height = 0;
+  double resolution_m = 0.05;
+  Vec2 origin = Vec2::Zero();
+  double origin_yaw = 0.0;
+  std::vector<std::uint8_t> cells;
+
+  std::uint8_t at(int col, int row) const { return cells[static_cast<std::size_t>(row) * width + col]; }
+  Vec2 cell_center(double col, double row) const;
+};
+
+// Reads an image (PNG, PGM, BMP, ...) and classifies it; throws Error naming the file.
+OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s);
+// Reads a ROS map_server YAML (image, resolution, origin, negate, occupied_thresh, free_thresh,
+// mode) and its image.
+OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s);
+// Extrudes occupied cells to walls (diagonal pixel gaps closed first so rays cannot leak), puts a
+// lintel over door-wide gaps and reports them as doors, adds floor and ceiling. Free cells not
+// connected to the plan's border (through gaps of at least seal_gaps_below_m) are the building's
+// inside: they give floor_area_m2 and the start (the inside cell farthest from any wall; ties:
+// lowest row, then column).
+World build_plan_world(const OccupancyPlan& plan, const FloorPlanSettings& s, const std::string& name);
+
+}  // namespace gridnbv

@@ -1,0 +1,49 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gridnbv/core/types.hpp"
+#include "gridnbv/world/mesh.hpp"
+
+namespace gridnbv {
+
+// A named floor polygon of the ground truth (counter-clockwise or clockwise, not self-crossing).
+struct Room {
+  std::string name;
+  std::string type = "room";  // "room" or "floor" (a corridor, in the paper's words, Sec. IV)
+  std::vector<Vec2> polygon;
+  double area_m2() const;
+  bool contains(const Vec2& p) const;
+};
+
+// A door opening of the ground truth: centre on the wall's centre line, the wall's normal, the
+// clear width, and the height of the lintel above the floor (== wall height: no lintel).
+struct Door {
+  Vec2 center = Vec2::Zero();
+  Vec2 normal = Vec2::UnitX();
+  double width_m = 0.0;
+  double height_m = 0.0;
+  bool has_lintel = true;
+};
+
+// The ground truth a simulated mission runs in: the surface as triangles plus what is known of its
+// meaning. Worlds come from loaders (load_world), never from the algorithms.
+struct World {
+  std::string name;
+  TriangleMesh mesh;
+  std::vector<Room> rooms;
+  std::vector<Door> doors;
+  std::optional<Pose2> start;
+  double floor_z_m = 0.0;  // level of the main floor
+  // Floor area inside the building; from the rooms where known, else estimated by the loader
+  // (floor plans: free cells not connected to the border). NaN if unknown.
+  double floor_area_m2 = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::string> notes;  // what a loader skipped or assumed, for the CLI to show
+
+  Bounds3 bounds() const { return mesh.bounds(); }
+  // The room whose polygon holds p, or nullptr.
+  const Room* room_at(const Vec2& p) const;
+};
+
+}  // namespace gridnbv

@@ -1,0 +1,201 @@
+#include "gridnbv/config/config.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "gridnbv/core/error.hpp"
+#include "io/yaml_util.hpp"
+
+namespace gridnbv {
+
+namespace {
+
+// Every settings struct lists its fields once, here; loading and dumping both walk these lists.
+template <class V>
+void fields(RosiSettings& s, V& v) {
+  v("lines", s.lines, "scan lines per depth image: rotation steps over 180 deg (Sec. I)");
+  v("beams_per_line", s.beams_per_line, "beams per scan line over the 2D field of view");
+  v("fov_deg", s.fov_deg, "field of view of the 2D scanner");
+  v("max_range_m", s.max_range_m, "maximum range; beyond it a beam is a no-return");
+  v("min_range_m", s.min_range_m, "returns closer than this are dropped");
+  v("range_noise_sigma_m", s.range_noise_sigma_m, "standard deviation of Gaussian range noise");
+  v("scan_duration_s", s.scan_duration_s, "time to take one depth image");
+  v("mount_x_m", s.mount_x_m, "sensor position on the robot base, forward");
+  v("mount_y_m", s.mount_y_m, "sensor position on the robot base, left");
+  v("mount_z_m", s.mount_z_m, "sensor height above the floor");
+  v("mount_roll_deg", s.mount_roll_deg, "sensor roll on the base");
+  v("mount_pitch_deg", s.mount_pitch_deg, "sensor pitch on the base");
+  v("mount_yaw_deg", s.mount_yaw_deg, "sensor yaw on the base");
+}
+
+template <class V>
+void fields(FloorPlanSettings& s, V& v) {
+  v("meters_per_pixel", s.meters_per_pixel, "scale of plain bitmaps (required for them; ROS maps carry their own)");
+  v("wall_height_m", s.wall_height_m, "height walls are extruded to");
+  v("ceiling_height_m", s.ceiling_height_m, "ceiling over the plan; 0 for none");
+  v("door_height_m", s.door_height_m, "lintel height over door-wide gaps");
+  v("door_min_width_m", s.door_min_width_m, "narrower gaps are no doors");
+  v("door_max_width_m", s.door_max_width_m, "wider gaps are open passages, no doors");
+  v("max_wall_thickness_m", s.max_wall_thickness_m, "a door gap is at most this deep");
+  v("seal_gaps_below_m", s.seal_gaps_below_m, "narrower wall gaps do not join inside and outside (SLAM maps)");
+  v("occupied_thresh", s.occupied_thresh, "bitmaps: darkness above which a pixel is a wall");
+  v("free_thresh", s.free_thresh, "bitmaps: darkness below which a pixel is free");
+  v("negate", s.negate, "bitmaps: white is occupied");
+}
+
+template <class V>
+void fields(MeshLoadSettings& s, V& v) {
+  v("unit_scale", s.unit_scale, "multiplies mesh coordinates (0.001 for millimetres)");
+  v("up_axis", s.up_axis, "up axis of mesh files: z or y");
+  v("model_paths", s.model_paths, "folders searched for model:// URIs of SDF worlds");
+}
+
+template <class V>
+void sections(Config& c, V& v) {
+  v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
+  v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
+  v.section("mesh", "triangle meshes and SDF worlds", [&](auto& f) { fields(c.mesh, f); });
+}
+
+struct Loader {
+  yamlu::Reader r;
+  YAML::Node root;
+
+  template <class Fn>
+  void section(const char* name, const char*, Fn&& fn) {
+    const YAML::Node n = root[name];
+    if (!n) return;
+    if (!n.IsMap()) r.fail(name, "expected a mapping");
+    FieldLoader fl{r, n, name, {}};
+    fn(fl);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (!fl.known.count(key)) r.fail(std::string(name) + "." + key, "unknown key");
+    }
+  }
+
+  struct FieldLoader {
+    const yamlu::Reader& r;
+    YAML::Node n;
+    std::string where;
+    std::set<std::string> known;
+    void operator()(const char* key, int& v, const char*) {
+      known.insert(key);
+      if (n[key]) v = r.to_int(n[key], where + "." + key);
+    }
+    void operator()(const char* key, double& v, const char*) {
+      known.insert(key);
+      if (n[key]) v = r.to_double(n[key], where + "." + key);
+    }
+    void operator()(const char* key, bool& v, const char*) {
+      known.insert(key);
+      if (n[key]) v = r.to_bool(n[key], where + "." + key);
+    }
+    void operator()(const char* key, std::string& v, const char*) {
+      known.insert(key);
+      if (n[key]) v = r.to_string(n[key], where + "." + key);
+    }
+    void operator()(const char* key, std::vector<std::string>& v, const char*) {
+      known.insert(key);
+      if (!n[key]) return;
+      if (!n[key].IsSequence()) r.fail(where + "." + key, "expected a list of strings");
+      v.clear();
+      for (std::size_t i = 0; i < n[key].size(); ++i)
+        v.push_back(r.to_string(n[key][i], where + "." + key + "[" + std::to_string(i) + "]"));
+    }
+  };
+};
+
+struct Dumper {
+  YAML::Emitter out;
+  template <class Fn>
+  void section(const char* name, const char* doc, Fn&& fn) {
+    out << YAML::Key << name << YAML::Comment(doc) << YAML::Value << YAML::BeginMap;
+    FieldDumper fd{out};
+    fn(fd);
+    out << YAML::EndMap;
+  }
+  struct FieldDumper {
+    YAML::Emitter& out;
+    template <class T>
+    void operator()(const char* key, T& v, const char* doc) {
+      out << YAML::Key << key << YAML::Value;
+      if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+        out << YAML::Flow << YAML::BeginSeq;
+        for (const auto& s : v) out << s;
+        out << YAML::EndSeq;
+      } else {
+        out << v;
+      }
+      out << YAML::Comment(doc);
+    }
+  };
+};
+
+struct SectionNames {
+  std::set<std::string>& k;
+  template <class Fn>
+  void section(const char* name, const char*, Fn&&) { k.insert(name); }
+};
+
+}  // namespace
+
+void Config::validate() const {
+  scanner.validate();
+  auto bad = [](const std::string& key, const std::string& what) { throw Error("config", key + ": " + what); };
+  const auto& f = floorplan;
+  if (f.meters_per_pixel < 0) bad("floorplan.meters_per_pixel", "must be >= 0");
+  if (!(f.wall_height_m > 0)) bad("floorplan.wall_height_m", "must be > 0");
+  if (f.ceiling_height_m < 0) bad("floorplan.ceiling_height_m", "must be >= 0");
+  if (!(f.door_height_m > 0 && f.door_height_m <= f.wall_height_m))
+    bad("floorplan.door_height_m", "must lie in (0, wall_height_m]");
+  if (!(f.door_min_width_m > 0 && f.door_min_width_m < f.door_max_width_m))
+    bad("floorplan.door_min_width_m", "must be > 0 and below door_max_width_m");
+  if (!(f.max_wall_thickness_m > 0)) bad("floorplan.max_wall_thickness_m", "must be > 0");
+  if (!(f.seal_gaps_below_m >= 0 && f.seal_gaps_below_m < 10)) bad("floorplan.seal_gaps_below_m", "must lie in [0, 10)");
+  if (!(f.free_thresh >= 0 && f.free_thresh < f.occupied_thresh && f.occupied_thresh <= 1))
+    bad("floorplan.free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1");
+  if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");
+  if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");
+}
+
+Config parse_config(const std::string& text, const std::string& source, Config base) {
+  Loader l{yamlu::Reader{source}, yamlu::load_string(text, source)};
+  if (l.root.IsNull()) return base;
+  if (!l.root.IsMap()) l.r.fail("", "expected a mapping of sections");
+  std::set<std::string> known;
+  SectionNames names{known};
+  sections(base, names);
+  for (const auto& kv : l.root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!known.count(key)) l.r.fail(key, "unknown section (see gridnbv config --dump)");
+  }
+  sections(base, l);
+  try {
+    base.validate();
+  } catch (const Error& e) {
+    throw Error(source, e.what());
+  }
+  return base;
+}
+
+Config load_config(const std::string& path, Config base) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot open config file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_config(ss.str(), path, std::move(base));
+}
+
+std::string dump_config(const Config& c) {
+  Config copy = c;
+  Dumper d;
+  d.out << YAML::BeginMap;
+  sections(copy, d);
+  d.out << YAML::EndMap;
+  return std::string("# gridnbv configuration: every key with its default (docs/config.md)\n") +
+         d.out.c_str() + "\n";
+}
+
+}  // namespace gridnbv

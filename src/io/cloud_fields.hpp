@@ -1,0 +1,127 @@
+#pragma once
+// Internal: maps file fields (PLY properties, PCD fields) onto PointCloud members.
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/core/point_cloud.hpp"
+
+namespace gridnbv::detail {
+
+class CloudAssembler {
+ public:
+  enum Target { kX, kY, kZ, kLine, kBeam, kRange, kReturned, kIntensity, kIgnore };
+
+  CloudAssembler(std::string file, const std::vector<std::string>& names,
+                 std::vector<std::string>& ignored)
+      : file_(std::move(file)) {
+    bool seen[kIgnore] = {};
+    for (const auto& n : names) {
+      Target t = target_of(n);
+      if (t != kIgnore && seen[t]) throw Error(file_, "field '" + n + "' appears twice");
+      if (t != kIgnore) seen[t] = true;
+      if (t == kIgnore && n != "_") ignored.push_back(n);
+      targets_.push_back(t);
+    }
+    if (!seen[kX] || !seen[kY] || !seen[kZ]) throw Error(file_, "no x, y and z fields");
+    has_line_ = seen[kLine];
+    has_beam_ = seen[kBeam];
+    has_range_ = seen[kRange];
+    has_returned_ = seen[kReturned];
+    has_intensity_ = seen[kIntensity];
+  }
+
+  static Target target_of(const std::string& n) {
+    if (n == "x") return kX;
+    if (n == "y") return kY;
+    if (n == "z") return kZ;
+    if (n == "line") return kLine;
+    if (n == "beam") return kBeam;
+    if (n == "range") return kRange;
+    if (n == "returned") return kReturned;
+    if (n == "intensity" || n == "scalar_intensity" || n == "intensities") return kIntensity;
+    return kIgnore;
+  }
+
+  void reserve(std::size_t n) {
+    c_.points.reserve(n);
+    if (has_line_) c_.line.reserve(n);
+    if (has_beam_) c_.beam.reserve(n);
+    if (has_range_) c_.range_m.reserve(n);
+    if (has_returned_) c_.returned.reserve(n);
+    if (has_intensity_) c_.intensity.reserve(n);
+  }
+
+  // One value per field, in the order the names were given.
+  void add(const double* v) {
+    Vec3f p;
+    for (std::size_t k = 0; k < targets_.size(); ++k) {
+      const double x = v[k];
+      switch (targets_[k]) {
+        case kX: p.x() = static_cast<float>(x); break;
+        case kY: p.y() = static_cast<float>(x); break;
+        case kZ: p.z() = static_cast<float>(x); break;
+        case kLine: c_.line.push_back(to_u16(x, "line")); break;
+        case kBeam: c_.beam.push_back(to_u16(x, "beam")); break;
+        case kRange: c_.range_m.push_back(static_cast<float>(x)); break;
+        case kReturned: c_.returned.push_back(x != 0 ? 1 : 0); break;
+        case kIntensity: c_.intensity.push_back(static_cast<float>(x)); break;
+        case kIgnore: break;
+      }
+    }
+    if (!p.allFinite())
+      throw Error(file_, "point " + std::to_string(c_.points.size()) + " has a non-finite coordinate");
+    c_.points.push_back(p);
+  }
+
+  std::size_t size() const { return c_.points.size(); }
+  PointCloud finish() { return std::move(c_); }
+
+ private:
+  std::uint16_t to_u16(double x, const char* name) const {
+    if (!(x >= 0 && x <= 65535))
+      throw Error(file_, std::string("field '") + name + "' of point " +
+                             std::to_string(c_.points.size()) + " out of range");
+    return static_cast<std::uint16_t>(x);
+  }
+  std::string file_;
+  std::vector<Target> targets_;
+  PointCloud c_;
+  bool has_line_ = false, has_beam_ = false, has_range_ = false, has_returned_ = false,
+       has_intensity_ = false;
+};
+
+// Fields a cloud writes, in file order.
+struct WriteField {
+  const char* name;
+  char pcd_type;  // F, U
+  int size;       // bytes
+};
+inline std::vector<WriteField> write_fields(const PointCloud& c) {
+  std::vector<WriteField> f = {{"x", 'F', 4}, {"y", 'F', 4}, {"z", 'F', 4}};
+  if (c.has_line()) f.push_back({"line", 'U', 2});
+  if (c.has_beam()) f.push_back({"beam", 'U', 2});
+  if (c.has_range()) f.push_back({"range", 'F', 4});
+  if (c.has_returned()) f.push_back({"returned", 'U', 1});
+  if (c.has_intensity()) f.push_back({"intensity", 'F', 4});
+  return f;
+}
+
+// Raw little-endian bytes of point i's fields, in write_fields order; returns bytes written.
+inline std::size_t pack_point(const PointCloud& c, std::size_t i, unsigned char* out) {
+  unsigned char* o = out;
+  auto put = [&](const void* p, std::size_t n) {
+    std::memcpy(o, p, n);
+    o += n;
+  };
+  put(c.points[i].data(), 12);
+  if (c.has_line()) put(&c.line[i], 2);
+  if (c.has_beam()) put(&c.beam[i], 2);
+  if (c.has_range()) put(&c.range_m[i], 4);
+  if (c.has_returned()) put(&c.returned[i], 1);
+  if (c.has_intensity()) put(&c.intensity[i], 4);
+  return static_cast<std::size_t>(o - out);
+}
+
+}  // namespace gridnbv::detail

@@ -1,0 +1,370 @@
+// PCD v0.7 (PCL): DATA ascii, binary and binary_compressed (LZF, fields stored one after another).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/cloud_io.hpp"
+#include "io/cloud_fields.hpp"
+
+namespace gridnbv {
+
+std::vector<unsigned char> lzf_compress(const unsigned char* in, std::size_t n) {
+  std::vector<unsigned char> out;
+  out.reserve(n + n / 32 + 16);
+  std::vector<std::int64_t> table(1 << 16, -1);
+  std::size_t ip = 0, lit = 0;
+  auto flush = [&](std::size_t end) {
+    while (lit < end) {
+      const std::size_t run = std::min<std::size_t>(32, end - lit);
+      out.push_back(static_cast<unsigned char>(run - 1));
+      out.insert(out.end(), in + lit, in + lit + run);
+      lit += run;
+    }
+  };
+  while (ip + 2 < n) {
+    const std::uint32_t key = (in[ip] << 16) | (in[ip + 1] << 8) | in[ip + 2];
+    const std::uint32_t h = (key * 2654435761u) >> 16;
+    const std::int64_t ref = table[h];
+    table[h] = static_cast<std::int64_t>(ip);
+    if (ref >= 0 && ip - ref <= 8192 && std::memcmp(in + ref, in + ip, 3) == 0) {
+      const std::size_t max_len = std::min<std::size_t>(264, n - ip);
+      std::size_t len = 3;
+      while (len < max_len && in[ref + len] == in[ip + len]) ++len;
+      flush(ip);
+      const std::size_t off = ip - static_cast<std::size_t>(ref) - 1, l = len - 2;
+      if (l < 7) {
+        out.push_back(static_cast<unsigned char>((l << 5) | (off >> 8)));
+      } else {
+        out.push_back(static_cast<unsigned char>((7 << 5) | (off >> 8)));
+        out.push_back(static_cast<unsigned char>(l - 7));
+      }
+      out.push_back(static_cast<unsigned char>(off & 0xff));
+      ip += len;
+      lit = ip;
+    } else {
+      ++ip;
+    }
+  }
+  flush(n);
+  return out;
+}
+
+bool lzf_decompress(const unsigned char* in, std::size_t n, unsigned char* out, std::size_t out_n) {
+  std::size_t ip = 0, op = 0;
+  while (ip < n) {
+    const unsigned ctrl = in[ip++];
+    if (ctrl < 32) {
+      const std::size_t len = ctrl + 1;
+      if (ip + len > n || op + len > out_n) return false;
+      std::memcpy(out + op, in + ip, len);
+      ip += len;
+      op += len;
+    } else {
+      std::size_t len = ctrl >> 5;
+      if (len == 7) {
+        if (ip >= n) return false;
+        len += in[ip++];
+      }
+      if (ip >= n) return false;
+      const std::size_t back = ((ctrl & 0x1f) << 8) + in[ip++] + 1;
+      len += 2;
+      if (back > op || op + len > out_n) return false;
+      for (std::size_t k = 0; k < len; ++k, ++op) out[op] = out[op - back];
+    }
+  }
+  return op == out_n;
+}
+
+namespace {
+
+struct PcdField {
+  std::string name;
+  int size = 4;
+  char type = 'F';
+  int count = 1;
+};
+
+double decode(const unsigned char* p, const PcdField& f) {
+  switch (f.type) {
+    case 'F':
+      if (f.size == 4) {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      } else {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
+    case 'I': {
+      std::int64_t v = 0;
+      if (f.size == 1) v = static_cast<std::int8_t>(p[0]);
+      if (f.size == 2) { std::int16_t t; std::memcpy(&t, p, 2); v = t; }
+      if (f.size == 4) { std::int32_t t; std::memcpy(&t, p, 4); v = t; }
+      if (f.size == 8) std::memcpy(&v, p, 8);
+      return static_cast<double>(v);
+    }
+    default: {
+      std::uint64_t v = 0;
+      std::memcpy(&v, p, f.size);
+      return static_cast<double>(v);
+    }
+  }
+}
+
+}  // namespace
+
+CloudReadResult read_pcd(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  const auto file_size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open");
+  std::vector<PcdField> fields;
+  std::vector<int> sizes, counts;
+  std::vector<char> types;
+  std::uint64_t width = 0, height = 1, points = 0;
+  bool have_points = false;
+  std::string data, line;
+  int header_lines = 0;
+  while (data.empty()) {
+    if (!std::getline(in, line)) throw Error(path, "truncated header (no DATA line)");
+    if (++header_lines > 1000) throw Error(path, "not a PCD file (no DATA line in 1000 lines)");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string kw;
+    ls >> kw;
+    auto num = [&](const std::string& tok) -> std::uint64_t {
+      if (tok.empty() || tok.size() > 15 || tok.find_first_not_of("0123456789") != std::string::npos)
+        throw Error(path, kw + ": '" + tok + "' is not a count");
+      return std::stoull(tok);
+    };
+    std::string tok;
+    if (kw == "VERSION" || kw == "VIEWPOINT") continue;
+    if (kw == "FIELDS" || kw == "COLUMNS") {
+      while (ls >> tok) fields.push_back({tok});
+    } else if (kw == "SIZE") {
+      while (ls >> tok) sizes.push_back(static_cast<int>(num(tok)));
+    } else if (kw == "TYPE") {
+      while (ls >> tok) {
+        if (tok.size() != 1 || std::string("FIU").find(tok[0]) == std::string::npos)
+          throw Error(path, "unknown field type '" + tok + "' (PCD types are F, I, U)");
+        types.push_back(tok[0]);
+      }
+    } else if (kw == "COUNT") {
+      while (ls >> tok) counts.push_back(static_cast<int>(num(tok)));
+    } else if (kw == "WIDTH") {
+      ls >> tok;
+      width = num(tok);
+    } else if (kw == "HEIGHT") {
+      ls >> tok;
+      height = num(tok);
+    } else if (kw == "POINTS") {
+      ls >> tok;
+      points = num(tok);
+      have_points = true;
+    } else if (kw == "DATA") {
+      ls >> data;
+      if (data != "ascii" && data != "binary" && data != "binary_compressed")
+        throw Error(path, "unknown DATA format '" + data + "'");
+    } else {
+      throw Error(path, header_lines == 1 ? "not a PCD file" : "unknown header line '" + line + "'");
+    }
+  }
+  if (fields.empty()) throw Error(path, "no FIELDS line");
+  if (sizes.size() != fields.size()) throw Error(path, "SIZE does not give one size per field");
+  if (types.size() != fields.size()) throw Error(path, "TYPE does not give one type per field");
+  if (!counts.empty() && counts.size() != fields.size())
+    throw Error(path, "COUNT does not give one count per field");
+  std::size_t stride = 0;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    auto& f = fields[k];
+    f.size = sizes[k];
+    f.type = types[k];
+    f.count = counts.empty() ? 1 : counts[k];
+    const bool ok = f.type == 'F' ? (f.size == 4 || f.size == 8)
+                                  : (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8);
+    if (!ok)
+      throw Error(path, "field '" + f.name + "' has unknown type " + std::string(1, f.type) +
+                            std::to_string(f.size));
+    if (f.count < 1 || f.count > 4096) throw Error(path, "field '" + f.name + "' has a bad COUNT");
+    stride += static_cast<std::size_t>(f.size) * f.count;
+  }
+  if (height != 0 && width > (1ull << 40) / height) throw Error(path, "WIDTH x HEIGHT too large");
+  if (points > (1ull << 40)) throw Error(path, "POINTS too large");
+  if (!have_points) points = width * height;
+  if (width * height != points)
+    throw Error(path, "WIDTH x HEIGHT (" + std::to_string(width * height) + ") differs from POINTS (" +
+                          std::to_string(points) + ")");
+
+  // Columns: every value of a COUNT > 1 field is one column; only the first of each is used.
+  std::vector<std::string> names;
+  std::vector<int> col_of_field;
+  for (const auto& f : fields) {
+    col_of_field.push_back(static_cast<int>(names.size()));
+    names.push_back(f.name);
+    for (int c = 1; c < f.count; ++c) names.push_back("_");
+  }
+  CloudReadResult res;
+  std::vector<std::string> used_names;
+  for (const auto& f : fields) used_names.push_back(f.name);
+  detail::CloudAssembler cloud(path, used_names, res.ignored_fields);
+  std::vector<double> row(fields.size());
+  const std::uint64_t remaining = file_size - static_cast<std::uint64_t>(in.tellg());
+
+  if (data == "ascii") {
+    if (points > (remaining + 1) / (2 * names.size()))
+      throw Error(path, "header promises " + std::to_string(points) + " points, more than the file holds");
+    cloud.reserve(points);
+    std::vector<double> vals(names.size());
+    for (std::uint64_t i = 0; i < points; ++i) {
+      if (!std::getline(in, line))
+        throw Error(path, "truncated: " + std::to_string(i) + " of " + std::to_string(points) + " points");
+      std::istringstream ls(line);
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        std::string tok;
+        if (!(ls >> tok)) throw Error(path, "point " + std::to_string(i) + " has too few values");
+        char* end = nullptr;
+        vals[k] = std::strtod(tok.c_str(), &end);
+        if (end == tok.c_str() || (*end != '\0' && *end != '\r'))
+          throw Error(path, "point " + std::to_string(i) + ": '" + tok + "' is not a number");
+      }
+      for (std::size_t f = 0; f < fields.size(); ++f) row[f] = vals[col_of_field[f]];
+      cloud.add(row.data());
+    }
+  } else {
+    std::vector<unsigned char> buf;
+    if (data == "binary") {
+      if (points > remaining / stride)
+        throw Error(path, "header promises " + std::to_string(points) + " points of " + std::to_string(stride) +
+                              " bytes, the file holds " + std::to_string(remaining) + " bytes of data");
+      buf.resize(points * stride);
+      if (!in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
+        throw Error(path, "truncated binary data");
+    } else {
+      std::uint32_t sizes2[2];
+      if (!in.read(reinterpret_cast<char*>(sizes2), 8)) throw Error(path, "truncated compressed header");
+      const std::uint64_t csize = sizes2[0], usize = sizes2[1];
+      if (usize != points * stride)
+        throw Error(path, "compressed data decodes to " + std::to_string(usize) + " bytes, " +
+                              std::to_string(points) + " points need " + std::to_string(points * stride));
+      if (csize > remaining - 8)
+        throw Error(path, "compressed size " + std::to_string(csize) + " exceeds the file");
+      // LZF expands at most ~100x; anything claiming more is corrupt, not a reason to allocate.
+      if (usize > csize * 128 + 1024) throw Error(path, "implausible compression ratio (corrupt file)");
+      std::vector<unsigned char> comp(csize);
+      if (!in.read(reinterpret_cast<char*>(comp.data()), static_cast<std::streamsize>(csize)))
+        throw Error(path, "truncated compressed data");
+      std::vector<unsigned char> soa(usize);
+      if (usize > 0 && !lzf_decompress(comp.data(), csize, soa.data(), usize))
+        throw Error(path, "corrupt LZF data");
+      // Fields are stored one after another (all x, then all y, ...): interleave.
+      buf.resize(usize);
+      std::size_t soa_off = 0, row_off = 0;
+      for (const auto& f : fields) {
+        const std::size_t fs = static_cast<std::size_t>(f.size) * f.count;
+        for (std::uint64_t i = 0; i < points; ++i)
+          std::memcpy(buf.data() + i * stride + row_off, soa.data() + soa_off + i * fs, fs);
+        soa_off += fs * points;
+        row_off += fs;
+      }
+    }
+    cloud.reserve(points);
+    for (std::uint64_t i = 0; i < points; ++i) {
+      const unsigned char* p = buf.data() + i * stride;
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        row[f] = decode(p, fields[f]);
+        p += static_cast<std::size_t>(fields[f].size) * fields[f].count;
+      }
+      cloud.add(row.data());
+    }
+  }
+  res.cloud = cloud.finish();
+  return res;
+}
+
+void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format) {
+  c.validate(path);
+  const auto fields = detail::write_fields(c);
+  write_file_atomic(path, [&](std::ostream& out) {
+    out << "# .PCD v0.7 - Point Cloud Data file format (written by gridnbv)\nVERSION 0.7\nFIELDS";
+    for (const auto& f : fields) out << ' ' << f.name;
+    out << "\nSIZE";
+    for (const auto& f : fields) out << ' ' << f.size;
+    out << "\nTYPE";
+    for (const auto& f : fields) out << ' ' << f.pcd_type;
+    out << "\nCOUNT";
+    for (std::size_t k = 0; k < fields.size(); ++k) out << " 1";
+    out << "\nWIDTH " << c.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << c.size()
+        << "\nDATA "
+        << (format == PcdFormat::kAscii    ? "ascii"
+            : format == PcdFormat::kBinary ? "binary"
+                                           : "binary_compressed")
+        << "\n";
+    if (format == PcdFormat::kAscii) {
+      out.precision(9);
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        out << c.points[i].x() << ' ' << c.points[i].y() << ' ' << c.points[i].z();
+        if (c.has_line()) out << ' ' << c.line[i];
+        if (c.has_beam()) out << ' ' << c.beam[i];
+        if (c.has_range()) out << ' ' << c.range_m[i];
+        if (c.has_returned()) out << ' ' << static_cast<int>(c.returned[i]);
+        if (c.has_intensity()) out << ' ' << c.intensity[i];
+        out << '\n';
+      }
+      return;
+    }
+    std::size_t stride = 0;
+    for (const auto& f : fields) stride += f.size;
+    std::vector<unsigned char> rows(c.size() * stride);
+    for (std::size_t i = 0; i < c.size(); ++i) detail::pack_point(c, i, rows.data() + i * stride);
+    if (format == PcdFormat::kBinary) {
+      out.write(reinterpret_cast<const char*>(rows.data()), static_cast<std::streamsize>(rows.size()));
+      return;
+    }
+    std::vector<unsigned char> soa(rows.size());
+    std::size_t soa_off = 0, row_off = 0;
+    for (const auto& f : fields) {
+      for (std::size_t i = 0; i < c.size(); ++i)
+        std::memcpy(soa.data() + soa_off + i * f.size, rows.data() + i * stride + row_off, f.size);
+      soa_off += static_cast<std::size_t>(f.size) * c.size();
+      row_off += f.size;
+    }
+    const auto comp = lzf_compress(soa.data(), soa.size());
+    const std::uint32_t sz[2] = {static_cast<std::uint32_t>(comp.size()),
+                                 static_cast<std::uint32_t>(soa.size())};
+    out.write(reinterpret_cast<const char*>(sz), 8);
+    out.write(reinterpret_cast<const char*>(comp.data()), static_cast<std::streamsize>(comp.size()));
+  });
+}
+
+CloudReadResult read_cloud(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".ply" || ext == ".PLY") return read_ply(path);
+  if (ext == ".pcd" || ext == ".PCD") return read_pcd(path);
+  throw Error(path, "unknown point cloud format (use .ply or .pcd)");
+}
+
+void write_cloud(const std::string& path, const PointCloud& c, const std::string& format) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".ply" || ext == ".PLY") {
+    if (format.empty() || format == "binary") return write_ply(path, c, PlyFormat::kBinaryLittleEndian);
+    if (format == "ascii") return write_ply(path, c, PlyFormat::kAscii);
+    throw Error(path, "PLY format must be ascii or binary, got '" + format + "'");
+  }
+  if (ext == ".pcd" || ext == ".PCD") {
+    if (format.empty() || format == "binary_compressed")
+      return write_pcd(path, c, PcdFormat::kBinaryCompressed);
+    if (format == "binary") return write_pcd(path, c, PcdFormat::kBinary);
+    if (format == "ascii") return write_pcd(path, c, PcdFormat::kAscii);
+    throw Error(path, "PCD format must be ascii, binary or binary_compressed, got '" + format + "'");
+  }
+  throw Error(path, "unknown point cloud format (use .ply or .pcd)");
+}
+
+}  // namespace gridnbv

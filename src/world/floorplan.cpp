@@ -1,0 +1,355 @@
+#include "gridnbv/world/floorplan.hpp"
+
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <limits>
+
+#include "gridnbv/core/error.hpp"
+#include "io/yaml_util.hpp"
+
+namespace gridnbv {
+
+Vec2 OccupancyPlan::cell_center(double col, double row) const {
+  const Vec2 local((col + 0.5) * resolution_m, (height - row - 0.5) * resolution_m);
+  return origin + Eigen::Rotation2Dd(origin_yaw) * local;
+}
+
+OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s) {
+  if (!(s.meters_per_pixel > 0) || !std::isfinite(s.meters_per_pixel))
+    throw Error(path, "a floor-plan bitmap needs its scale: meters_per_pixel must be > 0 "
+                      "(CLI: --meters-per-pixel)");
+  if (!(s.free_thresh < s.occupied_thresh))
+    throw Error(path, "free_thresh must be below occupied_thresh");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  int w = 0, h = 0, comp = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &comp))
+    throw Error(path, std::string("not a readable image: ") + stbi_failure_reason());
+  if (static_cast<long long>(w) * h > 400'000'000LL)
+    throw Error(path, "image too large (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &comp, 0);
+  if (!data) throw Error(path, std::string("cannot decode image: ") + stbi_failure_reason());
+  OccupancyPlan plan;
+  plan.width = w;
+  plan.height = h;
+  plan.resolution_m = s.meters_per_pixel;
+  plan.cells.resize(static_cast<std::size_t>(w) * h);
+  // As map_server: the mean of the colour channels (alpha ignored) gives the darkness.
+  const int colour = comp >= 3 ? 3 : 1;
+  for (std::size_t i = 0; i < plan.cells.size(); ++i) {
+    double sum = 0.0;
+    for (int c = 0; c < colour; ++c) sum += data[i * comp + c];
+    const double gray = sum / colour;
+    double p = (255.0 - gray) / 255.0;
+    if (s.negate) p = 1.0 - p;
+    plan.cells[i] = p > s.occupied_thresh ? OccupancyPlan::kOccupied
+                    : p < s.free_thresh   ? OccupancyPlan::kFree
+                                          : OccupancyPlan::kUnknown;
+  }
+  stbi_image_free(data);
+  return plan;
+}
+
+OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s) {
+  const yamlu::Reader r{yaml_path};
+  const YAML::Node n = yamlu::load_file(yaml_path);
+  if (!n.IsMap() || !n["image"])
+    r.fail("", "not a ROS map_server map (no 'image' key)");
+  r.check_keys(n, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh",
+                   "mode"}, "");
+  const std::string mode = r.get_string(n, "mode", "", "trinary");
+  if (mode != "trinary")
+    r.fail("mode", "only 'trinary' maps are supported, got '" + mode + "'");
+  s.meters_per_pixel = r.get_double(n, "resolution", "");
+  if (s.meters_per_pixel <= 0) r.fail("resolution", "must be > 0");
+  if (n["negate"]) {
+    const YAML::Node neg = n["negate"];
+    s.negate = neg.Scalar() == "1" || (neg.Scalar() != "0" && r.to_bool(neg, "negate"));
+  }
+  s.occupied_thresh = r.get_double(n, "occupied_thresh", "", s.occupied_thresh);
+  s.free_thresh = r.get_double(n, "free_thresh", "", s.free_thresh);
+  std::vector<double> origin = {0, 0, 0};
+  if (n["origin"]) origin = r.to_doubles(n["origin"], "origin");
+  if (origin.size() != 3) r.fail("origin", "expected [x, y, yaw]");
+  std::filesystem::path img = r.to_string(n["image"], "image");
+  if (img.is_relative()) img = std::filesystem::path(yaml_path).parent_path() / img;
+  OccupancyPlan plan = read_plan_image(img.string(), s);
+  plan.origin = {origin[0], origin[1]};
+  plan.origin_yaw = origin[2];
+  return plan;
+}
+
+namespace {
+
+using Mask = std::vector<std::uint8_t>;
+
+// Two wall cells touching only at a corner leave a gap that rays at a glancing angle, and the
+// robot's 8-connected planner, could slip through: fill one of the two free corner cells.
+void close_diagonal_gaps(OccupancyPlan& p) {
+  auto occ = [&](int c, int r) { return p.at(c, r) == OccupancyPlan::kOccupied; };
+  for (int r = 0; r + 1 < p.height; ++r)
+    for (int c = 0; c + 1 < p.width; ++c) {
+      const bool a = occ(c, r), b = occ(c + 1, r), d = occ(c, r + 1), e = occ(c + 1, r + 1);
+      if ((a && e && !b && !d) || (b && d && !a && !e))
+        p.cells[static_cast<std::size_t>(r) * p.width + c + (a ? 1 : 0)] = OccupancyPlan::kOccupied;
+    }
+}
+
+struct Rect {
+  int c0, r0, c1, r1;  // inclusive
+};
+
+// Greedy merge of a mask into rectangles: runs of a row grow downward while the next row has the
+// very same run.
+std::vector<Rect> rectangles_of(const Mask& m, int w, int h) {
+  std::vector<Rect> out;
+  std::vector<Rect> open;
+  for (int r = 0; r <= h; ++r) {
+    std::vector<std::pair<int, int>> runs;
+    if (r < h)
+      for (int c = 0; c < w;) {
+        if (!m[static_cast<std::size_t>(r) * w + c]) {
+          ++c;
+          continue;
+        }
+        const int c0 = c;
+        while (c < w && m[static_cast<std::size_t>(r) * w + c]) ++c;
+        runs.emplace_back(c0, c - 1);
+      }
+    std::vector<Rect> next;
+    for (const auto& o : open) {
+      auto it = std::find(runs.begin(), runs.end(), std::make_pair(o.c0, o.c1));
+      if (it != runs.end()) {
+        next.push_back({o.c0, o.r0, o.c1, r});
+        runs.erase(it);
+      } else {
+        out.push_back(o);
+      }
+    }
+    for (const auto& [c0, c1] : runs) next.push_back({c0, r, c1, r});
+    open = std::move(next);
+  }
+  return out;
+}
+
+// Free cells whose run along rows (horizontal) or columns is bounded by walls at both ends and
+// as long as a door is wide, grouped; a group no deeper than a wall, with straight jambs, is a
+// door gap.
+struct Gap {
+  Rect box;
+  bool horizontal;  // the opening runs along the image's rows
+};
+
+std::vector<Gap> find_door_gaps(const OccupancyPlan& p, const FloorPlanSettings& s) {
+  const int w = p.width, h = p.height;
+  const int min_px = static_cast<int>(std::ceil(s.door_min_width_m / p.resolution_m));
+  const int max_px = static_cast<int>(std::floor(s.door_max_width_m / p.resolution_m));
+  const int max_depth = std::max(1, static_cast<int>(std::round(s.max_wall_thickness_m / p.resolution_m)));
+  std::vector<Gap> gaps;
+  for (const bool horizontal : {true, false}) {
+    const int n_lines = horizontal ? h : w, n_along = horizontal ? w : h;
+    auto idx = [&](int line, int k) {
+      return horizontal ? static_cast<std::size_t>(line) * w + k : static_cast<std::size_t>(k) * w + line;
+    };
+    Mask cand(p.cells.size(), 0);
+    std::vector<int> run(p.cells.size(), 0);
+    for (int line = 0; line < n_lines; ++line)
+      for (int k = 0; k < n_along;) {
+        if (p.cells[idx(line, k)] == OccupancyPlan::kOccupied) {
+          ++k;
+          continue;
+        }
+        const int k0 = k;
+        bool all_free = true;
+        while (k < n_along && p.cells[idx(line, k)] != OccupancyPlan::kOccupied) {
+          all_free = all_free && p.cells[idx(line, k)] == OccupancyPlan::kFree;
+          ++k;
+        }
+        const int len = k - k0;
+        if (all_free && k0 > 0 && k < n_along && len >= min_px && len <= max_px)
+          for (int j = k0; j < k; ++j) cand[idx(line, j)] = 1, run[idx(line, j)] = len;
+      }
+    // Connected groups of candidates (4-neighbours).
+    Mask seen(cand.size(), 0);
+    for (std::size_t start = 0; start < cand.size(); ++start) {
+      if (!cand[start] || seen[start]) continue;
+      Rect b{w, h, -1, -1};
+      int min_run = run[start];
+      std::deque<std::size_t> q{start};
+      seen[start] = 1;
+      while (!q.empty()) {
+        const std::size_t i = q.front();
+        q.pop_front();
+        const int c = static_cast<int>(i % w), r = static_cast<int>(i / w);
+        b = {std::min(b.c0, c), std::min(b.r0, r), std::max(b.c1, c), std::max(b.r1, r)};
+        min_run = std::min(min_run, run[i]);
+        const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int cc = c + dc[k], rr = r + dr[k];
+          if (cc < 0 || rr < 0 || cc >= w || rr >= h) continue;
+          const std::size_t j = static_cast<std::size_t>(rr) * w + cc;
+          if (cand[j] && !seen[j]) {
+            seen[j] = 1;
+            q.push_back(j);
+          }
+        }
+      }
+      const int depth = horizontal ? b.r1 - b.r0 + 1 : b.c1 - b.c0 + 1;
+      const int width = horizontal ? b.c1 - b.c0 + 1 : b.r1 - b.r0 + 1;
+      // A door has straight jambs: every run across it is as long as the gap is wide. A wedge
+      // between a slanted wall and another wall is no door.
+      if (depth > max_depth || width < min_px || width > max_px || min_run < width - 2) continue;
+      // A door joins two spaces: the lines just before and after it are mostly free. A pocket
+      // inside a wall drawn as two lines (windows in architectural plans) is closed on both.
+      auto free_share = [&](int line) {
+        if (line < 0 || line >= n_lines) return 0.0;
+        const int k0 = horizontal ? b.c0 : b.r0, k1 = horizontal ? b.c1 : b.r1;
+        int n_free = 0;
+        for (int k = k0; k <= k1; ++k) n_free += p.cells[idx(line, k)] == OccupancyPlan::kFree;
+        return static_cast<double>(n_free) / (k1 - k0 + 1);
+      };
+      const int l0 = horizontal ? b.r0 : b.c0, l1 = horizontal ? b.r1 : b.c1;
+      if (free_share(l0 - 1) >= 0.5 && free_share(l1 + 1) >= 0.5) gaps.push_back({b, horizontal});
+    }
+  }
+  return gaps;
+}
+
+// Chamfer (3-4) distance to the nearest cell of `seed`, in thirds of a cell.
+std::vector<int> chamfer_distance(const Mask& seed, int w, int h) {
+  const int inf = std::numeric_limits<int>::max() / 2;
+  std::vector<int> d(seed.size(), inf);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (seed[i]) d[i] = 0;
+  auto relax = [&](int c, int r, int dc, int dr, int cost) {
+    const int cc = c + dc, rr = r + dr;
+    if (cc < 0 || rr < 0 || cc >= w || rr >= h) return;
+    int& a = d[static_cast<std::size_t>(r) * w + c];
+    a = std::min(a, d[static_cast<std::size_t>(rr) * w + cc] + cost);
+  };
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      relax(c, r, -1, 0, 3), relax(c, r, 0, -1, 3), relax(c, r, -1, -1, 4), relax(c, r, 1, -1, 4);
+  for (int r = h - 1; r >= 0; --r)
+    for (int c = w - 1; c >= 0; --c)
+      relax(c, r, 1, 0, 3), relax(c, r, 0, 1, 3), relax(c, r, 1, 1, 4), relax(c, r, -1, 1, 4);
+  return d;
+}
+
+// Free cells connected to the plan's border through free cells are outside the building (unknown
+// cells of a SLAM map do not connect: they were never seen). Gaps in walls narrower
+// than `seal_m` (broken walls of SLAM maps) do not connect: the flood runs only through cells at
+// least seal_m / 2 from a wall, and its region then grows back by seal_m / 2 (a morphological
+// closing of the walls, for this test only).
+Mask inside_mask(const OccupancyPlan& p, const std::vector<int>& wall_dist, double seal_m) {
+  const int w = p.width, h = p.height;
+  const int r3 = static_cast<int>(std::round(1.5 * seal_m / p.resolution_m));  // seal_m / 2 in thirds
+  Mask flood(p.cells.size(), 0);
+  std::deque<std::size_t> q;
+  auto seed = [&](int c, int r, bool on_border) {
+    const std::size_t i = static_cast<std::size_t>(r) * w + c;
+    if (p.cells[i] == OccupancyPlan::kFree && (on_border || wall_dist[i] >= r3) && !flood[i]) {
+      flood[i] = 1;
+      q.push_back(i);
+    }
+  };
+  for (int c = 0; c < w; ++c) seed(c, 0, true), seed(c, h - 1, true);
+  for (int r = 0; r < h; ++r) seed(0, r, true), seed(w - 1, r, true);
+  while (!q.empty()) {
+    const std::size_t i = q.front();
+    q.pop_front();
+    const int c = static_cast<int>(i % w), r = static_cast<int>(i / w);
+    if (c > 0) seed(c - 1, r, false);
+    if (c + 1 < w) seed(c + 1, r, false);
+    if (r > 0) seed(c, r - 1, false);
+    if (r + 1 < h) seed(c, r + 1, false);
+  }
+  const auto grown = chamfer_distance(flood, w, h);
+  Mask inside(p.cells.size(), 0);
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    inside[i] = p.cells[i] == OccupancyPlan::kFree && grown[i] > r3;
+  return inside;
+}
+
+}  // namespace
+
+World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s, const std::string& name) {
+  if (input.width <= 0 || input.height <= 0) throw Error(name, "empty plan");
+  if (!(s.wall_height_m > 0)) throw Error(name, "wall_height_m must be > 0");
+  if (!(s.door_height_m > 0 && s.door_height_m <= s.wall_height_m))
+    throw Error(name, "door_height_m must lie in (0, wall_height_m]");
+  OccupancyPlan p = input;
+  close_diagonal_gaps(p);
+  World world;
+  world.name = name;
+  const double res = p.resolution_m;
+  const Eigen::Rotation2Dd R(p.origin_yaw);
+
+  // A rectangle of cells (inclusive) as an oriented box from z0 to z1.
+  auto add_cells = [&](const Rect& rc, double z0, double z1) {
+    const Vec2 c = p.cell_center(0.5 * (rc.c0 + rc.c1), 0.5 * (rc.r0 + rc.r1));
+    Iso3 T = Iso3::Identity();
+    T.translation() = Vec3(c.x(), c.y(), 0.5 * (z0 + z1));
+    T.linear() = Eigen::AngleAxisd(p.origin_yaw, Vec3::UnitZ()).toRotationMatrix();
+    world.mesh.add_box(T, Vec3(0.5 * (rc.c1 - rc.c0 + 1) * res, 0.5 * (rc.r1 - rc.r0 + 1) * res,
+                               0.5 * (z1 - z0)));
+  };
+
+  Mask walls(p.cells.size());
+  for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
+  for (const Rect& rc : rectangles_of(walls, p.width, p.height)) add_cells(rc, 0.0, s.wall_height_m);
+
+  for (const Gap& g : find_door_gaps(p, s)) {
+    const Vec2 c = p.cell_center(0.5 * (g.box.c0 + g.box.c1), 0.5 * (g.box.r0 + g.box.r1));
+    bool duplicate = false;
+    for (const Door& d : world.doors) duplicate = duplicate || (d.center - c).norm() < 0.3;
+    if (duplicate) continue;
+    if (s.door_height_m < s.wall_height_m) add_cells(g.box, s.door_height_m, s.wall_height_m);
+    Door d;
+    d.center = c;
+    // An opening along the image's rows sits in a wall running along x: its normal is y.
+    d.normal = R * (g.horizontal ? Vec2::UnitY() : Vec2::UnitX());
+    d.width_m = (g.horizontal ? g.box.c1 - g.box.c0 + 1 : g.box.r1 - g.box.r0 + 1) * res;
+    d.height_m = s.door_height_m;
+    d.has_lintel = s.door_height_m < s.wall_height_m;
+    world.doors.push_back(d);
+  }
+
+  // Floor (normal up) and ceiling (normal down) over the whole plan.
+  const Vec2 a = p.origin, b = p.origin + R * Vec2(p.width * res, 0),
+             c = p.origin + R * Vec2(p.width * res, p.height * res),
+             d = p.origin + R * Vec2(0, p.height * res);
+  const auto v = [](const Vec2& xy, double z) {
+    return Vec3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()), static_cast<float>(z));
+  };
+  world.mesh.add_quad(v(a, 0), v(b, 0), v(c, 0), v(d, 0));
+  if (s.ceiling_height_m > 0) {
+    const double zc = s.ceiling_height_m;
+    world.mesh.add_quad(v(a, zc), v(d, zc), v(c, zc), v(b, zc));
+  }
+
+  Mask walls_only(p.cells.size());
+  for (std::size_t i = 0; i < walls_only.size(); ++i) walls_only[i] = p.cells[i] == OccupancyPlan::kOccupied;
+  const auto dist = chamfer_distance(walls_only, p.width, p.height);
+  const Mask inside = inside_mask(p, dist, s.seal_gaps_below_m);
+  const auto n_inside = std::count(inside.begin(), inside.end(), 1);
+  world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
+  if (n_inside == 0) {
+    world.notes.push_back("no free space is enclosed by walls: the plan has no inside, so no start");
+  } else {
+    std::size_t best = 0;
+    int best_d = -1;
+    for (std::size_t i = 0; i < inside.size(); ++i)
+      if (inside[i] && dist[i] > best_d) best_d = dist[i], best = i;
+    const Vec2 sp = p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
+    world.start = Pose2{sp.x(), sp.y(), 0.0};
+    world.notes.push_back("start chosen by rule: the inside cell farthest from any wall");
+  }
+  return world;
+}
+
+}  // namespace gridnbv

@@ -1,0 +1,74 @@
+// The CLI as a user meets it: real processes, exit codes, one-line errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "gridnbv/io/cloud_io.hpp"
+#include "test_util.hpp"
+
+namespace gridnbv {
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun run_cli(const std::string& args) {
+  const std::string cmd = std::string(GRIDNBV_CLI_PATH) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(Cli, WorldInfoAsJson) {
+  const CliRun r = run_cli("world --world builtin:lab --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["floor_area_m2"].get<double>(), 170.0, 1.0);
+  EXPECT_EQ(j["doors"].size(), 3u);
+  EXPECT_EQ(j["rooms"].size(), 4u);
+}
+
+TEST(Cli, ScanWritesACloudAndExportsTheWorld) {
+  test::TempDir tmp;
+  CliRun r = run_cli("scan --world builtin:lab --pose 1,1,0 --out " + tmp.file("s.pcd") + " --top-view " + tmp.file("s.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(read_cloud(tmp.file("s.pcd")).cloud.size(), 64800u);
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("s.png")));
+  r = run_cli("world --world builtin:clinic --out " + tmp.file("c.obj"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("c.obj")));
+}
+
+TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
+  test::TempDir tmp;
+  test::write_text(tmp.file("bad.yaml"), "scanner:\n  lines: -3\n");
+  for (const std::string& args :
+       {std::string("world --world nowhere.yaml"), std::string("scan --world builtin:lab --pose 1,x"),
+        std::string("scan --world builtin:lab --out x.xyz"), "scan --config " + tmp.file("bad.yaml"),
+        std::string("world --world builtin:moon"), std::string("scan --frame robot")}) {
+    const CliRun r = run_cli(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind("gridnbv: error: ", 0), 0u) << r.out;
+  }
+  EXPECT_NE(run_cli("scan --no-such-flag").code, 0);
+}
+
+TEST(Cli, ConfigDumpIsLoadable) {
+  test::TempDir tmp;
+  const CliRun r = run_cli("config --dump");
+  ASSERT_EQ(r.code, 0);
+  test::write_text(tmp.file("c.yaml"), r.out);
+  EXPECT_EQ(run_cli("config --check " + tmp.file("c.yaml")).code, 0);
+}
+
+}  // namespace
+}  // namespace gridnbv

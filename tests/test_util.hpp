@@ -1,0 +1,53 @@
+#pragma once
+// Shared test helpers: temporary folders and the real data in ../shared/data ($GRIDNBV_DATA).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace gridnbv::test {
+
+inline std::filesystem::path data_dir() {
+  if (const char* d = std::getenv("GRIDNBV_DATA")) return d;
+  return GRIDNBV_DATA_DIR;
+}
+
+// The path of a file of the real data set, or "" (the caller skips) when it is absent.
+inline std::string data_file(const std::string& rel) {
+  const auto p = data_dir() / rel;
+  return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+#define GRIDNBV_REQUIRE_DATA(var, rel)                                                        \
+  const std::string var = ::gridnbv::test::data_file(rel);                                    \
+  if (var.empty())                                                                            \
+    GTEST_SKIP() << "real data " << rel << " not found under " << ::gridnbv::test::data_dir() \
+                 << " (set GRIDNBV_DATA): skipped";
+
+// A fresh folder per test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("gridnbv_test_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+             std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+}  // namespace gridnbv::test

@@ -1,0 +1,193 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/io/image.hpp"
+#include "gridnbv/world/floorplan.hpp"
+#include "gridnbv/world/load.hpp"
+#include "gridnbv/world/ray_caster.hpp"
+#include "test_util.hpp"
+
+namespace gridnbv {
+namespace {
+
+// A 100 x 60 px plan at 5 cm/px: an outer wall 2 px thick, an inner wall at column 50 with a door
+// gap of 18 px (0.9 m) at rows 25..42, and a 1-px diagonal wall in the right room.
+ImageRgb make_plan() {
+  ImageRgb img(100, 60);
+  auto wall = [&](int c0, int r0, int c1, int r1) {
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) img.set(c, r, {0, 0, 0});
+  };
+  wall(0, 0, 99, 1);
+  wall(0, 58, 99, 59);
+  wall(0, 0, 1, 59);
+  wall(98, 0, 99, 59);
+  wall(49, 0, 50, 24);
+  wall(49, 43, 50, 59);
+  for (int k = 0; k < 30; ++k) img.set(60 + k, 10 + k, {0, 0, 0});  // diagonal, corner-touching
+  return img;
+}
+
+TEST(FloorPlan, WallsLieWithinOneCellOfTheBitmap) {
+  test::TempDir tmp;
+  write_png(tmp.file("plan.png"), make_plan());
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.05;
+  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const RayCaster rc(w.mesh);
+  // Image row r spans y in [(59 - r) * 0.05, (60 - r) * 0.05]; column c spans x in [c, c+1] * 0.05.
+  // From (1.0, 1.5) at 1 m height: the left wall's inner face is x = 0.10, the inner wall's x = 2.45.
+  const Vec3f o(1.0f, 0.5f, 1.0f);
+  EXPECT_NEAR(o.x() - rc.cast_one(o, Vec3f(-1, 0, 0), 20), 0.10, 0.05);
+  EXPECT_NEAR(o.x() + rc.cast_one(o, Vec3f(1, 0, 0), 20), 2.45, 0.05);
+  EXPECT_NEAR(o.y() + rc.cast_one(o, Vec3f(0, 1, 0), 20), 2.90, 0.05);
+  EXPECT_NEAR(o.y() - rc.cast_one(o, Vec3f(0, -1, 0), 20), 0.10, 0.05);
+  // Walls are as high as set; the ceiling closes the top.
+  EXPECT_NEAR(1.0 + rc.cast_one(o, Vec3f(0, 0, 1), 20), s.ceiling_height_m, 1e-4);
+  EXPECT_NEAR(1.0 - rc.cast_one(o, Vec3f(0, 0, -1), 20), 0.0, 1e-4);
+}
+
+TEST(FloorPlan, DoorWideGapsGetALintelAndBecomeDoors) {
+  test::TempDir tmp;
+  write_png(tmp.file("plan.png"), make_plan());
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.05;
+  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  ASSERT_EQ(w.doors.size(), 1u);
+  const Door& d = w.doors[0];
+  // Rows 25..42 -> y in [0.85, 1.75]; columns 49..50 -> x in [2.45, 2.55].
+  EXPECT_NEAR(d.center.x(), 2.50, 0.05);
+  EXPECT_NEAR(d.center.y(), 1.30, 0.05);
+  EXPECT_NEAR(d.width_m, 0.90, 0.051);
+  EXPECT_NEAR(std::abs(d.normal.x()), 1.0, 1e-9);
+  EXPECT_TRUE(d.has_lintel);
+  const RayCaster rc(w.mesh);
+  // Below the lintel the ray crosses into the right room; above it, it hits the lintel.
+  EXPECT_GT(rc.cast_one(Vec3f(1.0f, 1.3f, 1.0f), Vec3f(1, 0, 0), 20), 3.0f);
+  EXPECT_NEAR(rc.cast_one(Vec3f(1.0f, 1.3f, 2.3f), Vec3f(1, 0, 0), 20), 1.45, 0.05);
+}
+
+TEST(FloorPlan, OnePixelDiagonalWallsDoNotLeak) {
+  test::TempDir tmp;
+  write_png(tmp.file("plan.png"), make_plan());
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.05;
+  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const RayCaster rc(w.mesh);
+  // The diagonal runs from pixel (60, 10) to (89, 39): in metres from (3.0, 2.45) down to
+  // (4.45, 1.0). From below-left of it, rays aimed across it at many angles must all stop on it.
+  const Vec3f o(3.2f, 1.2f, 1.0f);
+  int leaks = 0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double a = deg2rad(10.0 + 70.0 * i / 2000.0);  // up-right, across the diagonal
+    const Vec3f d(std::cos(a), std::sin(a), 0);
+    const float t = rc.cast_one(o, d, 20);
+    const Vec3f hit = o + d * t;
+    // Beyond the line x - 3.0 = -(y - 2.45) (+ one pixel): a leak.
+    if ((hit.x() - 3.0f) + (hit.y() - 2.45f) > 0.15f) ++leaks;
+  }
+  EXPECT_EQ(leaks, 0);
+}
+
+TEST(FloorPlan, InsideStartAndAreaByRule) {
+  test::TempDir tmp;
+  write_png(tmp.file("plan.png"), make_plan());
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.05;
+  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  // Inside: all free cells (the plan is closed). 96 x 56 interior minus the inner wall and diagonal.
+  EXPECT_GT(w.floor_area_m2, 12.0);
+  EXPECT_LT(w.floor_area_m2, 96 * 56 * 0.0025);
+  ASSERT_TRUE(w.start);
+  EXPECT_GT(w.start->x, 0.1);
+  EXPECT_LT(w.start->x, 4.9);
+  // Deterministic.
+  const World w2 = load_world(tmp.file("plan.png"), {s, {}});
+  EXPECT_EQ(w.start->x, w2.start->x);
+  EXPECT_EQ(w.start->y, w2.start->y);
+}
+
+TEST(FloorPlan, RosMapUsesOriginResolutionAndNegate) {
+  test::TempDir tmp;
+  // A 40 x 20 P5 PGM: a closed box, free inside (254), walls 0.
+  std::string pgm = "P5\n40 20\n255\n";
+  for (int r = 0; r < 20; ++r)
+    for (int c = 0; c < 40; ++c) pgm.push_back(static_cast<char>(r == 0 || r == 19 || c == 0 || c == 39 ? 0 : 254));
+  test::write_text(tmp.file("m.pgm"), pgm);
+  test::write_text(tmp.file("m.yaml"),
+                   "image: m.pgm\nresolution: 0.1\norigin: [-2.0, -1.0, 0.0]\nnegate: 0\n"
+                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const World w = load_world(tmp.file("m.yaml"));
+  const Bounds3 b = w.bounds();
+  EXPECT_NEAR(b.min.x(), -2.0, 1e-5);
+  EXPECT_NEAR(b.min.y(), -1.0, 1e-5);
+  EXPECT_NEAR(b.max.x(), 2.0, 1e-5);
+  EXPECT_NEAR(b.max.y(), 1.0, 1e-5);
+  EXPECT_NEAR(w.floor_area_m2, 38 * 18 * 0.01, 1e-6);
+  const RayCaster rc(w.mesh);
+  EXPECT_NEAR(rc.cast_one(Vec3f(0, 0, 1), Vec3f(1, 0, 0), 20), 1.9, 1e-4);
+  // negate: the same image means the opposite.
+  test::write_text(tmp.file("n.yaml"), "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n");
+  const World n = load_world(tmp.file("n.yaml"));
+  EXPECT_TRUE(std::isnan(n.floor_area_m2) || n.floor_area_m2 < 1.0);
+}
+
+TEST(FloorPlan, BadInputsGiveClearErrors) {
+  test::TempDir tmp;
+  write_png(tmp.file("plan.png"), make_plan());
+  EXPECT_THROW(load_world(tmp.file("plan.png")), Error);  // no scale given
+  try {
+    load_world(tmp.file("plan.png"));
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("meters_per_pixel"), std::string::npos);
+  }
+  test::write_text(tmp.file("junk.png"), "not an image");
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.05;
+  EXPECT_THROW(load_world(tmp.file("junk.png"), {s, {}}), Error);
+  test::write_text(tmp.file("m.yaml"), "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  EXPECT_THROW(load_world(tmp.file("m.yaml")), Error);
+  test::write_text(tmp.file("r.yaml"), "image: m.pgm\nresolution: -1\n");
+  EXPECT_THROW(load_world(tmp.file("r.yaml")), Error);
+  EXPECT_THROW(load_world(tmp.file("nothing.png"), {s, {}}), Error);
+}
+
+TEST(FloorPlanRealData, HospitalSection) {
+  GRIDNBV_REQUIRE_DATA(path, "floorplans/stage-hospital/hospital_section.png");
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.0455;  // the scale bar's, see SOURCES.md
+  const World w = load_world(path, {s, {}});
+  const Vec3 size = w.bounds().size();
+  EXPECT_NEAR(size.x(), 1086 * 0.0455, 0.1);
+  EXPECT_NEAR(size.y(), 443 * 0.0455, 0.1);
+  EXPECT_GT(w.doors.size(), 5u);
+  EXPECT_GT(w.floor_area_m2, 200.0);
+  ASSERT_TRUE(w.start);
+}
+
+TEST(FloorPlanRealData, MitBuilding31RosMap) {
+  GRIDNBV_REQUIRE_DATA(path, "floorplans/mit-racecar/building_31.yaml");
+  const World w = load_world(path);
+  const Bounds3 b = w.bounds();
+  EXPECT_NEAR(b.min.x(), -26.0, 1e-4);
+  EXPECT_NEAR(b.min.y(), -11.0, 1e-4);
+  EXPECT_NEAR(b.size().x(), 693 * 0.05, 1e-3);
+  EXPECT_GT(w.doors.size(), 5u);
+}
+
+TEST(FloorPlanRealData, StataBasementRotatedOrigin) {
+  GRIDNBV_REQUIRE_DATA(path, "floorplans/mit-racecar/stata_basement.yaml");
+  const World w = load_world(path);
+  EXPECT_GT(w.mesh.num_triangles(), 1000u);
+}
+
+TEST(FloorPlanRealData, AwsHouseSlamMap) {
+  GRIDNBV_REQUIRE_DATA(path, "models3d/aws-small-house/maps/turtlebot3_waffle_pi/map.yaml");
+  const World w = load_world(path);
+  EXPECT_GT(w.mesh.num_triangles(), 100u);
+}
+
+}  // namespace
+}  // namespace gridnbv
