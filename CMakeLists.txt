@@ -75,4 +75,8 @@ if(GRIDNBV_BUILD_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE gridnbv gridnbv_flags benchmark::benchmark)
   endforeach()
+  # Peers for side-by-side figures, linked only where they are compared.
+  find_package(octomap REQUIRED)
+  target_include_directories(bench_grid SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(bench_grid PRIVATE ${OCTOMAP_LIBRARIES})
 endif()

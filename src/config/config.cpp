@@ -52,10 +52,44 @@ void fields(MeshLoadSettings& s, V& v) {
 }
 
 template <class V>
+void fields(GridSettings& s, V& v) {
+  v("cell_m", s.cell_m, "cell size of the navigation grid (Sec. II)");
+  v("floor_z_m", s.floor_z_m, "height of the floor the robot drives on");
+  v("floor_tolerance_m", s.floor_tolerance_m, "points up to this above a cell's ground are ground");
+  v("robot_height_m", s.robot_height_m, "points below it are low obstacles (hasLowObstacle)");
+  v("ceiling_cutoff_m", s.ceiling_cutoff_m, "points from robot height to this are high obstacles; above: ceiling (max 2.8)");
+  v("robot_radius_m", s.robot_radius_m, "low obstacles are inflated by it (isNearObstacle)");
+  v("step_max_m", s.step_max_m, "neighbouring ground differing more is a step (negative obstacle)");
+  v("slope_max_deg", s.slope_max_deg, "steeper ground is not drivable");
+  v("slope_baseline_m", s.slope_baseline_m, "distance the slope is measured over");
+  v("ground_max_height_m", s.ground_max_height_m, "highest ground level above the floor (ramps, steps up)");
+  v("grow_margin_m", s.grow_margin_m, "the grid grows at least this far beyond new points");
+  v("max_cells", s.max_cells, "the grid never grows beyond this many cells (16 bytes each)");
+}
+
+template <class V>
+void fields(DoorSettings& s, V& v) {
+  v("robot_width_m", s.robot_width_m, "narrower openings are no doors for the robot (Sec. IV)");
+  v("door_max_width_m", s.door_max_width_m, "wider openings are passages, not doors");
+  v("max_wall_thickness_m", s.max_wall_thickness_m, "an opening is at most this deep");
+  v("side_probe_m", s.side_probe_m, "a door's side is the half-disk of this radius beyond it");
+  v("side_explored_share", s.side_explored_share, "a side is explored when this share of it is");
+  v("find_openings_without_lintel", s.find_openings_without_lintel, "also report gaps between walls without a lintel");
+}
+
+template <class V>
+void fields(RegionTypeSettings& s, V& v) {
+  v("floor_no_return_share", s.floor_no_return_share, "FastRoomScan no-return share above which a region is a floor (Sec. IV)");
+}
+
+template <class V>
 void sections(Config& c, V& v) {
   v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
   v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
   v.section("mesh", "triangle meshes and SDF worlds", [&](auto& f) { fields(c.mesh, f); });
+  v.section("grid", "attributed 2D navigation grid (Sec. II)", [&](auto& f) { fields(c.grid, f); });
+  v.section("doors", "door detection on the grid (Sec. IV)", [&](auto& f) { fields(c.doors, f); });
+  v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
 }
 
 struct Loader {
@@ -87,6 +121,13 @@ struct Loader {
     void operator()(const char* key, double& v, const char*) {
       known.insert(key);
       if (n[key]) v = r.to_double(n[key], where + "." + key);
+    }
+    void operator()(const char* key, std::uint64_t& v, const char*) {
+      known.insert(key);
+      if (!n[key]) return;
+      const int64_t x = r.to_int64(n[key], where + "." + key);
+      if (x < 0) r.fail(where + "." + key, "must be >= 0");
+      v = static_cast<std::uint64_t>(x);
     }
     void operator()(const char* key, bool& v, const char*) {
       known.insert(key);
@@ -157,6 +198,10 @@ void Config::validate() const {
   if (!(f.free_thresh >= 0 && f.free_thresh < f.occupied_thresh && f.occupied_thresh <= 1))
     bad("floorplan.free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1");
   if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");
+  grid.validate();
+  doors.validate();
+  if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
+    bad("regions.floor_no_return_share", "must lie in [0, 1]");
   if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");
 }
 

@@ -1,6 +1,7 @@
 #include "gridnbv/io/image.hpp"
 
 #include <png.h>
+#include <stb_easy_font.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +34,29 @@ void ImageRgb::line(int x0, int y0, int x1, int y1, Rgb c) {
     const int e2 = 2 * err;
     if (e2 >= dy) err += dy, x0 += sx;
     if (e2 <= dx) err += dx, y0 += sy;
+  }
+}
+
+void ImageRgb::rect(int x0, int y0, int x1, int y1, Rgb c) {
+  for (int y = std::max(0, y0); y <= std::min(height - 1, y1); ++y)
+    for (int x = std::max(0, x0); x <= std::min(width - 1, x1); ++x) set(x, y, c);
+}
+
+void ImageRgb::text(int x, int y, const std::string& s, Rgb c, int scale) {
+  std::vector<char> buf(s.size() * 300 + 64);
+  std::string copy = s;
+  unsigned char col[4] = {c[0], c[1], c[2], 255};
+  const int quads = stb_easy_font_print(0, 0, copy.data(), col, buf.data(), static_cast<int>(buf.size()));
+  struct V {
+    float x, y, z;
+    unsigned char c[4];
+  };
+  const V* v = reinterpret_cast<const V*>(buf.data());
+  for (int q = 0; q < quads; ++q) {
+    const V& a = v[4 * q];
+    const V& b = v[4 * q + 2];
+    rect(x + static_cast<int>(a.x * scale), y + static_cast<int>(a.y * scale),
+         x + static_cast<int>(b.x * scale) - 1, y + static_cast<int>(b.y * scale) - 1, c);
   }
 }
 

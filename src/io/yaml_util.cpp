@@ -57,6 +57,15 @@ int Reader::to_int(const YAML::Node& n, const std::string& where) const {
   }
 }
 
+long long Reader::to_int64(const YAML::Node& n, const std::string& where) const {
+  if (!n.IsScalar()) fail(where, "expected an integer");
+  try {
+    return n.as<long long>();
+  } catch (const YAML::Exception&) {
+    fail(where, "expected an integer, got '" + n.Scalar() + "'");
+  }
+}
+
 bool Reader::to_bool(const YAML::Node& n, const std::string& where) const {
   if (!n.IsScalar()) fail(where, "expected true or false");
   try {

@@ -35,6 +35,7 @@ struct Reader {
                   const std::string& where) const;
   double to_double(const YAML::Node& n, const std::string& where) const;
   int to_int(const YAML::Node& n, const std::string& where) const;
+  long long to_int64(const YAML::Node& n, const std::string& where) const;
   bool to_bool(const YAML::Node& n, const std::string& where) const;
   std::string to_string(const YAML::Node& n, const std::string& where) const;
   Vec2 to_vec2(const YAML::Node& n, const std::string& where) const;

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include "gridnbv/grid/doors.hpp"
+#include "gridnbv/grid/regions.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 
@@ -12,6 +14,9 @@ struct Config {
   RosiSettings scanner;
   FloorPlanSettings floorplan;
   MeshLoadSettings mesh;
+  GridSettings grid;
+  DoorSettings doors;
+  RegionTypeSettings regions;
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.

@@ -30,6 +30,9 @@ struct ImageRgb {
   }
   void disc(int cx, int cy, int r, Rgb c);
   void line(int x0, int y0, int x1, int y1, Rgb c);
+  void rect(int x0, int y0, int x1, int y1, Rgb c);  // filled, inclusive
+  // Text in a small built-in font (stb_easy_font), `scale` pixels per font unit; top-left at x, y.
+  void text(int x, int y, const std::string& s, Rgb c, int scale = 1);
 };
 
 // PNG through libpng, written atomically.

@@ -1,0 +1,48 @@
+#pragma once
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gridnbv/core/depth_image.hpp"
+#include "gridnbv/grid/doors.hpp"
+
+namespace gridnbv {
+
+// Room vs floor (Sec. IV): a high share of no-return beams in the FastRoomScan images means a
+// corridor longer than the scanner's range (a "floor").
+enum class RegionType { kRoom, kFloor };
+const char* to_string(RegionType t);
+
+struct RegionTypeSettings {
+  double floor_no_return_share = 0.03;  // above this share of no-returns: a floor
+};
+
+struct RegionTypeResult {
+  RegionType type = RegionType::kRoom;
+  double no_return_share = 0.0;
+  std::size_t beams = 0;
+};
+
+RegionTypeResult classify_region_type(std::span<const DepthImage> images, const RegionTypeSettings& s = {});
+
+// Beyond the paper: the explored grid cut into regions bounded by walls and doors, so the explorer
+// knows which region it is in. Cells: explored, not walls, not inside a door's opening; 4-connected.
+struct Region {
+  int id = 0;
+  std::size_t cells = 0;
+  double area_m2 = 0.0;
+  Vec2 centroid = Vec2::Zero();
+  std::vector<int> doors;  // indices into the doors given
+};
+
+struct RegionMap {
+  int width = 0, height = 0;
+  std::vector<int> label;  // per grid cell: region id, or -1
+  std::vector<Region> regions;
+  int at(int ix, int iy) const { return label[static_cast<std::size_t>(iy) * width + ix]; }
+};
+
+// Regions smaller than min_area_m2 are left unlabelled (specks behind furniture).
+RegionMap segment_regions(const NavGrid& grid, const std::vector<GridDoor>& doors, double min_area_m2 = 0.5);
+
+}  // namespace gridnbv

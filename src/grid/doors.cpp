@@ -1,0 +1,206 @@
+#include "gridnbv/grid/doors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include <Eigen/Eigenvalues>
+
+#include "gridnbv/core/error.hpp"
+
+namespace gridnbv {
+
+void DoorSettings::validate() const {
+  if (!(robot_width_m > 0 && robot_width_m < door_max_width_m))
+    throw Error("doors", "need 0 < robot_width_m < door_max_width_m");
+  if (!(max_wall_thickness_m > 0)) throw Error("doors", "max_wall_thickness_m must be > 0");
+  if (!(side_explored_share > 0 && side_explored_share <= 1))
+    throw Error("doors", "side_explored_share must lie in (0, 1]");
+  if (!(side_probe_m > 0)) throw Error("doors", "side_probe_m must be > 0");
+}
+
+namespace {
+
+using Cells = std::vector<Eigen::Vector2i>;
+
+// 8-connected groups of the cells for which `pick` holds.
+template <class Pick>
+std::vector<Cells> groups(const NavGrid& g, Pick pick) {
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(g.width()) * g.height(), 0);
+  std::vector<Cells> out;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      if (seen[g.index(x, y)] || !pick(x, y)) continue;
+      Cells c;
+      std::deque<Eigen::Vector2i> q{{x, y}};
+      seen[g.index(x, y)] = 1;
+      while (!q.empty()) {
+        const Eigen::Vector2i p = q.front();
+        q.pop_front();
+        c.push_back(p);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = p.x() + dx, ny = p.y() + dy;
+            if (!g.contains(nx, ny) || seen[g.index(nx, ny)] || !pick(nx, ny)) continue;
+            seen[g.index(nx, ny)] = 1;
+            q.push_back({nx, ny});
+          }
+      }
+      out.push_back(std::move(c));
+    }
+  return out;
+}
+
+struct Shape {
+  Vec2 center, along, normal;
+  double length, depth;
+};
+
+// Principal axes of a group of cells: its extent along the long axis is the opening's width.
+Shape shape_of(const NavGrid& g, const Cells& cells) {
+  Vec2 mean = Vec2::Zero();
+  for (const auto& c : cells) mean += g.cell_center(c.x(), c.y());
+  mean /= static_cast<double>(cells.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& c : cells) {
+    const Vec2 d = g.cell_center(c.x(), c.y()) - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+  Vec2 along = es.eigenvectors().col(1);
+  // Grid-aligned openings are the rule indoors: snap near-axis directions to the axis.
+  if (std::abs(along.x()) > 0.97) along = Vec2(along.x() > 0 ? 1 : -1, 0);
+  if (std::abs(along.y()) > 0.97) along = Vec2(0, along.y() > 0 ? 1 : -1);
+  const Vec2 normal(-along.y(), along.x());
+  double a0 = 1e9, a1 = -1e9, n0 = 1e9, n1 = -1e9;
+  for (const auto& c : cells) {
+    const Vec2 d = g.cell_center(c.x(), c.y()) - mean;
+    a0 = std::min(a0, d.dot(along)), a1 = std::max(a1, d.dot(along));
+    n0 = std::min(n0, d.dot(normal)), n1 = std::max(n1, d.dot(normal));
+  }
+  const double cm = g.cell_m();
+  return {mean + along * (0.5 * (a0 + a1)) + normal * (0.5 * (n0 + n1)), along, normal, a1 - a0 + cm, n1 - n0 + cm};
+}
+
+bool wall_at(const NavGrid& g, const Vec2& p) {
+  const auto c = g.cell_of(p);
+  return c && g.is_wall(c->x(), c->y());
+}
+
+// Share of explored cells in the half-disk of radius r beyond the opening on one side.
+double explored_share(const NavGrid& g, const Vec2& from, const Vec2& normal, double r) {
+  const double cm = g.cell_m();
+  int n = 0, seen = 0;
+  for (double a = -r; a <= r; a += cm)
+    for (double b = cm; b <= r; b += cm) {
+      if (a * a + b * b > r * r) continue;
+      ++n;
+      const auto c = g.cell_of(from + normal * b + Vec2(-normal.y(), normal.x()) * a);
+      seen += c && g.is_explored(c->x(), c->y());
+    }
+  return n ? static_cast<double>(seen) / n : 0.0;
+}
+
+// Wall cells just past both ends of the opening, along it: the jambs.
+bool has_jambs(const NavGrid& g, const Shape& s) {
+  const double cm = g.cell_m();
+  for (const double side : {-1.0, 1.0}) {
+    bool found = false;
+    for (int k = 1; k <= 3 && !found; ++k)
+      for (double off : {-0.5 * s.depth + 0.5 * cm, 0.0, 0.5 * s.depth - 0.5 * cm})
+        found = found || wall_at(g, s.center + s.along * side * (0.5 * s.length + (k - 0.5) * cm) + s.normal * off);
+    if (!found) return false;
+  }
+  return true;
+}
+
+GridDoor make_door(const NavGrid& g, const Shape& s, bool lintel, int cells, const DoorSettings& ds) {
+  GridDoor d;
+  d.center = s.center;
+  d.normal = s.normal;
+  d.width_m = s.length;
+  d.depth_m = s.depth;
+  d.has_lintel = lintel;
+  d.cells = cells;
+  for (int k = 0; k < 2; ++k) {
+    const Vec2 n = s.normal * (k == 0 ? -1.0 : 1.0);
+    d.side_explored[k] = explored_share(g, s.center + n * (0.5 * s.depth), n, ds.side_probe_m) >= ds.side_explored_share;
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
+  s.validate();
+  std::vector<GridDoor> doors;
+  if (g.empty()) return doors;
+  const double cm = g.cell_m();
+  auto width_ok = [&](double w) { return w >= s.robot_width_m && w <= s.door_max_width_m; };
+
+  // Openings with a lintel (Sec. IV): high obstacle, no low one, and floor seen below (a wall
+  // whose lower part hides behind a cupboard also shows only its top: it has no floor).
+  auto lintel = [&](int x, int y) {
+    return g.has_high_obstacle(x, y) && !g.has_low_obstacle(x, y) && g.has(x, y, kHasFloor);
+  };
+  for (const Cells& c : groups(g, lintel)) {
+    bool borders_wall = false;
+    for (const auto& p : c)
+      for (int dy = -1; dy <= 1 && !borders_wall; ++dy)
+        for (int dx = -1; dx <= 1 && !borders_wall; ++dx) borders_wall = g.is_wall(p.x() + dx, p.y() + dy);
+    if (!borders_wall) continue;
+    const Shape sh = shape_of(g, c);
+    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh)) continue;
+    doors.push_back(make_door(g, sh, true, static_cast<int>(c.size()), s));
+  }
+
+  if (!s.find_openings_without_lintel) return doors;
+  // Beyond the paper: gaps between walls as wide as a door, no deeper than a wall, with ground in
+  // them and nothing overhead. Marked per row and per column, then grouped.
+  std::vector<std::uint8_t> cand(static_cast<std::size_t>(g.width()) * g.height(), 0);
+  const int min_px = static_cast<int>(std::ceil(s.robot_width_m / cm - 1e-9));
+  const int max_px = static_cast<int>(std::floor(s.door_max_width_m / cm + 1e-9));
+  for (const bool rows : {true, false}) {
+    const int n_lines = rows ? g.height() : g.width(), n_along = rows ? g.width() : g.height();
+    auto at = [&](int line, int k) { return rows ? Eigen::Vector2i(k, line) : Eigen::Vector2i(line, k); };
+    for (int line = 0; line < n_lines; ++line)
+      for (int k = 0; k < n_along;) {
+        const auto p = at(line, k);
+        if (g.is_wall(p.x(), p.y()) || !g.is_explored(p.x(), p.y())) {
+          ++k;
+          continue;
+        }
+        const int k0 = k;
+        bool clear = true;
+        while (k < n_along) {
+          const auto q = at(line, k);
+          if (g.is_wall(q.x(), q.y())) break;
+          clear = clear && g.is_ground(q.x(), q.y()) && !g.has_high_obstacle(q.x(), q.y());
+          ++k;
+        }
+        const int len = k - k0;
+        const auto before = at(line, k0 - 1);
+        if (clear && k < n_along && k0 > 0 && g.is_wall(before.x(), before.y()) && len >= min_px && len <= max_px)
+          for (int j = k0; j < k; ++j) cand[g.index(at(line, j).x(), at(line, j).y())] = 1;
+      }
+  }
+  for (const Cells& c : groups(g, [&](int x, int y) { return cand[g.index(x, y)] != 0; })) {
+    const Shape sh = shape_of(g, c);
+    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh)) continue;
+    // Free space on both sides: a corridor is deeper than a wall, a pocket is closed.
+    auto ground_at = [&](const Vec2& p) {
+      const auto q = g.cell_of(p);
+      return q && g.is_ground(q->x(), q->y());
+    };
+    int free_sides = 0;
+    for (const double side : {-1.0, 1.0})
+      free_sides += ground_at(sh.center + sh.normal * side * (0.5 * sh.depth + cm));
+    if (free_sides < 2) continue;
+    bool duplicate = false;
+    for (const auto& d : doors) duplicate = duplicate || (d.center - sh.center).norm() < 0.5;
+    if (!duplicate) doors.push_back(make_door(g, sh, false, static_cast<int>(c.size()), s));
+  }
+  return doors;
+}
+
+}  // namespace gridnbv

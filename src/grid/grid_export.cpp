@@ -1,0 +1,90 @@
+#include "gridnbv/grid/grid_export.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/io/atomic_file.hpp"
+
+namespace gridnbv {
+
+namespace {
+struct Legend {
+  const char* name;
+  Rgb color;
+};
+const Legend kLegend[] = {
+    {"unexplored", {70, 70, 70}},        {"explored, no floor seen", {170, 170, 190}},
+    {"ground", {255, 255, 255}},         {"near obstacle", {255, 220, 160}},
+    {"low obstacle", {150, 90, 40}},     {"high obstacle only", {70, 110, 230}},
+    {"wall", {0, 0, 0}},                 {"step / steep", {230, 30, 30}},
+    {"door", {0, 190, 0}},
+};
+
+Rgb color_of(const NavGrid& g, int x, int y) {
+  const GridCell& c = g.cell(x, y);
+  if (!(c.flags & kExplored)) return kLegend[0].color;
+  if (c.flags & kWall) return kLegend[6].color;
+  if (c.flags & kStep) return kLegend[7].color;
+  if (c.flags & kLowObstacle) return kLegend[4].color;
+  if (c.flags & kHighObstacle) return kLegend[5].color;
+  if (!(c.flags & kGround)) return kLegend[1].color;
+  if (g.near_count(x, y) > 0) return kLegend[3].color;
+  return kLegend[2].color;
+}
+}  // namespace
+
+ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k) {
+  if (g.empty()) throw Error("grid", "empty grid: nothing to draw");
+  const int legend_w = 190;
+  ImageRgb img(g.width() * k + legend_w, std::max(g.height() * k, 20 + 16 * 10), {255, 255, 255});
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) img.rect(x * k, (g.height() - 1 - y) * k, x * k + k - 1, (g.height() - y) * k - 1, color_of(g, x, y));
+  for (const auto& d : doors) {
+    const Vec2 along(-d.normal.y(), d.normal.x());
+    for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)
+      for (double n = -0.5 * d.depth_m; n <= 0.5 * d.depth_m; n += g.cell_m() * 0.5)
+        if (const auto c = g.cell_of(d.center + along * a + d.normal * n))
+          img.rect(c->x() * k, (g.height() - 1 - c->y()) * k, c->x() * k + k - 1, (g.height() - c->y()) * k - 1, kLegend[8].color);
+  }
+  const int lx = g.width() * k + 10;
+  int ly = 10;
+  for (const auto& l : kLegend) {
+    img.rect(lx, ly, lx + 11, ly + 11, {120, 120, 120});
+    img.rect(lx + 1, ly + 1, lx + 10, ly + 10, l.color);
+    img.text(lx + 18, ly + 2, l.name, {0, 0, 0});
+    ly += 16;
+  }
+  std::ostringstream scale;
+  scale << g.cell_m() << " m per cell";
+  img.text(lx, ly + 6, scale.str(), {0, 0, 0});
+  return img;
+}
+
+void write_ros_map(const NavGrid& g, const std::string& yaml_path) {
+  if (g.empty()) throw Error(yaml_path, "empty grid: no map to write");
+  const std::filesystem::path yp(yaml_path);
+  const std::string pgm_name = yp.stem().string() + ".pgm";
+  const std::string pgm_path = (yp.parent_path() / pgm_name).string();
+  write_file_atomic(pgm_path, [&](std::ostream& out) {
+    out << "P5\n" << g.width() << " " << g.height() << "\n255\n";
+    std::string row(static_cast<std::size_t>(g.width()), '\0');
+    for (int y = g.height() - 1; y >= 0; --y) {  // the image's top row is the grid's last
+      for (int x = 0; x < g.width(); ++x) {
+        const GridCell& c = g.cell(x, y);
+        unsigned char v = 205;  // unknown
+        if (c.flags & (kLowObstacle | kWall | kStep)) v = 0;
+        else if (c.flags & kGround) v = 254;
+        row[static_cast<std::size_t>(x)] = static_cast<char>(v);
+      }
+      out.write(row.data(), static_cast<std::streamsize>(row.size()));
+    }
+  });
+  write_file_atomic(yaml_path, [&](std::ostream& out) {
+    out.precision(10);
+    out << "image: " << pgm_name << "\nresolution: " << g.cell_m() << "\norigin: [" << g.origin().x() << ", "
+        << g.origin().y() << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
+  });
+}
+
+}  // namespace gridnbv

@@ -1,0 +1,373 @@
+#include "gridnbv/grid/nav_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/io/atomic_file.hpp"
+
+namespace gridnbv {
+
+namespace {
+constexpr double kBinBelowFloorM = 0.4;  // bins start this far below the floor
+constexpr double kBinM = 0.05;
+constexpr int kBins = 64;                // so they end 2.8 m above the floor
+constexpr int kChunk = 64;               // the grid grows in steps of 64 cells
+
+std::uint64_t bin_mask(int lo, int hi) {
+  lo = std::max(lo, 0);
+  hi = std::min(hi, kBins - 1);
+  if (lo > hi) return 0;
+  return (~0ull >> (63 - hi)) & (~0ull << lo);
+}
+
+// Rounded to the nearest millimetre, clamped to +-32 m; branch-free (the insertion's hot loop).
+std::int16_t to_mm(float z) {
+  const float mm = std::min(std::max(z * 1000.0f, -32000.0f), 32000.0f);
+  return static_cast<std::int16_t>(static_cast<int>(mm + 32768.5f) - 32768);
+}
+}  // namespace
+
+void GridSettings::validate() const {
+  auto bad = [](const std::string& m) { throw Error("grid", m); };
+  for (double v : {cell_m, floor_z_m, floor_tolerance_m, robot_height_m, ceiling_cutoff_m, robot_radius_m,
+                   step_max_m, slope_max_deg, slope_baseline_m, ground_max_height_m, grow_margin_m})
+    if (!std::isfinite(v)) bad("every setting must be finite");
+  if (!(cell_m >= 0.005 && cell_m <= 1.0)) bad("cell_m must lie in [0.005, 1]");
+  if (!(floor_tolerance_m > 0 && floor_tolerance_m < robot_height_m))
+    bad("floor_tolerance_m must lie in (0, robot_height_m)");
+  if (!(robot_height_m < ceiling_cutoff_m)) bad("ceiling_cutoff_m must exceed robot_height_m");
+  if (ceiling_cutoff_m > kBins * kBinM - kBinBelowFloorM)
+    bad("ceiling_cutoff_m must be at most 2.8 m (the height bins end there)");
+  if (!(robot_radius_m >= 0 && robot_radius_m <= 5)) bad("robot_radius_m must lie in [0, 5]");
+  if (!(step_max_m > 0)) bad("step_max_m must be > 0");
+  if (!(slope_max_deg > 0 && slope_max_deg < 90)) bad("slope_max_deg must lie in (0, 90)");
+  if (!(slope_baseline_m >= cell_m)) bad("slope_baseline_m must be at least one cell");
+  if (!(ground_max_height_m >= 0 && ground_max_height_m < robot_height_m))
+    bad("ground_max_height_m must lie in [0, robot_height_m)");
+  if (!(grow_margin_m > std::max(robot_radius_m, slope_baseline_m) + 2 * cell_m))
+    bad("grow_margin_m must exceed robot_radius_m and slope_baseline_m");
+  if (max_cells < 1) bad("max_cells must be >= 1");
+}
+
+NavGrid::NavGrid(const GridSettings& s) : s_(s) {
+  s_.validate();
+  const double r = s_.robot_radius_m / s_.cell_m + 1e-9;  // 0.3 / 0.05 must give 6 cells, not 5.999
+  const int ri = static_cast<int>(std::floor(r));
+  for (int dy = -ri; dy <= ri; ++dy)
+    disk_.emplace_back(dy, static_cast<int>(std::floor(std::sqrt(std::max(0.0, r * r - dy * dy)))));
+  slope_cells_ = std::max(1, static_cast<int>(std::lround(s_.slope_baseline_m / s_.cell_m)));
+  const double z0 = s_.floor_z_m - kBinBelowFloorM;
+  band_.floor = static_cast<float>(s_.floor_z_m);
+  band_.ground_max = static_cast<float>(s_.floor_z_m + s_.ground_max_height_m);
+  band_.inv_bin = static_cast<float>(1.0 / kBinM);
+  band_.low = static_cast<float>((s_.floor_tolerance_m - z0) / kBinM - 0.5);
+  band_.high = static_cast<float>((s_.robot_height_m - z0) / kBinM - 0.5);
+  band_.top = static_cast<float>((s_.ceiling_cutoff_m - z0) / kBinM - 0.5);
+  step_mm_ = static_cast<int>(std::lround(s_.step_max_m * 1000));
+  slope_rise_mm_ = static_cast<int>(slope_cells_ * s_.cell_m * std::tan(s_.slope_max_deg * std::numbers::pi / 180.0) * 1000.0);
+}
+
+void NavGrid::clear() {
+  cells_.clear();
+  near_.clear();
+  width_ = height_ = 0;
+  origin_ = Vec2::Zero();
+}
+
+std::optional<Eigen::Vector2i> NavGrid::cell_of(const Vec2& p) const {
+  const int ix = static_cast<int>(std::floor((p.x() - origin_.x()) / s_.cell_m));
+  const int iy = static_cast<int>(std::floor((p.y() - origin_.y()) / s_.cell_m));
+  if (!contains(ix, iy)) return std::nullopt;
+  return Eigen::Vector2i(ix, iy);
+}
+
+std::size_t NavGrid::count(GridFlag f) const {
+  return static_cast<std::size_t>(
+      std::count_if(cells_.begin(), cells_.end(), [f](const GridCell& c) { return (c.flags & f) != 0; }));
+}
+
+void NavGrid::grow_to(const Vec2& lo, const Vec2& hi) {
+  const double cm = s_.cell_m;
+  // Global cell indices (anchored at the world origin) keep cells aligned across growth.
+  auto gidx = [cm](double v) { return static_cast<long long>(std::floor(v / cm)); };
+  const long long gx0 = std::llround(origin_.x() / cm), gy0 = std::llround(origin_.y() / cm);
+  const long long need_x0 = gidx(lo.x()), need_y0 = gidx(lo.y()), need_x1 = gidx(hi.x()), need_y1 = gidx(hi.y());
+  if (!cells_.empty() && need_x0 >= gx0 && need_y0 >= gy0 && need_x1 < gx0 + width_ && need_y1 < gy0 + height_)
+    return;
+  const long long m = static_cast<long long>(std::ceil(s_.grow_margin_m / cm));
+  auto align_down = [](long long v) { return v >= 0 ? v / kChunk * kChunk : -((-v + kChunk - 1) / kChunk) * kChunk; };
+  long long nx0 = align_down(need_x0 - m), ny0 = align_down(need_y0 - m);
+  long long nx1 = align_down(need_x1 + m) + kChunk, ny1 = align_down(need_y1 + m) + kChunk;
+  if (!cells_.empty()) {
+    nx0 = std::min(nx0, gx0), ny0 = std::min(ny0, gy0);
+    nx1 = std::max(nx1, gx0 + width_), ny1 = std::max(ny1, gy0 + height_);
+  }
+  const long long nw = nx1 - nx0, nh = ny1 - ny0;
+  if (nw > 2'000'000'000LL || nh > 2'000'000'000LL || static_cast<std::uint64_t>(nw) * static_cast<std::uint64_t>(nh) > s_.max_cells)
+    throw Error("grid", "a point at (" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) + ")..(" +
+                            std::to_string(hi.x()) + ", " + std::to_string(hi.y()) + ") would grow the grid to " +
+                            std::to_string(nw) + " x " + std::to_string(nh) + " cells, more than max_cells");
+  std::vector<GridCell> next(static_cast<std::size_t>(nw * nh));
+  std::vector<std::uint16_t> next_near(next.size(), 0);
+  for (int y = 0; y < height_; ++y) {
+    const std::ptrdiff_t from = static_cast<std::ptrdiff_t>(y) * width_;
+    const std::ptrdiff_t to = static_cast<std::ptrdiff_t>((gy0 + y - ny0) * nw + (gx0 - nx0));
+    std::copy_n(cells_.begin() + from, width_, next.begin() + to);
+    std::copy_n(near_.begin() + from, width_, next_near.begin() + to);
+  }
+  cells_.swap(next);
+  near_.swap(next_near);
+  width_ = static_cast<int>(nw);
+  height_ = static_cast<int>(nh);
+  origin_ = Vec2(static_cast<double>(nx0) * cm, static_cast<double>(ny0) * cm);
+}
+
+// Direct attributes from the cell's points (Sec. II): the bands are read against the cell's own
+// ground where it has one, else against the floor.
+void NavGrid::classify(GridCell& c) const {
+  c.flags &= ~(kLowObstacle | kHighObstacle | kWall | kGround | kHasFloor);
+  if (!(c.flags & kExplored)) return;
+  const float g = c.z_min_mm * 1e-3f;
+  const bool has_floor = g <= band_.ground_max;
+  const float ref = has_floor ? g : band_.floor;
+  // Bin b (centre z0 + (b + 0.5) * kBinM) lies in a band (a, b] of heights above ref; the offsets
+  // are kept in bin units (band_), so this is three float-to-int conversions.
+  const float r = ref * band_.inv_bin;
+  auto first_above = [&](float off) {
+    const float x = r + off;
+    const int i = static_cast<int>(x);
+    return i - (x < static_cast<float>(i)) + 1;  // floor(x) + 1
+  };
+  const int low0 = first_above(band_.low), high0 = first_above(band_.high);
+  const int top = first_above(band_.top) - 1;
+  const bool low = (c.bins & bin_mask(low0, high0 - 1)) != 0;
+  const bool high = (c.bins & bin_mask(high0, top)) != 0;
+  if (low) c.flags |= kLowObstacle;
+  if (high) c.flags |= kHighObstacle;
+  if (low && high) c.flags |= kWall;
+  if (has_floor) c.flags |= kHasFloor;
+  if (has_floor && !low) c.flags |= kGround;
+}
+
+void NavGrid::stamp_near(int ix, int iy, int delta) {
+  for (const auto& [dy, hw] : disk_) {
+    const int y = iy + dy;
+    if (y < 0 || y >= height_) continue;
+    const int x0 = std::max(0, ix - hw), x1 = std::min(width_ - 1, ix + hw);
+    std::uint16_t* row = &near_[index(0, y)];
+    for (int x = x0; x <= x1; ++x) row[x] = static_cast<std::uint16_t>(row[x] + delta);
+  }
+}
+
+// Indirect attributes that depend on neighbours: steps and slopes (Sec. II, last paragraph) and
+// whether an unexplored cell (a possible hole) lies next to the cell.
+// Explored cells lie at least grow_margin_m (more than the slope baseline) inside the grid, so
+// their neighbours are addressed without bounds checks.
+void NavGrid::recheck(std::size_t i) {
+  GridCell* c = &cells_[i];
+  c->flags &= ~(kStep | kInterior);
+  if (!(c->flags & kExplored)) return;
+  const std::ptrdiff_t w = width_;
+  const std::ptrdiff_t ring[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+  bool interior = true;
+  for (const std::ptrdiff_t d : ring) interior = interior && (c[d].flags & kExplored);
+  if (interior) c->flags |= kInterior;
+  if (!(c->flags & kGround)) return;
+  const int g = c->z_min_mm;
+  bool step = false;
+  for (const std::ptrdiff_t d : ring)
+    step = step || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > step_mm_);
+  const std::ptrdiff_t k = slope_cells_;
+  for (const std::ptrdiff_t d : {k, -k, k * w, -k * w})
+    step = step || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > slope_rise_mm_);
+  if (step) c->flags |= kStep;
+}
+
+InsertStats NavGrid::insert(const PointCloud& pc) {
+  InsertStats st;
+  const std::uint8_t* ret = pc.returned.empty() ? nullptr : pc.returned.data();
+  // A returned point with finite coordinates (|v| < 1e7 is false for NaN and infinities).
+  auto usable = [&](std::size_t i) {
+    const Vec3f& p = pc.points[i];
+    return (!ret || ret[i]) && std::abs(p.x()) < 1e7f && std::abs(p.y()) < 1e7f && std::abs(p.z()) < 1e7f;
+  };
+  const std::size_t n = pc.size();
+  if (before_.size() < n) before_.resize(n);
+  Before* before = before_.data();
+  std::size_t n_before = 0;
+  const float inv = static_cast<float>(1.0 / s_.cell_m);
+  const float z0 = static_cast<float>(s_.floor_z_m - kBinBelowFloorM);
+  const float inv_bin = static_cast<float>(1.0 / kBinM);
+  float ox = 0, oy = 0;
+  std::uint32_t w = 0, h = 0;
+  GridCell* cells = nullptr;
+  auto refresh = [&] {
+    ox = static_cast<float>(origin_.x()), oy = static_cast<float>(origin_.y());
+    w = static_cast<std::uint32_t>(width_), h = static_cast<std::uint32_t>(height_);
+    cells = cells_.data();
+  };
+  refresh();
+  // A point outside the grid grows it once to hold all the points still to come, and the cells
+  // already touched are re-addressed; so there is no separate bounds pass in the common case.
+  auto grow_for_rest = [&](std::size_t from) {
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    float x0 = inf, y0 = inf, x1 = -inf, y1 = -inf;
+    for (std::size_t i = from; i < n; ++i) {
+      if (!usable(i)) continue;
+      const Vec3f& p = pc.points[i];
+      x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+    }
+    const Vec2 old_origin = origin_;
+    const std::uint32_t old_w = w;
+    grow_to(Vec2(x0, y0), Vec2(x1, y1));
+    const long long dx = std::llround((old_origin.x() - origin_.x()) / s_.cell_m);
+    const long long dy = std::llround((old_origin.y() - origin_.y()) / s_.cell_m);
+    for (std::size_t k = 0; k < n_before; ++k) {
+      const long long ix = before[k].idx % old_w + dx, iy = before[k].idx / old_w + dy;
+      before[k].idx = static_cast<std::uint32_t>(iy * width_ + ix);
+    }
+    refresh();
+    st.grew = true;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!usable(i)) continue;
+    ++st.points;
+    const Vec3f& p = pc.points[i];
+    const float fx = (p.x() - ox) * inv, fy = (p.y() - oy) * inv;
+    if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(w) && fy < static_cast<float>(h))) {
+      grow_for_rest(i);
+      --st.points, --i;  // this point again, in the grown grid
+      continue;
+    }
+    const std::uint32_t idx = static_cast<std::uint32_t>(fy) * w + static_cast<std::uint32_t>(fx);
+    GridCell& c = cells[idx];
+    before[n_before] = {idx, c.z_min_mm, c.flags};  // kept only on the cell's first touch
+    n_before += !(c.flags & kTouched);
+    c.flags |= kTouched | kExplored;
+    const std::int16_t zmm = to_mm(p.z());
+    c.z_min_mm = std::min(c.z_min_mm, zmm);
+    c.z_max_mm = std::max(c.z_max_mm, zmm);
+    const float b = (p.z() - z0) * inv_bin;
+    if (b >= 0.0f && b < static_cast<float>(kBins)) c.bins |= 1ull << static_cast<int>(b);
+  }
+  st.cells_touched = n_before;
+  if (n_before == 0) return st;
+
+  // Re-read the touched cells; a change of a cell's ground marks its neighbours (and the cells a
+  // slope baseline away) for a recheck. Touched cells lie a grow margin inside the grid, so the
+  // offsets need no bounds checks; marked cells are then swept in memory order.
+  const std::int64_t sw = width_, sk = slope_cells_;
+  const std::int64_t around[13] = {-sw - 1, -sw, -sw + 1, -1, 0, 1, sw - 1, sw, sw + 1, sk, -sk, sk * sw, -sk * sw};
+  constexpr std::uint16_t kShape = kExplored | kGround | kHasFloor;
+  std::uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
+  for (std::size_t k = 0; k < n_before; ++k) {
+    const Before& b = before[k];
+    GridCell& c = cells[b.idx];
+    c.flags &= ~kTouched;
+    classify(c);
+    const bool was_low = b.flags & kLowObstacle, is_low = c.flags & kLowObstacle;
+    if (was_low != is_low)
+      stamp_near(static_cast<int>(b.idx % w), static_cast<int>(b.idx / w), is_low ? 1 : -1);
+    if (b.z_min_mm != c.z_min_mm || ((b.flags ^ c.flags) & kShape)) {
+      for (const std::int64_t d : around) cells[b.idx + d].flags |= kRecheck;
+      const std::uint32_t ix = b.idx % w, iy = b.idx / w;
+      x_lo = std::min(x_lo, ix), x_hi = std::max(x_hi, ix), y_lo = std::min(y_lo, iy), y_hi = std::max(y_hi, iy);
+    }
+  }
+  if (x_lo > x_hi) return st;
+  const std::uint32_t k = static_cast<std::uint32_t>(sk);
+  for (std::uint32_t y = y_lo - k; y <= y_hi + k; ++y)
+    for (std::uint32_t i = y * w + x_lo - k, end = y * w + x_hi + k; i <= end; ++i) {
+      if (!(cells[i].flags & kRecheck)) continue;
+      cells[i].flags &= ~kRecheck;
+      recheck(i);
+      ++st.cells_rechecked;
+    }
+  return st;
+}
+
+void NavGrid::rebuild(std::span<const PointCloud> clouds) {
+  clear();
+  for (const auto& c : clouds) insert(c);
+}
+
+namespace {
+constexpr char kMagic[16] = {'G', 'R', 'I', 'D', 'N', 'B', 'V', '-', 'G', 'R', 'I', 'D', 0, 0, 0, 2};
+
+std::vector<double> settings_values(const GridSettings& s) {
+  return {s.cell_m, s.floor_z_m, s.floor_tolerance_m, s.robot_height_m, s.ceiling_cutoff_m, s.robot_radius_m,
+          s.step_max_m, s.slope_max_deg, s.slope_baseline_m, s.ground_max_height_m, s.grow_margin_m,
+          static_cast<double>(s.max_cells)};
+}
+}  // namespace
+
+void NavGrid::save(const std::string& path) const {
+  write_file_atomic(path, [&](std::ostream& out) {
+    out.write(kMagic, 16);
+    const auto v = settings_values(s_);
+    const std::uint32_t n = static_cast<std::uint32_t>(v.size());
+    out.write(reinterpret_cast<const char*>(&n), 4);
+    out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * 8));
+    const std::int32_t wh[2] = {width_, height_};
+    out.write(reinterpret_cast<const char*>(wh), 8);
+    out.write(reinterpret_cast<const char*>(origin_.data()), 16);
+    out.write(reinterpret_cast<const char*>(cells_.data()), static_cast<std::streamsize>(cells_.size() * sizeof(GridCell)));
+    out.write(reinterpret_cast<const char*>(near_.data()), static_cast<std::streamsize>(near_.size() * 2));
+  });
+}
+
+NavGrid NavGrid::load(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  const auto size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  char magic[16];
+  if (!in.read(magic, 16) || std::memcmp(magic, kMagic, 12) != 0) throw Error(path, "not a gridnbv grid file");
+  if (std::memcmp(magic, kMagic, 16) != 0) throw Error(path, "unsupported grid file version");
+  std::uint32_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), 4);
+  if (!in || n != settings_values(GridSettings{}).size()) throw Error(path, "bad settings block");
+  std::vector<double> v(n);
+  in.read(reinterpret_cast<char*>(v.data()), n * 8);
+  GridSettings s;
+  double* fields[] = {&s.cell_m, &s.floor_z_m, &s.floor_tolerance_m, &s.robot_height_m, &s.ceiling_cutoff_m,
+                      &s.robot_radius_m, &s.step_max_m, &s.slope_max_deg, &s.slope_baseline_m,
+                      &s.ground_max_height_m, &s.grow_margin_m};
+  for (std::size_t k = 0; k < 11; ++k) *fields[k] = v[k];
+  if (!(v[11] >= 1 && v[11] < 1e15)) throw Error(path, "bad max_cells");
+  s.max_cells = static_cast<std::uint64_t>(v[11]);
+  try {
+    s.validate();
+  } catch (const Error& e) {
+    throw Error(path, e.what());
+  }
+  std::int32_t wh[2];
+  double origin[2];
+  in.read(reinterpret_cast<char*>(wh), 8);
+  in.read(reinterpret_cast<char*>(origin), 16);
+  if (!in || wh[0] < 0 || wh[1] < 0 || !std::isfinite(origin[0]) || !std::isfinite(origin[1]))
+    throw Error(path, "bad grid header");
+  const std::uint64_t cells = static_cast<std::uint64_t>(wh[0]) * static_cast<std::uint64_t>(wh[1]);
+  const std::uint64_t header = 16 + 4 + n * 8 + 8 + 16;
+  constexpr std::uint64_t per_cell = sizeof(GridCell) + 2;
+  if (size < header || (size - header) != cells * per_cell)
+    throw Error(path, "truncated or oversized: " + std::to_string(wh[0]) + " x " + std::to_string(wh[1]) +
+                          " cells need " + std::to_string(cells * per_cell) + " bytes");
+  NavGrid g(s);
+  g.width_ = wh[0];
+  g.height_ = wh[1];
+  g.origin_ = Vec2(origin[0], origin[1]);
+  g.cells_.resize(cells);
+  g.near_.resize(cells);
+  in.read(reinterpret_cast<char*>(g.cells_.data()), static_cast<std::streamsize>(cells * sizeof(GridCell)));
+  in.read(reinterpret_cast<char*>(g.near_.data()), static_cast<std::streamsize>(cells * 2));
+  if (!in) throw Error(path, "truncated cell data");
+  return g;
+}
+
+}  // namespace gridnbv
