@@ -28,5 +28,6 @@ void register_world(CLI::App& app);
 void register_scan(CLI::App& app);
 void register_config(CLI::App& app);
 void register_demo(CLI::App& app);
+void register_grid(CLI::App& app);
 
 }  // namespace gridnbv::cli

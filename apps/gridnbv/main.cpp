@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   gridnbv::cli::register_world(app);
   gridnbv::cli::register_scan(app);
   gridnbv::cli::register_config(app);
+  gridnbv::cli::register_grid(app);
   gridnbv::cli::register_demo(app);
   try {
     app.parse(argc, argv);

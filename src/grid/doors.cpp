@@ -138,10 +138,18 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
   const double cm = g.cell_m();
   auto width_ok = [&](double w) { return w >= s.robot_width_m && w <= s.door_max_width_m; };
 
-  // Openings with a lintel (Sec. IV): high obstacle, no low one, and floor seen below (a wall
-  // whose lower part hides behind a cupboard also shows only its top: it has no floor).
+  // Openings with a lintel (Sec. IV): high obstacle and no low one, with floor seen below (a wall
+  // whose lower part hides behind a cupboard also shows only its top, but no floor). Cells
+  // without floor within two cells of such a cell join it: the floor right under a lintel is
+  // seen only sparsely, and a door must not fall apart into pieces.
+  auto bare_lintel = [&](int x, int y) { return g.has_high_obstacle(x, y) && !g.has_low_obstacle(x, y); };
+  auto floor_lintel = [&](int x, int y) { return bare_lintel(x, y) && g.has(x, y, kHasFloor); };
   auto lintel = [&](int x, int y) {
-    return g.has_high_obstacle(x, y) && !g.has_low_obstacle(x, y) && g.has(x, y, kHasFloor);
+    if (!bare_lintel(x, y)) return false;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        if (floor_lintel(x + dx, y + dy)) return true;
+    return false;
   };
   for (const Cells& c : groups(g, lintel)) {
     bool borders_wall = false;

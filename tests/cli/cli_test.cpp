@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "gridnbv/io/cloud_io.hpp"
@@ -60,6 +61,27 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     EXPECT_EQ(r.out.rfind("gridnbv: error: ", 0), 0u) << r.out;
   }
   EXPECT_NE(run_cli("scan --no-such-flag").code, 0);
+}
+
+TEST(Cli, GridFromRecordedCloudsWithPoses) {
+  test::TempDir tmp;
+  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 10,1,0 --frame sensor --out " + tmp.file("a.ply")).code, 0);
+  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 10,1,180 --frame sensor --out " + tmp.file("b.pcd")).code, 0);
+  test::write_text(tmp.file("poses.csv"), "x,y,z,roll_deg,pitch_deg,yaw_deg\n10,1,0.8,0,0,0\n10,1,0.8,0,0,180\n");
+  const CliRun r = run_cli("grid --cloud " + tmp.file("a.ply") + " " + tmp.file("b.pcd") + " --poses " +
+                           tmp.file("poses.csv") + " --out " + tmp.file("g"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"g/grid.gnbv", "g/grid.png", "g/map.pgm", "g/map.yaml", "g/grid.json"})
+    EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
+  const auto j = nlohmann::json::parse(std::ifstream(tmp.file("g/grid.json")));
+  EXPECT_EQ(j["region_type"], "floor");  // the corridor, looked along both ways
+  // The map loads as a world again (ROS map_server format).
+  EXPECT_EQ(run_cli("world --world " + tmp.file("g/map.yaml") + " --info").code, 0);
+  // Bad pose files are errors naming the file.
+  test::write_text(tmp.file("bad.csv"), "1,2,3\n");
+  const CliRun bad = run_cli("grid --cloud " + tmp.file("a.ply") + " --poses " + tmp.file("bad.csv") + " --out " + tmp.file("h"));
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("bad.csv"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, ConfigDumpIsLoadable) {

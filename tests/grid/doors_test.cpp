@@ -14,19 +14,22 @@ namespace gridnbv {
 namespace {
 
 // FastRoomScan (Sec. IV): n depth images 360/n degrees apart at one spot, ground-truth poses.
-std::vector<DepthImage> fast_room_scan(const RayCaster& rc, const RosiScanner& sc, const Vec2& p, int n = 4) {
+std::vector<DepthImage> fast_room_scan(const RayCaster& rc, const RosiScanner& sc, const Vec2& p,
+                                      std::uint64_t seed, int n = 4) {
   std::vector<DepthImage> out;
   for (int k = 0; k < n; ++k)
-    out.push_back(sc.scan(rc, sc.sensor_pose({p.x(), p.y(), 2 * std::numbers::pi * k / n}), 100 + k));
+    out.push_back(sc.scan(rc, sc.sensor_pose({p.x(), p.y(), 2 * std::numbers::pi * k / n}), seed + k));
   return out;
 }
 
-NavGrid grid_of(const World& w, std::initializer_list<Vec2> spots, std::vector<std::vector<DepthImage>>* rings = nullptr) {
+NavGrid grid_of(const World& w, std::initializer_list<Vec2> spots,
+                std::vector<std::vector<DepthImage>>* rings = nullptr, std::uint64_t seed = 100) {
   const RayCaster rc(w.mesh);
   const RosiScanner sc;
   NavGrid g;
   for (const Vec2& p : spots) {
-    auto ring = fast_room_scan(rc, sc, p);
+    auto ring = fast_room_scan(rc, sc, p, seed);
+    seed += 10;
     for (const auto& img : ring) g.insert(img.world_cloud());
     if (rings) rings->push_back(std::move(ring));
   }
@@ -84,6 +87,12 @@ doors:
 
 TEST(Doors, BuiltinLabEveryDoorWithin10cmAndNoFalseDoor) {
   const World lab = load_world("builtin:lab");
+  // The same with other noise: detection must not hinge on one draw.
+  for (const std::uint64_t seed : {1u, 1000u, 77777u}) {
+    const auto d = find_doors(grid_of(lab, {{1.5, 4.0}, {10.0, 4.0}, {16.5, 5.0}, {10.0, 1.0}}, nullptr, seed));
+    EXPECT_EQ(d.size(), 3u) << "seed " << seed;
+    EXPECT_EQ(false_doors(lab.doors, d, 0.1), 0) << "seed " << seed;
+  }
   std::vector<std::vector<DepthImage>> rings;
   const NavGrid g = grid_of(lab, {{1.5, 4.0}, {10.0, 4.0}, {16.5, 5.0}, {10.0, 1.0}}, &rings);
   const auto doors = find_doors(g);
