@@ -29,5 +29,6 @@ void register_scan(CLI::App& app);
 void register_config(CLI::App& app);
 void register_demo(CLI::App& app);
 void register_grid(CLI::App& app);
+void register_plan(CLI::App& app);
 
 }  // namespace gridnbv::cli

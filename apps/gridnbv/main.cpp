@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   gridnbv::cli::register_scan(app);
   gridnbv::cli::register_config(app);
   gridnbv::cli::register_grid(app);
+  gridnbv::cli::register_plan(app);
   gridnbv::cli::register_demo(app);
   try {
     app.parse(argc, argv);

@@ -83,6 +83,26 @@ void fields(RegionTypeSettings& s, V& v) {
 }
 
 template <class V>
+void fields(NbvSettings& s, V& v) {
+  v("candidate_step_m", s.candidate_step_m, "lattice of candidate view positions (Sec. III-A)");
+  v("headings", s.headings, "K headings rated per candidate, 360/K apart");
+  v("fov_deg", s.fov_deg, "field of view of the simulated horizontal scan");
+  v("beam_step_deg", s.beam_step_deg, "angular step of the simulated beams; 360/K must be a multiple");
+  v("max_range_m", s.max_range_m, "range of the simulated beams");
+  v("distance_weight", s.distance_weight, "Fig. 2: [distance_m, weight] breakpoints, linear between");
+  v("wall_weight", s.wall_weight, "weight of beams ending at known walls (overlap for registration)");
+  v("unexplored_weight", s.unexplored_weight, "weight of beams ending at unexplored cells (new area)");
+  v("min_wall_hits", s.min_wall_hits, "fewer wall hits: the view is rated 0");
+  v("min_unexplored_hits", s.min_unexplored_hits, "fewer unexplored hits: the view is rated 0");
+  v("obstacles_stop_beams", s.obstacles_stop_beams, "low obstacles reaching the scan plane stop beams (as known surfaces)");
+  v("scan_height_m", s.scan_height_m, "height of the simulated scan plane above the floor");
+  v("floor_travel_weight_per_m", s.floor_travel_weight_per_m, "on a floor: quality / (1 + this * path length)");
+  v("room_travel_weight_per_m", s.room_travel_weight_per_m, "the same in a room (0: as in the paper)");
+  v("max_ranked", s.max_ranked, "views kept in the ranked list");
+  v("threads", s.threads, "threads for the rating; 0: all");
+}
+
+template <class V>
 void sections(Config& c, V& v) {
   v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
   v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
@@ -90,6 +110,7 @@ void sections(Config& c, V& v) {
   v.section("grid", "attributed 2D navigation grid (Sec. II)", [&](auto& f) { fields(c.grid, f); });
   v.section("doors", "door detection on the grid (Sec. IV)", [&](auto& f) { fields(c.doors, f); });
   v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
+  v.section("planner", "next-best-view rating and path planning (Sec. III)", [&](auto& f) { fields(c.planner, f); });
 }
 
 struct Loader {
@@ -133,6 +154,17 @@ struct Loader {
       known.insert(key);
       if (n[key]) v = r.to_bool(n[key], where + "." + key);
     }
+    void operator()(const char* key, std::vector<std::array<double, 2>>& v, const char*) {
+      known.insert(key);
+      if (!n[key]) return;
+      const std::string w = where + "." + key;
+      if (!n[key].IsSequence()) r.fail(w, "expected a list of [x, y] pairs");
+      v.clear();
+      for (std::size_t i = 0; i < n[key].size(); ++i) {
+        const Vec2 p = r.to_vec2(n[key][i], w + "[" + std::to_string(i) + "]");
+        v.push_back({p.x(), p.y()});
+      }
+    }
     void operator()(const char* key, std::string& v, const char*) {
       known.insert(key);
       if (n[key]) v = r.to_string(n[key], where + "." + key);
@@ -165,6 +197,10 @@ struct Dumper {
       if constexpr (std::is_same_v<T, std::vector<std::string>>) {
         out << YAML::Flow << YAML::BeginSeq;
         for (const auto& s : v) out << s;
+        out << YAML::EndSeq;
+      } else if constexpr (std::is_same_v<T, std::vector<std::array<double, 2>>>) {
+        out << YAML::Flow << YAML::BeginSeq;
+        for (const auto& p : v) out << YAML::Flow << YAML::BeginSeq << p[0] << p[1] << YAML::EndSeq;
         out << YAML::EndSeq;
       } else {
         out << v;
@@ -200,6 +236,7 @@ void Config::validate() const {
   if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");
   grid.validate();
   doors.validate();
+  planner.validate();
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     bad("regions.floor_no_return_share", "must lie in [0, 1]");
   if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");
@@ -236,6 +273,7 @@ Config load_config(const std::string& path, Config base) {
 std::string dump_config(const Config& c) {
   Config copy = c;
   Dumper d;
+  d.out.SetDoublePrecision(15);  // 0.2, not 0.20000000000000001
   d.out << YAML::BeginMap;
   sections(copy, d);
   d.out << YAML::EndMap;

@@ -84,6 +84,23 @@ TEST(Cli, GridFromRecordedCloudsWithPoses) {
   EXPECT_NE(bad.out.find("bad.csv"), std::string::npos) << bad.out;
 }
 
+TEST(Cli, PlanOnARecordedGrid) {
+  test::TempDir tmp;
+  ASSERT_EQ(run_cli("demo --out " + tmp.file("d")).code, 0);
+  CliRun r = run_cli("plan --grid " + tmp.file("d") + " --pose 1.5,4,0 --top 3 --png " + tmp.file("p.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["views"].size(), 3u);
+  EXPECT_TRUE(j["path"]["reachable"].get<bool>());
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("p.png")));
+  // A robot outside the explored grid: no path, with the reason, still exit 0 (a valid answer).
+  r = run_cli("plan --grid " + tmp.file("d") + " --pose 50,50,0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["path"]["reachable"].get<bool>());
+  EXPECT_NE(run_cli("plan --grid " + tmp.file("nothing") + " --pose 1,1,0").code, 0);
+  EXPECT_NE(run_cli("plan --grid " + tmp.file("d") + " --pose 1,1,0 --region-type hall").code, 0);
+}
+
 TEST(Cli, ConfigDumpIsLoadable) {
   test::TempDir tmp;
   const CliRun r = run_cli("config --dump");

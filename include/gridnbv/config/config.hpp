@@ -3,6 +3,7 @@
 
 #include "gridnbv/grid/doors.hpp"
 #include "gridnbv/grid/regions.hpp"
+#include "gridnbv/planning/nbv.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 
@@ -17,6 +18,7 @@ struct Config {
   GridSettings grid;
   DoorSettings doors;
   RegionTypeSettings regions;
+  NbvSettings planner;
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.

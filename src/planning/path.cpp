@@ -1,0 +1,131 @@
+#include "gridnbv/planning/path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace gridnbv {
+
+PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
+  const std::size_t n = static_cast<std::size_t>(g.width()) * g.height();
+  dist_.assign(n, std::numeric_limits<float>::infinity());
+  parent_.assign(n, -1);
+  const auto s = g.cell_of(start);
+  if (!s) return;
+  start_ = *s;
+  start_ok_ = true;
+  const float cm = static_cast<float>(g.cell_m());
+  const float diag = cm * std::sqrt(2.0f);
+  using Item = std::pair<float, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  const std::int32_t si = static_cast<std::int32_t>(g.index(s->x(), s->y()));
+  dist_[si] = 0.0f;
+  q.push({0.0f, si});
+  const int w = g.width();
+  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!q.empty()) {
+    const auto [d, i] = q.top();
+    q.pop();
+    if (d > dist_[i]) continue;
+    ++reached_;
+    const int x = i % w, y = i / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      if (!g.is_drivable(nx, ny)) continue;
+      // A diagonal step must not cut the corner of an undrivable cell.
+      if (k >= 4 && (!g.is_drivable(x + dx[k], y) || !g.is_drivable(x, y + dy[k]))) continue;
+      const std::int32_t j = static_cast<std::int32_t>(g.index(nx, ny));
+      const float nd = d + (k < 4 ? cm : diag);
+      if (nd < dist_[j]) {
+        dist_[j] = nd;
+        parent_[j] = i;
+        q.push({nd, j});
+      }
+    }
+  }
+}
+
+double PathField::distance(int ix, int iy) const {
+  if (!g_.contains(ix, iy)) return std::numeric_limits<double>::infinity();
+  return dist_[g_.index(ix, iy)];
+}
+
+std::vector<Eigen::Vector2i> PathField::cells_to(int ix, int iy) const {
+  std::vector<Eigen::Vector2i> out;
+  if (!reachable(ix, iy)) return out;
+  for (std::int32_t i = static_cast<std::int32_t>(g_.index(ix, iy)); i >= 0; i = parent_[i])
+    out.emplace_back(i % g_.width(), i / g_.width());
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+bool line_is_free(const NavGrid& g, const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+  // Supercover traversal of the segment between the cell centres (Amanatides & Woo).
+  int x = a.x(), y = a.y();
+  const int sx = b.x() > a.x() ? 1 : -1, sy = b.y() > a.y() ? 1 : -1;
+  const double ddx = std::abs(b.x() - a.x()), ddy = std::abs(b.y() - a.y());
+  double tx = ddx > 0 ? 0.5 / ddx : std::numeric_limits<double>::infinity();
+  double ty = ddy > 0 ? 0.5 / ddy : std::numeric_limits<double>::infinity();
+  const double stx = ddx > 0 ? 1.0 / ddx : 0, sty = ddy > 0 ? 1.0 / ddy : 0;
+  if (!g.is_drivable(x, y)) return false;
+  while (x != b.x() || y != b.y()) {
+    if (std::abs(tx - ty) < 1e-12) {  // through a corner: both side cells count
+      if (!g.is_drivable(x + sx, y) || !g.is_drivable(x, y + sy)) return false;
+      x += sx, y += sy, tx += stx, ty += sty;
+    } else if (tx < ty) {
+      x += sx, tx += stx;
+    } else {
+      y += sy, ty += sty;
+    }
+    if (!g.is_drivable(x, y)) return false;
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector2i> straight_segments(const NavGrid& g, const std::vector<Eigen::Vector2i>& path) {
+  std::vector<Eigen::Vector2i> out;
+  if (path.empty()) return out;
+  out.push_back(path.front());
+  std::size_t from = 0;
+  while (from + 1 < path.size()) {
+    std::size_t last = from + 1;  // the next path cell is always reachable along the path
+    for (std::size_t k = from + 2; k < path.size(); ++k) {
+      if (!line_is_free(g, path[from], path[k])) break;
+      last = k;
+    }
+    out.push_back(path[last]);
+    from = last;
+  }
+  return out;
+}
+
+PathResult plan_path(const NavGrid& g, const PathField& field, const Vec2& goal) {
+  PathResult r;
+  if (!field.start_in_grid()) {
+    r.reason = "the start lies outside the grid";
+    return r;
+  }
+  const auto c = g.cell_of(goal);
+  if (!c) {
+    r.reason = "the goal lies outside the grid";
+    return r;
+  }
+  if (!g.is_drivable(c->x(), c->y())) {
+    r.reason = g.is_explored(c->x(), c->y()) ? "the goal cell is not drivable (obstacle, step or too close to one)"
+                                            : "the goal cell is unexplored";
+    return r;
+  }
+  if (!field.reachable(c->x(), c->y())) {
+    r.reason = "no drivable path from the start to the goal";
+    return r;
+  }
+  const auto cells = field.cells_to(c->x(), c->y());
+  r.reachable = true;
+  r.length_m = field.distance(c->x(), c->y());
+  for (const auto& p : straight_segments(g, cells)) r.waypoints.push_back(g.cell_center(p.x(), p.y()));
+  for (std::size_t i = 1; i < r.waypoints.size(); ++i) r.segments_length_m += (r.waypoints[i] - r.waypoints[i - 1]).norm();
+  return r;
+}
+
+}  // namespace gridnbv
