@@ -27,6 +27,7 @@ find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(GIF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -44,7 +45,7 @@ add_library(gridnbv ${GRIDNBV_SOURCES})
 target_include_directories(gridnbv PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gridnbv
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE gridnbv_flags embree assimp::assimp tinyxml2::tinyxml2 PNG::PNG PkgConfig::STB OpenMP::OpenMP_CXX)
+  PRIVATE gridnbv_flags embree assimp::assimp tinyxml2::tinyxml2 PNG::PNG PkgConfig::STB OpenMP::OpenMP_CXX GIF::GIF)
 
 add_executable(gridnbv_cli)
 file(GLOB GRIDNBV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/gridnbv/*.cpp)

@@ -8,7 +8,7 @@ CMAKE_FLAGS ?=
 DEB_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libembree-dev libnanoflann-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev \
   libcli11-dev libspdlog-dev libfmt-dev libassimp-dev libtinyxml2-dev libpng-dev libstb-dev \
-  liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev
+  liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev libgif-dev
 
 .PHONY: deps build test test-asan demo bench clean
 
@@ -35,7 +35,7 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
 
 demo: deps build
-	$(BUILD)/bin/gridnbv demo --out out/demo
+	$(BUILD)/bin/gridnbv explore --world builtin:lab --out out/demo
 
 bench: build
 	@set -e; for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done

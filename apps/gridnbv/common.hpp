@@ -27,8 +27,8 @@ Pose2 parse_pose(const std::string& text, const std::string& option);
 void register_world(CLI::App& app);
 void register_scan(CLI::App& app);
 void register_config(CLI::App& app);
-void register_demo(CLI::App& app);
 void register_grid(CLI::App& app);
 void register_plan(CLI::App& app);
+void register_explore(CLI::App& app);
 
 }  // namespace gridnbv::cli

@@ -6,12 +6,12 @@
 int main(int argc, char** argv) {
   CLI::App app{"gridnbv: grid-based next-best-view exploration with a rotating 3D laser scanner"};
   app.require_subcommand(1);
+  gridnbv::cli::register_explore(app);
   gridnbv::cli::register_world(app);
   gridnbv::cli::register_scan(app);
   gridnbv::cli::register_config(app);
   gridnbv::cli::register_grid(app);
   gridnbv::cli::register_plan(app);
-  gridnbv::cli::register_demo(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -103,6 +103,31 @@ void fields(NbvSettings& s, V& v) {
 }
 
 template <class V>
+void fields(ExplorerSettings& s, V& v) {
+  v("fast_room_scan_images", s.fast_room_scan_images, "FastRoomScan: n depth images 360/n apart (Sec. IV)");
+  v("intermediate_scan_m", s.intermediate_scan_m, "a longer drive is cut by a scan on the way (relocalisation)");
+  v("max_steps", s.max_steps, "every mission ends after at most this many decisions");
+  v("stall_views", s.stall_views, "views in a row adding less than min_gain_m2 end a region");
+  v("min_gain_m2", s.min_gain_m2, "newly explored area a view must add to count as progress");
+  v("min_quality", s.min_quality, "views rated lower are not worth the drive");
+  v("pose_source", s.pose_source, "poses of the depth images: ground_truth (simulation) or odometry");
+  v("door_clearance_m", s.door_clearance_m, "a door is approached and left this far from its centre");
+}
+
+template <class V>
+void fields(SimSettings& s, V& v) {
+  v("speed_m_s", s.speed_m_s, "driving speed (at most 1.5 m/s, the paper's platform)");
+  v("turn_rate_deg_s", s.turn_rate_deg_s, "turning in place");
+  v("robot_radius_m", s.robot_radius_m, "footprint for the collision check against the ground truth");
+  v("robot_height_m", s.robot_height_m, "height of the footprint");
+  v("step_tolerance_m", s.step_tolerance_m, "the floor under the robot may change by this much");
+  v("odom_distance_sigma", s.odom_distance_sigma, "odometry: distance scale error (share), per move");
+  v("odom_yaw_drift_deg_per_m", s.odom_yaw_drift_deg_per_m, "odometry: heading drift per metre driven");
+  v("odom_yaw_sigma_per_rad", s.odom_yaw_sigma_per_rad, "odometry: turn scale error (share), per turn");
+  v("seed", s.seed, "seed of the simulated noise (scanner and odometry); --seed sets it");
+}
+
+template <class V>
 void sections(Config& c, V& v) {
   v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
   v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
@@ -111,6 +136,8 @@ void sections(Config& c, V& v) {
   v.section("doors", "door detection on the grid (Sec. IV)", [&](auto& f) { fields(c.doors, f); });
   v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
   v.section("planner", "next-best-view rating and path planning (Sec. III)", [&](auto& f) { fields(c.planner, f); });
+  v.section("explorer", "the exploration strategy (Sec. IV)", [&](auto& f) { fields(c.explorer, f); });
+  v.section("sim", "the simulated robot", [&](auto& f) { fields(c.sim, f); });
 }
 
 struct Loader {
@@ -237,6 +264,8 @@ void Config::validate() const {
   grid.validate();
   doors.validate();
   planner.validate();
+  explorer.validate();
+  sim.validate();
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     bad("regions.floor_no_return_share", "must lie in [0, 1]");
   if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");

@@ -259,4 +259,19 @@ void write_ply(const std::string& path, const PointCloud& c, PlyFormat format) {
   });
 }
 
+void write_ply_points(const std::string& path, const std::vector<PointCloud>& clouds) {
+  std::size_t n = 0;
+  for (const auto& c : clouds) {
+    c.validate(path);
+    n += c.count_returns();
+  }
+  write_file_atomic(path, [&](std::ostream& out) {
+    out << "ply\nformat binary_little_endian 1.0\ncomment written by gridnbv\nelement vertex " << n
+        << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    for (const auto& c : clouds)
+      for (std::size_t i = 0; i < c.size(); ++i)
+        if (c.is_return(i)) out.write(reinterpret_cast<const char*>(c.points[i].data()), 12);
+  });
+}
+
 }  // namespace gridnbv

@@ -66,14 +66,14 @@ struct Lattice {
   std::vector<Eigen::Vector2i> cells;
 };
 
-Lattice lattice_of(const NavGrid& g, const NbvSettings& s) {
+Lattice lattice_of(const NavGrid& g, const NbvSettings& s, const CandidateFilter& allow) {
   Lattice l;
   l.step = std::max(1, static_cast<int>(std::lround(s.candidate_step_m / g.cell_m())));
   const long long ox = std::llround(g.origin().x() / g.cell_m()), oy = std::llround(g.origin().y() / g.cell_m());
   auto first = [&](long long o) { return static_cast<int>(((-o) % l.step + l.step) % l.step); };
   for (int y = first(oy); y < g.height(); y += l.step)
     for (int x = first(ox); x < g.width(); x += l.step)
-      if (g.is_drivable(x, y)) l.cells.emplace_back(x, y);
+      if (g.is_drivable(x, y) && (!allow || allow({x, y}))) l.cells.emplace_back(x, y);
   return l;
 }
 
@@ -192,9 +192,10 @@ std::vector<SimulatedBeam> simulate_view(const NavGrid& g, const Vec2& position,
   return out;
 }
 
-NbvResult rate_views(const NavGrid& g, const PathField& paths, RegionType region, const NbvSettings& s) {
+NbvResult rate_views(const NavGrid& g, const PathField& paths, RegionType region, const NbvSettings& s,
+                     const CandidateFilter& allow) {
   s.validate();
-  const Lattice lat = lattice_of(g, s);
+  const Lattice lat = lattice_of(g, s, allow);
   // What stops a beam, one byte a cell: the beams' inner loop reads nothing else.
   std::vector<std::uint8_t> code(static_cast<std::size_t>(g.width()) * g.height());
   for (int y = 0; y < g.height(); ++y)
@@ -243,9 +244,10 @@ NbvResult rate_views(const NavGrid& g, const PathField& paths, RegionType region
   return finish(g, lat, std::move(all), std::move(rated), s);
 }
 
-NbvResult rate_views_reference(const NavGrid& g, const PathField& paths, RegionType region, const NbvSettings& s) {
+NbvResult rate_views_reference(const NavGrid& g, const PathField& paths, RegionType region, const NbvSettings& s,
+                               const CandidateFilter& allow) {
   s.validate();
-  const Lattice lat = lattice_of(g, s);
+  const Lattice lat = lattice_of(g, s, allow);
   const int M = beams_per_turn(s);
   const int hs = static_cast<int>(std::lround(360.0 / s.headings / s.beam_step_deg));
   const int half = static_cast<int>(std::lround(s.fov_deg / 2 / s.beam_step_deg));
@@ -269,11 +271,12 @@ NbvResult rate_views_reference(const NavGrid& g, const PathField& paths, RegionT
   return finish(g, lat, std::move(all), std::move(rated), s);
 }
 
-NbvDecision decide_next_view(const NavGrid& g, const Pose2& robot, RegionType region, const NbvSettings& s) {
+NbvDecision decide_next_view(const NavGrid& g, const Pose2& robot, RegionType region, const NbvSettings& s,
+                             const CandidateFilter& allow) {
   NbvDecision d;
   const PathField field(g, {robot.x, robot.y});
   d.cells_reached = field.cells_reached();
-  d.rating = rate_views(g, field, region, s);
+  d.rating = rate_views(g, field, region, s, allow);
   if (!field.start_in_grid()) {
     d.path.reason = "the robot stands outside the grid";
   } else if (!d.rating.has_view()) {

@@ -19,10 +19,10 @@ ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const
   for (const float q : r.lattice_quality) q_max = std::max(q_max, q);
   const int half = r.lattice_step_cells * k / 2;
   for (std::size_t i = 0; i < r.lattice_cells.size(); ++i) {
-    if (r.lattice_quality[i] < 0) continue;
+    if (r.lattice_quality[i] <= 0) continue;
     int x, y;
     px(g.cell_center(r.lattice_cells[i].x(), r.lattice_cells[i].y()), x, y);
-    const auto v = static_cast<std::uint8_t>(30 + 225 * (q_max > 0 ? r.lattice_quality[i] / q_max : 0.0f));
+    const auto v = static_cast<std::uint8_t>(60 + 195 * r.lattice_quality[i] / q_max);
     img.rect(x - half, y - half, x + half - 1, y + half - 1, {v, v, v});
   }
   int x0, y0, x1, y1;

@@ -338,6 +338,10 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s, c
   const Mask inside = inside_mask(p, dist, s.seal_gaps_below_m);
   const auto n_inside = std::count(inside.begin(), inside.end(), 1);
   world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
+  // Walls count as inside too (so coverage may ask about the cells next to them).
+  world.inside = {p.width, p.height, res, p.origin_yaw, p.origin, inside};
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (p.cells[i] == OccupancyPlan::kOccupied) world.inside.inside[i] = 1;
   if (n_inside == 0) {
     world.notes.push_back("no free space is enclosed by walls: the plan has no inside, so no start");
   } else {

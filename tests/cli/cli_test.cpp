@@ -86,7 +86,8 @@ TEST(Cli, GridFromRecordedCloudsWithPoses) {
 
 TEST(Cli, PlanOnARecordedGrid) {
   test::TempDir tmp;
-  ASSERT_EQ(run_cli("demo --out " + tmp.file("d")).code, 0);
+  test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 1\n");
+  ASSERT_EQ(run_cli("explore --quiet --config " + tmp.file("short.yaml") + " --out " + tmp.file("d")).code, 0);
   CliRun r = run_cli("plan --grid " + tmp.file("d") + " --pose 1.5,4,0 --top 3 --png " + tmp.file("p.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -99,6 +100,27 @@ TEST(Cli, PlanOnARecordedGrid) {
   EXPECT_FALSE(nlohmann::json::parse(r.out)["path"]["reachable"].get<bool>());
   EXPECT_NE(run_cli("plan --grid " + tmp.file("nothing") + " --pose 1,1,0").code, 0);
   EXPECT_NE(run_cli("plan --grid " + tmp.file("d") + " --pose 1,1,0 --region-type hall").code, 0);
+}
+
+TEST(Cli, ExploreWritesEveryProduct) {
+  test::TempDir tmp;
+  test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 3\n");
+  const CliRun r = run_cli("explore --world builtin:lab --config " + tmp.file("short.yaml") + " --out " + tmp.file("e"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("step "), std::string::npos);  // progress lines
+  for (const char* f : {"e/summary.json", "e/model.ply", "e/map.pgm", "e/map.yaml", "e/trajectory.csv", "e/events.jsonl",
+                        "e/explore.gif", "e/grid.gnbv", "e/steps/001.png"})
+    EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
+  const auto s = nlohmann::json::parse(std::ifstream(tmp.file("e/summary.json")));
+  for (const char* k : {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans", "path_length_m",
+                        "mission_time_s", "compute_s", "coverage", "regions", "doors_found", "collisions", "coverage_curve"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_FALSE(s["finished"].get<bool>());  // three steps are not enough: the step limit ended it
+  EXPECT_EQ(s["coverage_curve"].size(), s["scans"].get<std::size_t>());
+  // A start inside a wall is refused.
+  const CliRun bad = run_cli("explore --world builtin:lab --start 0,0,0 --out " + tmp.file("f"));
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("--start"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, ConfigDumpIsLoadable) {

@@ -4,6 +4,8 @@
 #include "gridnbv/grid/doors.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/planning/nbv.hpp"
+#include "gridnbv/sim/sim_settings.hpp"
+#include "gridnbv/exploration/explorer_settings.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 
@@ -19,6 +21,8 @@ struct Config {
   DoorSettings doors;
   RegionTypeSettings regions;
   NbvSettings planner;
+  ExplorerSettings explorer;
+  SimSettings sim;
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.

@@ -20,7 +20,8 @@ struct GridSettings {
   double robot_height_m = 1.0;     // points below it are low obstacles (the robot would hit them)
   double ceiling_cutoff_m = 2.4;   // points between robot height and this are high obstacles
                                    // (lintels, overhangs); above it: the ceiling (no obstacle)
-  double robot_radius_m = 0.3;     // low obstacles are inflated by it (isNearObstacle)
+  double robot_radius_m = 0.35;    // low obstacles are inflated by it (isNearObstacle): the
+                                   // footprint (0.25 m) plus a margin for odometry drift
   double step_max_m = 0.05;        // ground cells differing more from a neighbour: a step
   double slope_max_deg = 10.0;     // ramps steeper than this are not drivable
   double slope_baseline_m = 0.25;  // the slope is measured over this distance (noise)

@@ -14,7 +14,7 @@ enum class RegionType { kRoom, kFloor };
 const char* to_string(RegionType t);
 
 struct RegionTypeSettings {
-  double floor_no_return_share = 0.03;  // above this share of no-returns: a floor
+  double floor_no_return_share = 0.01;  // above this share of no-returns: a floor
 };
 
 struct RegionTypeResult {

@@ -26,6 +26,9 @@ void write_ply(const std::string& path, const PointCloud& cloud,
 void write_pcd(const std::string& path, const PointCloud& cloud,
                PcdFormat format = PcdFormat::kBinaryCompressed);
 
+// The points (x y z only) of many clouds as one binary PLY, without merging them in memory.
+void write_ply_points(const std::string& path, const std::vector<PointCloud>& clouds);
+
 // By extension (.ply, .pcd). `format` for writing: "" (default binary), "ascii", "binary",
 // "binary_compressed" (PCD only).
 CloudReadResult read_cloud(const std::string& path);

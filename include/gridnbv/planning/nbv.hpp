@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,7 @@ struct NbvSettings {
   bool obstacles_stop_beams = true;
   double scan_height_m = 0.8;      // height of the horizontal scan plane above the floor
   double floor_travel_weight_per_m = 0.1;  // Sec. III-A: travel is weighed on a floor
-  double room_travel_weight_per_m = 0.0;   // ... and, if set, in a room
+  double room_travel_weight_per_m = 0.05;  // beyond the paper, a little in rooms too (less zig-zag)
   std::size_t max_ranked = 50;     // views kept in the ranked list
   int threads = 0;                 // 0: all hardware threads
 
@@ -73,12 +74,17 @@ struct NbvResult {
   bool has_view() const { return !ranked.empty(); }
 };
 
+// Restricts the candidates (e.g. to the region the robot is in); empty: all.
+using CandidateFilter = std::function<bool(const Eigen::Vector2i&)>;
+
 // Rates every candidate (fast path: one polar ray profile per candidate, shared by all K headings
 // through prefix sums, over a one-byte-per-cell copy of what stops a beam, candidates in parallel).
-NbvResult rate_views(const NavGrid& grid, const PathField& paths, RegionType region, const NbvSettings& s = {});
+NbvResult rate_views(const NavGrid& grid, const PathField& paths, RegionType region, const NbvSettings& s = {},
+                     const CandidateFilter& allow = {});
 // The plain reference: every heading's beams traced on their own through the grid's own
 // accessors, one thread. Same ranking; for tests.
-NbvResult rate_views_reference(const NavGrid& grid, const PathField& paths, RegionType region, const NbvSettings& s = {});
+NbvResult rate_views_reference(const NavGrid& grid, const PathField& paths, RegionType region, const NbvSettings& s = {},
+                               const CandidateFilter& allow = {});
 // The beams of one view, as rate_views traces them.
 std::vector<SimulatedBeam> simulate_view(const NavGrid& grid, const Vec2& position, double heading, const NbvSettings& s = {});
 
@@ -89,6 +95,7 @@ struct NbvDecision {
   PathResult path;
   std::size_t cells_reached = 0;
 };
-NbvDecision decide_next_view(const NavGrid& grid, const Pose2& robot, RegionType region, const NbvSettings& s = {});
+NbvDecision decide_next_view(const NavGrid& grid, const Pose2& robot, RegionType region, const NbvSettings& s = {},
+                             const CandidateFilter& allow = {});
 
 }  // namespace gridnbv

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,18 @@ struct Door {
   bool has_lintel = true;
 };
 
+// Where a floor plan's building is (its inside, docs/world-format.md): cell (col, row) of a
+// raster with origin, rotation and resolution, as OccupancyPlan; empty for other worlds.
+struct InsideMask {
+  int width = 0, height = 0;
+  double resolution_m = 0.05, origin_yaw = 0.0;
+  Vec2 origin = Vec2::Zero();
+  std::vector<std::uint8_t> inside;  // row 0 at the top, as the image
+  bool empty() const { return inside.empty(); }
+  // True where the mask says inside (or there is no mask).
+  bool contains(const Vec2& p) const;
+};
+
 // The ground truth a simulated mission runs in: the surface as triangles plus what is known of its
 // meaning. Worlds come from loaders (load_world), never from the algorithms.
 struct World {
@@ -39,6 +52,7 @@ struct World {
   // Floor area inside the building; from the rooms where known, else estimated by the loader
   // (floor plans: free cells not connected to the border). NaN if unknown.
   double floor_area_m2 = std::numeric_limits<double>::quiet_NaN();
+  InsideMask inside;               // floor plans: the building's inside
   std::vector<std::string> notes;  // what a loader skipped or assumed, for the CLI to show
 
   Bounds3 bounds() const { return mesh.bounds(); }

@@ -1,0 +1,171 @@
+// gridnbv explore: the main job. A simulated robot explores a world with the strategy of Sec. IV
+// and writes how (steps, events, trajectory, an animation) and how well (summary.json).
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common.hpp"
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/eval/coverage.hpp"
+#include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/grid/grid_export.hpp"
+#include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/io/gif.hpp"
+#include "gridnbv/planning/plan_export.hpp"
+#include "gridnbv/sim/simulated_robot.hpp"
+
+namespace gridnbv::cli {
+
+namespace {
+
+struct Frame {
+  ImageRgb img;
+  Vec2 origin;
+};
+
+// Frames of a growing grid, placed on one canvas by their world origins.
+std::vector<ImageRgb> align_frames(const std::vector<Frame>& frames, double px_m) {
+  Vec2 lo = frames.front().origin, hi = lo;
+  for (const auto& f : frames) {
+    lo = lo.cwiseMin(f.origin);
+    hi = hi.cwiseMax(f.origin + Vec2(f.img.width, f.img.height) * px_m);
+  }
+  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / px_m)), h = static_cast<int>(std::ceil((hi.y() - lo.y()) / px_m));
+  std::vector<ImageRgb> out;
+  for (const auto& f : frames) {
+    ImageRgb c(w, h, {70, 70, 70});
+    const int ox = static_cast<int>(std::lround((f.origin.x() - lo.x()) / px_m));
+    const int oy = h - static_cast<int>(std::lround((f.origin.y() - lo.y()) / px_m)) - f.img.height;
+    for (int y = 0; y < f.img.height; ++y)
+      for (int x = 0; x < f.img.width; ++x) c.set(ox + x, oy + y, f.img.get(x, y));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
+void register_explore(CLI::App& app) {
+  auto* cmd = app.add_subcommand("explore", "explore a world with a simulated robot (the main job) and report how well");
+  auto o = std::make_shared<CommonOptions>();
+  auto world = std::make_shared<std::string>("builtin:lab");
+  auto start = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>("out/explore");
+  auto seed = std::make_shared<std::uint64_t>(1);
+  auto quiet = std::make_shared<bool>(false);
+  cmd->add_option("--world", *world, "builtin:lab, builtin:clinic, or a world file")->capture_default_str();
+  cmd->add_option("--start", *start, "start pose x,y,yaw_deg (default: the world's, or the inside rule for plans)");
+  cmd->add_option("--seed", *seed, "seed of the simulated noise")->capture_default_str();
+  cmd->add_option("--out", *out, "output folder")->capture_default_str();
+  cmd->add_flag("--quiet", *quiet, "no progress lines");
+  add_world_options(*cmd, *o);
+  cmd->callback([=] {
+    Config c = make_config(*o);
+    c.sim.seed = *seed;
+    const World w = load_world_for_cli(*world, c);
+    if (start->empty() && !w.start) throw Error(*world, "the world has no start pose: give --start x,y,yaw_deg");
+    const Pose2 start_pose = start->empty() ? *w.start : parse_pose(*start, "--start");
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(fs::path(*out) / "steps", ec);
+    if (ec) throw Error(*out, "cannot create folder: " + ec.message());
+
+    const RayCaster rc(w.mesh);
+    const RosiScanner sc(c.scanner);
+    SimulatedRobot robot(w, rc, sc, start_pose, c.sim);
+    if (robot.collides({start_pose.x, start_pose.y}))
+      throw Error("--start", "the start pose collides with the world (inside a wall or too close to it)");
+    CoverageSettings cs;
+    cs.robot_radius_m = c.sim.robot_radius_m;
+    cs.robot_height_m = c.grid.robot_height_m;
+    CoverageReference cov(w, rc, start_pose, cs);
+    Explorer ex(robot, c);
+    nlohmann::json curve = nlohmann::json::array();
+    std::vector<Frame> frames;
+    const auto result = ex.run([&](const StepView& v) {
+      const double walls = cov.add_model_points(v.new_points);
+      const double floor = cov.floor_coverage(v.grid);
+      curve.push_back({{"scan", v.so_far.scans}, {"time_s", robot.clock_s()}, {"path_m", v.so_far.path_length_m},
+                       {"floor", floor}, {"walls", walls}});
+      char name[32];
+      std::snprintf(name, sizeof(name), "steps/%03d.png", v.so_far.scans);
+      const auto doors = find_doors(v.grid, c.doors);
+      NbvDecision none;
+      const ImageRgb img = render_plan(v.grid, doors, v.decision ? *v.decision : none, v.pose, c.planner);
+      write_png((fs::path(*out) / name).string(), img);
+      frames.push_back({render_plan(v.grid, doors, v.decision ? *v.decision : none, v.pose, c.planner, 1), v.grid.origin()});
+      // At most ~60 frames in memory: beyond, every second one goes (the animation stays even).
+      if (frames.size() > 60) {
+        std::vector<Frame> kept;
+        for (std::size_t i = 0; i < frames.size(); i += 2) kept.push_back(std::move(frames[i]));
+        frames = std::move(kept);
+      }
+      if (!*quiet)
+        std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n", v.step, to_string(v.mode),
+                    v.so_far.scans, 100 * floor, 100 * walls, v.so_far.path_length_m);
+    });
+
+    // The animation at one pixel per cell; legend columns differ with the grid, so frames are
+    // aligned by their world origin (the legend strip is cropped away).
+    for (auto& f : frames) {
+      const int gw = f.img.width - 190;
+      ImageRgb g(gw, f.img.height);
+      for (int y = 0; y < f.img.height; ++y)
+        for (int x = 0; x < gw; ++x) g.set(x, y, f.img.get(x, y));
+      f.img = std::move(g);
+    }
+    if (!frames.empty()) write_gif((fs::path(*out) / "explore.gif").string(), align_frames(frames, c.grid.cell_m), 60);
+    frames.clear();
+    frames.shrink_to_fit();
+
+    // The model, the map, the trajectory, the events, the animation, the summary.
+    write_ply_points((fs::path(*out) / "model.ply").string(), ex.clouds());
+    write_ros_map(ex.grid(), (fs::path(*out) / "map.yaml").string());
+    ex.grid().save((fs::path(*out) / "grid.gnbv").string());  // for gridnbv plan
+    write_file_atomic((fs::path(*out) / "trajectory.csv").string(), [&](std::ostream& f) {
+      f << "scan,time_s,x,y,yaw_deg\n";
+      for (std::size_t i = 0; i < result.trajectory.size(); ++i)
+        f << i + 1 << ',' << result.trajectory_t[i] << ',' << result.trajectory[i].x << ',' << result.trajectory[i].y << ','
+          << rad2deg(result.trajectory[i].yaw) << '\n';
+    });
+    write_file_atomic((fs::path(*out) / "events.jsonl").string(), [&](std::ostream& f) {
+      for (const auto& e : result.events)
+        f << nlohmann::json{{"step", e.step}, {"time_s", e.time_s}, {"mode", e.mode}, {"type", e.type}, {"detail", e.detail}}.dump() << '\n';
+    });
+    nlohmann::json s;
+    s["world"] = *world;
+    s["planner"] = "strand";
+    s["seed"] = *seed;
+    s["start"] = {{"x", start_pose.x}, {"y", start_pose.y}, {"yaw_deg", rad2deg(start_pose.yaw)}};
+    s["finished"] = result.finished;
+    s["finish_reason"] = result.finish_reason;
+    s["modes"] = nlohmann::json::array();
+    for (const auto& m : result.modes) s["modes"].push_back({{"mode", m.mode}, {"scans", m.scans}});
+    s["scans"] = result.scans;
+    s["path_length_m"] = result.path_length_m;
+    s["mission_time_s"] = result.mission_time_s;
+    s["compute_s"] = result.compute_s;
+    s["coverage"] = {{"floor", curve.empty() ? 0.0 : curve.back()["floor"].get<double>()},
+                     {"walls", cov.wall_coverage()},
+                     {"reachable_floor_m2", cov.reachable_floor_m2()},
+                     {"wall_samples", cov.wall_samples()}};
+    s["regions"] = nlohmann::json::array();
+    for (const auto& r : result.regions)
+      s["regions"].push_back({{"type", r.type}, {"spot", {r.spot.x(), r.spot.y()}}, {"no_return_share", r.no_return_share}, {"scans", r.scans}});
+    s["doors_found"] = find_doors(ex.grid(), c.doors).size();
+    s["collisions"] = result.collisions;
+    s["leftovers"] = nlohmann::json::array();
+    for (const auto& l : result.leftovers) s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});
+    s["coverage_curve"] = curve;
+    write_file_atomic((fs::path(*out) / "summary.json").string(), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
+    std::printf("%s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, %d collisions -> %s/\n",
+                w.name.c_str(), result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
+                result.path_length_m, result.mission_time_s, 100 * s["coverage"]["floor"].get<double>(),
+                100 * cov.wall_coverage(), result.collisions, out->c_str());
+  });
+}
+
+}  // namespace gridnbv::cli

@@ -1,0 +1,103 @@
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gridnbv/config/config.hpp"
+#include "gridnbv/exploration/explorer_settings.hpp"
+#include "gridnbv/exploration/robot.hpp"
+
+namespace gridnbv {
+
+// The exploration strategy of Sec. IV (Fig. 5) as a state machine.
+enum class Mode { kMakeFirstScan, kFastRoomScan, kExploreRoom, kExploreFloor, kFindNewRoom, kFinished };
+const char* to_string(Mode m);
+
+
+struct MissionEvent {
+  int step = 0;
+  double time_s = 0.0;
+  std::string mode;
+  std::string type;    // scan, move, decision, region, door, collision, finish, ...
+  std::string detail;  // human-readable
+};
+
+struct RegionRecord {
+  std::string type;  // room or floor
+  Vec2 spot = Vec2::Zero();
+  double no_return_share = 0.0;
+  int scans = 0;
+};
+
+struct ModeSpan {
+  std::string mode;
+  int scans = 0;
+};
+
+// What the mission leaves behind for every remaining frontier or door, so "done" is explained.
+struct Leftover {
+  std::string what;    // "door at (x, y)" or "frontier at (x, y), A m2"
+  std::string reason;  // explored, unreachable, behind a step, no worthwhile view, ...
+};
+
+struct MissionResult {
+  bool finished = false;
+  std::string finish_reason;
+  std::vector<ModeSpan> modes;
+  int scans = 0;
+  double path_length_m = 0.0;
+  double mission_time_s = 0.0;
+  double compute_s = 0.0;
+  int collisions = 0;
+  int doors_found = 0;
+  std::vector<RegionRecord> regions;
+  std::vector<Leftover> leftovers;
+  std::vector<MissionEvent> events;
+  std::vector<Pose2> trajectory;      // the estimate at every scan
+  std::vector<double> trajectory_t;
+};
+
+// After every depth image: the grid, the new image (world frame, by the pose estimate), the
+// decision that led there (may be null), and the result so far.
+struct StepView {
+  int step;
+  Mode mode;
+  const NavGrid& grid;
+  const PointCloud& new_points;
+  const NbvDecision* decision;
+  const MissionResult& so_far;
+  Pose2 pose;
+};
+
+class Explorer {
+ public:
+  // Settings from config.explorer (and grid, doors, regions, planner).
+  Explorer(Robot& robot, const Config& config);
+  MissionResult run(const std::function<void(const StepView&)>& on_scan = {});
+  const NavGrid& grid() const { return grid_; }
+  const std::vector<PointCloud>& clouds() const { return clouds_; }
+
+ private:
+  Pose2 estimate() const;
+  void scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb);
+  void event(Mode mode, const std::string& type, const std::string& detail);
+  bool drive(const std::vector<Vec2>& waypoints, double heading, Mode mode, const std::function<void(const StepView&)>& cb);
+  void fast_room_scan(bool first_taken, const std::function<void(const StepView&)>& cb);
+  bool find_new_room(const std::function<void(const StepView&)>& cb);
+  void explain_leftovers();
+
+  Robot& robot_;
+  Config c_;
+  ExplorerSettings s_;
+  NavGrid grid_;
+  std::vector<PointCloud> clouds_;
+  MissionResult r_;
+  int step_ = 0;
+  double since_scan_m_ = 0.0;
+  RegionType region_ = RegionType::kRoom;
+  std::vector<Vec2> crossed_doors_;
+  std::vector<Vec2> failed_doors_;
+  std::vector<double> last_no_return_;  // no-return shares of the images of the current ring
+};
+
+}  // namespace gridnbv

@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+namespace gridnbv {
+
+struct ExplorerSettings {
+  int fast_room_scan_images = 4;      // n images 360/n apart (Sec. IV)
+  double intermediate_scan_m = 8.0;   // a longer drive is cut by a scan on the way (relocalisation)
+  int max_steps = 400;                // every mission ends
+  int stall_views = 4;                // views in a row adding less than min_gain_m2: the region is done
+  double min_gain_m2 = 0.5;
+  double min_quality = 5.0;           // views rated lower are not worth the drive
+  std::string pose_source = "ground_truth";  // ground_truth (simulation) or odometry
+  double door_clearance_m = 0.7;      // a door is approached and left this far from its centre
+  void validate() const;              // throws Error("explorer", ...)
+};
+
+}  // namespace gridnbv

@@ -1,0 +1,413 @@
+#include "gridnbv/exploration/explorer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <numbers>
+#include <sstream>
+
+#include "gridnbv/core/error.hpp"
+
+namespace gridnbv {
+
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::kMakeFirstScan: return "MakeFirstScan";
+    case Mode::kFastRoomScan: return "FastRoomScan";
+    case Mode::kExploreRoom: return "ExploreRoom";
+    case Mode::kExploreFloor: return "ExploreFloor";
+    case Mode::kFindNewRoom: return "FindNewRoom";
+    case Mode::kFinished: return "Finished";
+  }
+  return "?";
+}
+
+void ExplorerSettings::validate() const {
+  auto bad = [](const std::string& m) { throw Error("explorer", m); };
+  if (fast_room_scan_images < 1 || fast_room_scan_images > 36) bad("fast_room_scan_images must lie in [1, 36]");
+  if (!(intermediate_scan_m > 0)) bad("intermediate_scan_m must be > 0");
+  if (max_steps < 1) bad("max_steps must be >= 1");
+  if (stall_views < 1) bad("stall_views must be >= 1");
+  if (!(min_gain_m2 >= 0) || !(min_quality >= 0)) bad("min_gain_m2 and min_quality must be >= 0");
+  if (pose_source != "ground_truth" && pose_source != "odometry")
+    bad("pose_source must be ground_truth or odometry, got '" + pose_source + "'");
+  if (!(door_clearance_m > 0)) bad("door_clearance_m must be > 0");
+}
+
+namespace {
+
+std::string fmt_xy(const Vec2& p) {
+  std::ostringstream o;
+  o.precision(3);
+  o << "(" << p.x() << ", " << p.y() << ")";
+  return o.str();
+}
+
+// The drivable cell nearest to p within r (spiral by rings), if any.
+std::optional<Vec2> snap_drivable(const NavGrid& g, const Vec2& p, double r) {
+  const auto c = g.cell_of(p);
+  if (!c) return std::nullopt;
+  const int rr = static_cast<int>(std::ceil(r / g.cell_m()));
+  double best = 1e18;
+  std::optional<Vec2> out;
+  for (int dy = -rr; dy <= rr; ++dy)
+    for (int dx = -rr; dx <= rr; ++dx) {
+      if (!g.is_drivable(c->x() + dx, c->y() + dy)) continue;
+      const double d = dx * dx + dy * dy;
+      if (d < best && d <= rr * rr) best = d, out = g.cell_center(c->x() + dx, c->y() + dy);
+    }
+  return out;
+}
+
+bool near_any(const std::vector<Vec2>& list, const Vec2& p, double r) {
+  return std::any_of(list.begin(), list.end(), [&](const Vec2& q) { return (q - p).norm() < r; });
+}
+
+}  // namespace
+
+Explorer::Explorer(Robot& robot, const Config& config)
+    : robot_(robot), c_(config), s_(config.explorer), grid_(config.grid) {
+  s_.validate();
+  c_.validate();
+  if (s_.pose_source == "ground_truth" && !robot_.ground_truth())
+    throw Error("explorer", "pose_source ground_truth needs a simulated robot; use odometry on a real one");
+}
+
+Pose2 Explorer::estimate() const {
+  return s_.pose_source == "ground_truth" ? *robot_.ground_truth() : robot_.odometry();
+}
+
+void Explorer::event(Mode mode, const std::string& type, const std::string& detail) {
+  r_.events.push_back({step_, robot_.clock_s(), to_string(mode), type, detail});
+}
+
+void Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb) {
+  DepthImage img = robot_.take_depth_image();
+  const Pose2 est = estimate();
+  img.T_world_sensor = to_iso3(est, c_.grid.floor_z_m) * robot_.T_base_sensor();
+  // Keep the returns only: they are the model; the no-return share is read before.
+  PointCloud world;
+  world.points.reserve(img.cloud.count_returns());
+  const Eigen::Isometry3f T = img.T_world_sensor.cast<float>();
+  for (std::size_t i = 0; i < img.cloud.size(); ++i)
+    if (img.cloud.is_return(i)) world.points.push_back(T * img.cloud.points[i]);
+  grid_.insert(world);
+  ++r_.scans;
+  if (r_.modes.empty() || r_.modes.back().mode != to_string(mode)) r_.modes.push_back({to_string(mode), 0});
+  ++r_.modes.back().scans;
+  if (!r_.regions.empty()) ++r_.regions.back().scans;
+  r_.trajectory.push_back(est);
+  r_.trajectory_t.push_back(robot_.clock_s());
+  since_scan_m_ = 0.0;
+  std::ostringstream o;
+  o << "depth image " << r_.scans << " at " << fmt_xy({est.x, est.y}) << " heading " << rad2deg(est.yaw) << " deg, "
+    << (1.0 - static_cast<double>(img.cloud.count_returns()) / std::max<std::size_t>(1, img.cloud.size())) * 100 << "% no-returns";
+  event(mode, "scan", o.str());
+  last_no_return_.push_back(img.no_return_share());
+  clouds_.push_back(std::move(world));
+  if (cb) cb({step_, mode, grid_, clouds_.back(), d, r_, est});
+}
+
+bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mode,
+                     const std::function<void(const StepView&)>& cb) {
+  std::vector<Vec2> leg = {waypoints.empty() ? Vec2(estimate().x, estimate().y) : waypoints.front()};
+  const bool localised = s_.pose_source == "ground_truth";
+  auto follow = [&](const std::vector<Vec2>& pts, double yaw) {
+    const MoveResult m = robot_.follow(pts, yaw);
+    r_.path_length_m += m.distance_m;
+    since_scan_m_ += m.distance_m;
+    if (localised) robot_.set_pose_estimate(*robot_.ground_truth());
+    if (m.collision) {
+      ++r_.collisions;
+      event(mode, "collision", m.reason);
+    }
+    return m.ok;
+  };
+  // With a localisation (ground truth in simulation) the robot knows where it is while driving:
+  // legs are cut into pieces of at most a metre, each started from the corrected pose, so the
+  // drift of one piece stays small. On odometry alone the legs are driven whole.
+  auto go = [&](const std::vector<Vec2>& pts, double yaw) {
+    if (!localised) return follow(pts, yaw);
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      const Vec2 a = pts[i - 1], b = pts[i];
+      const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 1.0)));
+      const double leg_yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+      for (int k = 1; k <= n; ++k) {
+        const Pose2 at = estimate();
+        if (!follow({Vec2(at.x, at.y), a + (b - a) * (static_cast<double>(k) / n)}, leg_yaw)) return false;
+      }
+    }
+    robot_.turn_to(yaw);
+    robot_.set_pose_estimate(*robot_.ground_truth());
+    return true;
+  };
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    Vec2 from = leg.back();
+    const Vec2 to = waypoints[i];
+    // A long drive is cut by an intermediate scan (relocalisation, Sec. V-C).
+    while (since_scan_m_ + (to - from).norm() > s_.intermediate_scan_m) {
+      const double rest = s_.intermediate_scan_m - since_scan_m_;
+      const Vec2 cut = from + (to - from).normalized() * rest;
+      const double yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
+      leg.push_back(cut);
+      if (!go(leg, yaw)) return false;
+      event(mode, "intermediate", "scan on the way after " + std::to_string(s_.intermediate_scan_m) + " m");
+      scan(mode, nullptr, cb);
+      from = cut;
+      leg = {cut};
+    }
+    leg.push_back(to);
+  }
+  return go(leg, heading);
+}
+
+void Explorer::fast_room_scan(bool first_taken, const std::function<void(const StepView&)>& cb) {
+  const int n = s_.fast_room_scan_images;
+  const double yaw0 = estimate().yaw;
+  if (!first_taken) last_no_return_.clear();
+  r_.regions.push_back({"room", {estimate().x, estimate().y}, 0.0, first_taken ? 1 : 0});
+  for (int k = first_taken ? 1 : 0; k < n; ++k) {
+    if (k > 0) {
+      robot_.turn_to(wrap_angle(yaw0 + 2 * std::numbers::pi * k / n));
+      if (s_.pose_source == "ground_truth") robot_.set_pose_estimate(*robot_.ground_truth());
+    }
+    scan(Mode::kFastRoomScan, nullptr, cb);
+  }
+  // Room or floor from the ring's no-return share (Sec. IV).
+  double share = 0.0;
+  const std::size_t m = std::min<std::size_t>(last_no_return_.size(), static_cast<std::size_t>(n));
+  for (std::size_t i = last_no_return_.size() - m; i < last_no_return_.size(); ++i) share += last_no_return_[i];
+  share /= std::max<std::size_t>(1, m);
+  region_ = share > c_.regions.floor_no_return_share ? RegionType::kFloor : RegionType::kRoom;
+  r_.regions.back().type = to_string(region_);
+  r_.regions.back().no_return_share = share;
+  event(Mode::kFastRoomScan, "region", std::string("a ") + to_string(region_) + ": " + std::to_string(share * 100) + "% no-returns");
+  last_no_return_.clear();
+}
+
+bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
+  const auto doors = find_doors(grid_, c_.doors);
+  r_.doors_found = std::max<int>(r_.doors_found, static_cast<int>(doors.size()));
+  const Pose2 est = estimate();
+  const PathField field(grid_, {est.x, est.y});
+  struct Option {
+    Vec2 approach, cross;
+    double facing, cost;
+    Vec2 center;
+  };
+  std::vector<Option> options;
+  // A door leads to a new room when the region on one side holds a spot the robot scanned from
+  // and the region on the other side holds none (or is still unknown): rooms are entered once.
+  const RegionMap regions = segment_regions(grid_, doors);
+  auto label_beyond = [&](const GridDoor& d, double side) {
+    for (double off = 0.5 * d.depth_m + 2 * grid_.cell_m(); off <= s_.door_clearance_m + 0.5; off += grid_.cell_m()) {
+      const auto c = grid_.cell_of(d.center + d.normal * side * off);
+      if (c && regions.at(c->x(), c->y()) >= 0) return regions.at(c->x(), c->y());
+    }
+    return -1;
+  };
+  auto visited = [&](int label) {
+    if (label < 0) return false;
+    for (const auto& p : r_.trajectory) {
+      const auto c = grid_.cell_of({p.x, p.y});
+      if (c && regions.at(c->x(), c->y()) == label) return true;
+    }
+    return false;
+  };
+  for (const auto& d : doors) {
+    if (near_any(crossed_doors_, d.center, 0.4) || near_any(failed_doors_, d.center, 0.4)) continue;
+    const bool va = visited(label_beyond(d, -1.0)), vb = visited(label_beyond(d, 1.0));
+    if (va == vb) continue;
+    const double side = va ? -1.0 : 1.0;  // the visited side: approach from there
+    const Vec2 a = d.center + d.normal * side * s_.door_clearance_m;
+    const auto snapped = snap_drivable(grid_, a, 0.4);
+    if (!snapped) continue;
+    const auto cell = grid_.cell_of(*snapped);
+    const double cost = field.distance(cell->x(), cell->y());
+    if (!std::isfinite(cost)) continue;
+    const Vec2 n = -d.normal * side;
+    options.push_back({*snapped, d.center + n * s_.door_clearance_m, std::atan2(n.y(), n.x()), cost, d.center});
+  }
+  std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
+  for (const Option& o : options) {
+    ++step_;
+    event(Mode::kFindNewRoom, "door", "approaching the open door at " + fmt_xy(o.center));
+    // From where the robot is now (an earlier attempt may have moved it).
+    const Pose2 now = estimate();
+    const PathResult to_door = plan_path(grid_, PathField(grid_, {now.x, now.y}), o.approach);
+    if (!to_door.reachable || !drive(to_door.waypoints, o.facing, Mode::kFindNewRoom, cb)) {
+      if (r_.collisions > 0) return false;
+      failed_doors_.push_back(o.center);
+      continue;
+    }
+    scan(Mode::kFindNewRoom, nullptr, cb);  // look through the door
+    const Pose2 at = estimate();
+    const PathField from_door(grid_, {at.x, at.y});
+    const auto beyond = snap_drivable(grid_, o.cross, 0.4);
+    const PathResult cross = beyond ? plan_path(grid_, from_door, *beyond) : PathResult{};
+    if (!cross.reachable) {
+      event(Mode::kFindNewRoom, "door", "cannot cross the door at " + fmt_xy(o.center) + ": the far side is not drivable");
+      failed_doors_.push_back(o.center);
+      continue;
+    }
+    if (!drive(cross.waypoints, o.facing, Mode::kFindNewRoom, cb)) return false;
+    crossed_doors_.push_back(o.center);
+    event(Mode::kFindNewRoom, "door", "crossed the door at " + fmt_xy(o.center));
+    fast_room_scan(false, cb);
+    return true;
+  }
+  return false;
+}
+
+void Explorer::explain_leftovers() {
+  const auto doors = find_doors(grid_, c_.doors);
+  for (const auto& d : doors) {
+    std::string reason = near_any(crossed_doors_, d.center, 0.4) ? "crossed, the room beyond explored"
+                         : near_any(failed_doors_, d.center, 0.4) ? "the far side is not drivable (step, obstacle or too narrow)"
+                         : !d.open()                              ? "both sides explored"
+                                                                  : "unreachable from the robot";
+    r_.leftovers.push_back({"door at " + fmt_xy(d.center) + (d.has_lintel ? "" : " (no lintel)"), reason});
+  }
+  // Frontiers: explored ground next to the unknown, grouped.
+  const Pose2 est = estimate();
+  const PathField field(grid_, {est.x, est.y});
+  std::vector<std::uint8_t> seen(grid_.cells().size(), 0);
+  auto frontier = [&](int x, int y) {
+    if (!grid_.is_ground(x, y)) return false;
+    return !grid_.is_explored(x + 1, y) || !grid_.is_explored(x - 1, y) || !grid_.is_explored(x, y + 1) || !grid_.is_explored(x, y - 1);
+  };
+  struct Cluster {
+    std::size_t cells = 0;
+    Vec2 sum = Vec2::Zero();
+    bool reachable = false, step = false;
+  };
+  std::vector<Cluster> clusters;
+  for (int y = 1; y + 1 < grid_.height(); ++y)
+    for (int x = 1; x + 1 < grid_.width(); ++x) {
+      if (seen[grid_.index(x, y)] || !frontier(x, y)) continue;
+      Cluster c;
+      std::deque<Eigen::Vector2i> q{{x, y}};
+      seen[grid_.index(x, y)] = 1;
+      while (!q.empty()) {
+        const auto p = q.front();
+        q.pop_front();
+        ++c.cells;
+        c.sum += grid_.cell_center(p.x(), p.y());
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx) {
+            c.reachable = c.reachable || field.reachable(p.x() + dx, p.y() + dy);
+            c.step = c.step || grid_.is_step(p.x() + dx, p.y() + dy);
+            const int nx = p.x() + dx, ny = p.y() + dy;
+            if (std::abs(dx) > 1 || std::abs(dy) > 1 || !grid_.contains(nx, ny) || nx < 1 || ny < 1 ||
+                nx + 1 >= grid_.width() || ny + 1 >= grid_.height() || seen[grid_.index(nx, ny)] || !frontier(nx, ny))
+              continue;
+            seen[grid_.index(nx, ny)] = 1;
+            q.push_back({nx, ny});
+          }
+      }
+      if (c.cells >= 20) clusters.push_back(c);
+    }
+  std::sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) { return a.cells > b.cells; });
+  const double cell2 = grid_.cell_m() * grid_.cell_m();
+  for (std::size_t i = 0; i < clusters.size() && i < 20; ++i) {
+    const auto& c = clusters[i];
+    std::ostringstream o;
+    o.precision(3);
+    o << "frontier at " << fmt_xy(c.sum / static_cast<double>(c.cells)) << ", " << c.cells * cell2 << " m2";
+    r_.leftovers.push_back({o.str(), c.reachable ? "reachable, but no view from there rates above min_quality"
+                                     : c.step    ? "behind a step (not drivable)"
+                                                 : "unreachable (no drivable path)"});
+  }
+  if (clusters.size() > 20)
+    r_.leftovers.push_back({std::to_string(clusters.size() - 20) + " smaller frontiers", "not listed"});
+}
+
+MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
+  const auto t0 = std::chrono::steady_clock::now();
+  scan(Mode::kMakeFirstScan, nullptr, cb);
+  fast_room_scan(true, cb);
+  int stall = 0;
+  bool ended = false;
+  while (step_ < s_.max_steps) {
+    ++step_;
+    const Mode mode = region_ == RegionType::kFloor ? Mode::kExploreFloor : Mode::kExploreRoom;
+    const Pose2 est = estimate();
+    // Explore the region the robot is in (Sec. IV: room by room), bounded by walls and doors.
+    const auto doors = find_doors(grid_, c_.doors);
+    const RegionMap regions = segment_regions(grid_, doors);
+    int here = -1;
+    if (const auto cell = grid_.cell_of({est.x, est.y})) here = regions.at(cell->x(), cell->y());
+    // No view twice from the same spot: a view whose unknown cells stay unknown (hidden in 3D)
+    // would otherwise be taken again and again.
+    const auto fresh = [&](const Eigen::Vector2i& c) {
+      const Vec2 p = grid_.cell_center(c.x(), c.y());
+      return std::none_of(r_.trajectory.begin(), r_.trajectory.end(),
+                          [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < 0.3; });
+    };
+    const auto in_region = [&](const Eigen::Vector2i& c) {
+      return fresh(c) && (here < 0 || regions.at(c.x(), c.y()) == here);
+    };
+    NbvDecision d = decide_next_view(grid_, est, region_, c_.planner, in_region);
+    bool good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality && stall < s_.stall_views;
+    if (!good) {
+      event(mode, "decision", !d.path.reachable ? "region done: " + d.path.reason
+                              : stall >= s_.stall_views ? "region done: the last views added little"
+                                                        : "region done: the best view rates below min_quality");
+      stall = 0;
+      if (find_new_room(cb)) continue;
+      if (r_.collisions > 0) {
+        r_.finish_reason = "collision: " + r_.events.back().detail;
+        ended = true;
+        break;
+      }
+      // No new room: back to an unfinished region, if a view anywhere is still worth it; in a
+      // hall wider than the scanner's range no view sees enough walls, so, beyond the paper, the
+      // overlap is then left to the floor and the minimum of wall hits dropped.
+      d = decide_next_view(grid_, est, region_, c_.planner, fresh);
+      good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality;
+      if (!good) {
+        NbvSettings open_hall = c_.planner;
+        open_hall.min_wall_hits = 0;
+        d = decide_next_view(grid_, est, region_, open_hall, fresh);
+        good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality;
+      }
+      if (!good) {
+        r_.finished = true;
+        r_.finish_reason = "no open door left and no worthwhile view in any region";
+        ended = true;
+        break;
+      }
+      // That region's type is the one its FastRoomScan found.
+      if (const auto t = grid_.cell_of(d.rating.ranked.front().position); t && regions.at(t->x(), t->y()) >= 0)
+        for (const auto& rec : r_.regions)
+          if (const auto sc = grid_.cell_of(rec.spot); sc && regions.at(sc->x(), sc->y()) == regions.at(t->x(), t->y()))
+            region_ = rec.type == "floor" ? RegionType::kFloor : RegionType::kRoom;
+      event(mode, "decision", "back to an unfinished region");
+    }
+    const ViewCandidate& v = d.rating.ranked.front();
+    std::ostringstream o;
+    o.precision(3);
+    o << "next view " << fmt_xy(v.position) << " heading " << rad2deg(v.heading) << " deg, quality " << v.quality
+      << ", path " << d.path.length_m << " m";
+    event(mode, "decision", o.str());
+    if (!drive(d.path.waypoints, v.heading, mode, cb)) {
+      r_.finish_reason = "collision: " + r_.events.back().detail;
+      ended = true;
+      break;
+    }
+    const std::size_t before = grid_.count(kExplored);
+    scan(mode, &d, cb);
+    const double gain = static_cast<double>(grid_.count(kExplored) - before) * grid_.cell_m() * grid_.cell_m();
+    stall = gain < s_.min_gain_m2 ? stall + 1 : 0;
+  }
+  if (!ended) r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
+  r_.modes.push_back({to_string(Mode::kFinished), 0});
+  event(Mode::kFinished, "finish", r_.finish_reason);
+  explain_leftovers();
+  r_.mission_time_s = robot_.clock_s();
+  r_.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r_;
+}
+
+}  // namespace gridnbv

@@ -1,0 +1,162 @@
+#include <gtest/gtest.h>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/eval/coverage.hpp"
+#include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/sim/simulated_robot.hpp"
+#include "gridnbv/world/load.hpp"
+#include "gridnbv/world/world_spec.hpp"
+
+namespace gridnbv {
+namespace {
+
+// Two 4 m x 4 m rooms joined by a door with a lintel.
+World two_rooms() {
+  return build_world(parse_world_spec(R"(
+gridnbv_world: 1
+ceiling_height_m: 2.5
+defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
+walls:
+  - {points: [[0, 0], [8, 0], [8, 4], [0, 4]], closed: true}
+  - {points: [[4, 0], [4, 4]]}
+doors:
+  - {center: [4, 2], width_m: 0.9, height_m: 2.0}
+start: {x: 1.5, y: 1.5, yaw_deg: 0}
+)", "two_rooms.yaml"));
+}
+
+struct Mission {
+  World world;
+  RayCaster rc;
+  RosiScanner sc;
+  Config c;
+  explicit Mission(World w, Config cfg = {}) : world(std::move(w)), rc(world.mesh), sc(cfg.scanner), c(cfg) {}
+};
+
+TEST(Explorer, TwoRoomsEndToEnd) {
+  Mission m(two_rooms());
+  SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  CoverageReference cov(m.world, m.rc, *m.world.start);
+  Explorer ex(robot, m.c);
+  std::vector<std::string> modes;
+  const MissionResult r = ex.run([&](const StepView& v) {
+    if (modes.empty() || modes.back() != to_string(v.mode)) modes.push_back(to_string(v.mode));
+  });
+  EXPECT_TRUE(r.finished) << r.finish_reason;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_GE(modes.size(), 5u);
+  // Sec. IV, Fig. 5: the first scan, the ring, the room, a door, the next ring.
+  EXPECT_EQ(modes[0], "MakeFirstScan");
+  EXPECT_EQ(modes[1], "FastRoomScan");
+  EXPECT_EQ(modes[2], "ExploreRoom");
+  EXPECT_NE(std::find(modes.begin(), modes.end(), "FindNewRoom"), modes.end());
+  EXPECT_EQ(r.modes.back().mode, "Finished");
+  ASSERT_EQ(r.regions.size(), 2u);
+  EXPECT_EQ(r.regions[0].type, "room");
+  EXPECT_EQ(r.regions[1].type, "room");
+  EXPECT_GT(r.regions[1].spot.x(), 4.0);  // the second ring is in the second room
+  EXPECT_GE(cov.floor_coverage(ex.grid()), 0.9);
+  EXPECT_EQ(r.scans, static_cast<int>(r.trajectory.size()));
+  EXPECT_GT(r.mission_time_s, r.scans * m.c.scanner.scan_duration_s);  // scanning plus travel
+  EXPECT_FALSE(r.leftovers.empty());  // every door is explained
+}
+
+TEST(Explorer, SameSeedSameMission) {
+  Mission m(two_rooms());
+  auto run = [&] {
+    SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+    Explorer ex(robot, m.c);
+    return ex.run();
+  };
+  const MissionResult a = run(), b = run();
+  EXPECT_EQ(a.scans, b.scans);
+  EXPECT_EQ(a.path_length_m, b.path_length_m);
+  EXPECT_EQ(a.finish_reason, b.finish_reason);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);
+}
+
+TEST(Explorer, StepLimitEndsTheMission) {
+  Config c;
+  c.explorer.max_steps = 2;
+  Mission m(two_rooms(), c);
+  SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  const MissionResult r = Explorer(robot, m.c).run();
+  EXPECT_FALSE(r.finished);
+  EXPECT_NE(r.finish_reason.find("step limit"), std::string::npos) << r.finish_reason;
+}
+
+// A robot whose every drive ends in a collision.
+class BumpingRobot : public SimulatedRobot {
+ public:
+  using SimulatedRobot::SimulatedRobot;
+  MoveResult follow(const std::vector<Vec2>&, double) override {
+    MoveResult r;
+    r.ok = false;
+    r.collision = true;
+    r.reason = "bumped";
+    return r;
+  }
+};
+
+TEST(Explorer, ACollisionEndsTheMissionAsFailed) {
+  Mission m(two_rooms());
+  BumpingRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  const MissionResult r = Explorer(robot, m.c).run();
+  EXPECT_FALSE(r.finished);
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_EQ(r.finish_reason, "collision: bumped");
+}
+
+// A real robot knows no ground truth: ground-truth poses are refused, odometry works.
+class RealishRobot : public SimulatedRobot {
+ public:
+  using SimulatedRobot::SimulatedRobot;
+  std::optional<Pose2> ground_truth() const override { return std::nullopt; }
+};
+
+TEST(Explorer, PoseSourceOdometryRunsWithoutGroundTruth) {
+  Mission m(two_rooms());
+  RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  EXPECT_THROW(Explorer(robot, m.c), Error);
+  Config c = m.c;
+  c.explorer.pose_source = "odometry";
+  c.explorer.max_steps = 6;
+  const MissionResult r = Explorer(robot, c).run();
+  EXPECT_GT(r.scans, 4);
+  c.explorer.pose_source = "gps";
+  EXPECT_THROW(Explorer(robot, c), Error);
+}
+
+TEST(Explorer, BuiltinLabMeetsTheGoals) {
+  Mission m(load_world("builtin:lab"));
+  SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  CoverageReference cov(m.world, m.rc, *m.world.start);
+  Explorer ex(robot, m.c);
+  const MissionResult r = ex.run([&](const StepView& v) { cov.add_model_points(v.new_points); });
+  EXPECT_TRUE(r.finished) << r.finish_reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(cov.floor_coverage(ex.grid()), 0.95);
+  EXPECT_GE(cov.wall_coverage(), 0.90);
+  int rooms = 0, floors = 0;
+  for (const auto& reg : r.regions) (reg.type == "floor" ? floors : rooms)++;
+  EXPECT_EQ(rooms, 3);
+  EXPECT_EQ(floors, 1);
+}
+
+TEST(Coverage, ReferenceOfTheLab) {
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const CoverageReference cov(w, rc, *w.start);
+  // 170 m2 of rooms less walls, the obstacle, the table and the step: about 150 to 170 m2.
+  EXPECT_GT(cov.reachable_floor_m2(), 140.0);
+  EXPECT_LT(cov.reachable_floor_m2(), 170.0);
+  EXPECT_TRUE(cov.reachable({10.0, 1.0}));
+  EXPECT_FALSE(cov.reachable({3.5, 5.25}));   // under the obstacle
+  EXPECT_FALSE(cov.reachable({19.0, 1.0}));   // below the step
+  EXPECT_FALSE(cov.reachable({25.0, 1.0}));   // outside
+  EXPECT_GT(cov.wall_samples(), 10000u);
+}
+
+}  // namespace
+}  // namespace gridnbv
