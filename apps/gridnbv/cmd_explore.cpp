@@ -125,6 +125,7 @@ void register_explore(CLI::App& app) {
     write_ply_points((fs::path(*out) / "model.ply").string(), ex.clouds());
     write_ros_map(ex.grid(), (fs::path(*out) / "map.yaml").string());
     ex.grid().save((fs::path(*out) / "grid.gnbv").string());  // for gridnbv plan
+    write_png((fs::path(*out) / "coverage.png").string(), cov.render(ex.grid()));
     write_file_atomic((fs::path(*out) / "trajectory.csv").string(), [&](std::ostream& f) {
       f << "scan,time_s,x,y,yaw_deg\n";
       for (std::size_t i = 0; i < result.trajectory.size(); ++i)

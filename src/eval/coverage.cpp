@@ -1,5 +1,7 @@
 #include "gridnbv/eval/coverage.hpp"
 
+#include "gridnbv/core/raster_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -8,34 +10,33 @@ namespace gridnbv {
 
 namespace {
 
-// 3-4 chamfer distance (thirds of a cell) to the nearest cell where seed is set.
-std::vector<int> chamfer(const std::vector<std::uint8_t>& seed, int w, int h) {
-  const int inf = 1 << 28;
-  std::vector<int> d(seed.size());
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = seed[i] ? 0 : inf;
-  auto at = [&](int x, int y) -> int& { return d[static_cast<std::size_t>(y) * w + x]; };
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      int& v = at(x, y);
-      if (x > 0) v = std::min(v, at(x - 1, y) + 3);
-      if (y > 0) v = std::min(v, at(x, y - 1) + 3);
-      if (x > 0 && y > 0) v = std::min(v, at(x - 1, y - 1) + 4);
-      if (x + 1 < w && y > 0) v = std::min(v, at(x + 1, y - 1) + 4);
-    }
-  for (int y = h - 1; y >= 0; --y)
-    for (int x = w - 1; x >= 0; --x) {
-      int& v = at(x, y);
-      if (x + 1 < w) v = std::min(v, at(x + 1, y) + 3);
-      if (y + 1 < h) v = std::min(v, at(x, y + 1) + 3);
-      if (x + 1 < w && y + 1 < h) v = std::min(v, at(x + 1, y + 1) + 4);
-      if (x > 0 && y + 1 < h) v = std::min(v, at(x - 1, y + 1) + 4);
-    }
-  return d;
-}
 
 std::uint64_t voxel_key(const Vec3f& p, float inv) {
   const auto q = [inv](float v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv)) + (1 << 20)) & 0x1FFFFF; };
   return q(p.x()) | (q(p.y()) << 21) | (q(p.z()) << 42);
+}
+
+// Whether p lies inside a closed solid: the first surface straight above is then a top face seen
+// from below. A downward ray alone cannot tell: from inside a wall it meets the wall's bottom face
+// and the floor at the same distance.
+bool inside_solid(const World& w, const RayCaster& rc, const Vec3f& p) {
+  int tri = -1;
+  rc.cast_one(p, Vec3f(0, 0, 1), 1e4f, &tri);
+  if (tri < 0) return false;
+  const auto& f = w.mesh.triangles[tri];
+  const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]]).cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
+  return n.z() > 0;
+}
+
+// Whether a wall thinner than a cell crosses the cell around `o` (xy): one pixel of a floor plan
+// is thinner than a cell, so sampling cell centres alone lets it fall between two samples.
+bool wall_in_cell(const RayCaster& rc, const Vec3f& o, float floor_z, float robot_h, float cell) {
+  for (const float h : {0.3f, 0.9f * robot_h}) {
+    const Vec3f p(o.x(), o.y(), floor_z + h);
+    for (const Vec3f& d : {Vec3f(1, 0, 0), Vec3f(-1, 0, 0), Vec3f(0, 1, 0), Vec3f(0, -1, 0)})
+      if (std::isfinite(rc.cast_one(p, d, 0.5f * cell))) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -56,15 +57,19 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
       const float t = rc.cast_one(o, Vec3f(0, 0, -1), static_cast<float>(s_.robot_height_m + 1.0), &tri);
       if (tri < 0 || std::abs(probe - t - world.floor_z_m) > s_.floor_tolerance_m) continue;
       if (!world.inside.contains(o.head<2>().cast<double>())) continue;  // outside a plan's building
+      if (inside_solid(world, rc, o)) continue;                             // under a wall
       const auto& f = world.mesh.triangles[tri];
       const Vec3f nrm = (world.mesh.vertices[f[1]] - world.mesh.vertices[f[0]]).cross(world.mesh.vertices[f[2]] - world.mesh.vertices[f[0]]);
       if (nrm.z() <= 0) continue;  // seen from inside a solid
       floor[static_cast<std::size_t>(y) * w_ + x] = 1;
+      // A cell a thin wall crosses counts as floor, but the robot cannot stand in it or pass it.
+      if (wall_in_cell(rc, o, static_cast<float>(world.floor_z_m), static_cast<float>(s_.robot_height_m), static_cast<float>(s_.cell_m)))
+        continue;
       not_floor[static_cast<std::size_t>(y) * w_ + x] = 0;
     }
   // Where the robot's centre may be: at least the radius from anything that is not floor.
   const int r3 = static_cast<int>(std::round(3.0 * s_.robot_radius_m / s_.cell_m));
-  const auto clearance = chamfer(not_floor, w_, h_);
+  const auto clearance = chamfer_distance(not_floor, w_, h_);
   std::vector<std::uint8_t> centre(n, 0);
   const int sx = static_cast<int>((start.x - origin_.x()) / s_.cell_m), sy = static_cast<int>((start.y - origin_.y()) / s_.cell_m);
   if (sx >= 0 && sy >= 0 && sx < w_ && sy < h_) {
@@ -85,10 +90,14 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
         }
     }
   }
-  const auto from_centre = chamfer(centre, w_, h_);
+  // Grown back by the radius across floor only: floor behind a thin wall (the inside of a pillar
+  // drawn as an outline, the gap between a window's two lines) is no closer for being near.
+  std::vector<std::uint8_t> passable(n);
+  for (std::size_t i = 0; i < n; ++i) passable[i] = floor[i] && !not_floor[i];
+  const auto grown = geodesic_distance(centre, passable, w_, h_, r3);
   reach_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    if (floor[i] && from_centre[i] <= r3) reach_[i] = 1, ++reachable_cells_;
+    if (floor[i] && grown[i] <= r3) reach_[i] = 1, ++reachable_cells_;
 
   // Wall and furniture samples.
   const float h = static_cast<float>(s_.sample_m);
@@ -139,6 +148,18 @@ double CoverageReference::floor_coverage(const NavGrid& g) const {
       seen += c && g.is_explored(c->x(), c->y());
     }
   return static_cast<double>(seen) / static_cast<double>(reachable_cells_);
+}
+
+ImageRgb CoverageReference::render(const NavGrid& g) const {
+  ImageRgb img(w_, h_, {90, 90, 90});
+  for (int y = 0; y < h_; ++y)
+    for (int x = 0; x < w_; ++x) {
+      if (!reach_[static_cast<std::size_t>(y) * w_ + x]) continue;
+      const auto c = g.cell_of(origin_ + Vec2((x + 0.5) * s_.cell_m, (y + 0.5) * s_.cell_m));
+      const bool seen = c && g.is_explored(c->x(), c->y());
+      img.set(x, h_ - 1 - y, seen ? Rgb{120, 200, 120} : Rgb{230, 40, 40});
+    }
+  return img;
 }
 
 double CoverageReference::add_model_points(const PointCloud& pc) {

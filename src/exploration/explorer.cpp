@@ -29,6 +29,7 @@ void ExplorerSettings::validate() const {
   if (!(intermediate_scan_m > 0)) bad("intermediate_scan_m must be > 0");
   if (max_steps < 1) bad("max_steps must be >= 1");
   if (stall_views < 1) bad("stall_views must be >= 1");
+  if (finish_stall_views < stall_views) bad("finish_stall_views must be >= stall_views");
   if (!(min_gain_m2 >= 0) || !(min_quality >= 0)) bad("min_gain_m2 and min_quality must be >= 0");
   if (pose_source != "ground_truth" && pose_source != "odometry")
     bad("pose_source must be ground_truth or odometry, got '" + pose_source + "'");
@@ -82,7 +83,8 @@ void Explorer::event(Mode mode, const std::string& type, const std::string& deta
   r_.events.push_back({step_, robot_.clock_s(), to_string(mode), type, detail});
 }
 
-void Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb) {
+double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb) {
+  const std::size_t explored_before = grid_.count(kExplored);
   DepthImage img = robot_.take_depth_image();
   const Pose2 est = estimate();
   img.T_world_sensor = to_iso3(est, c_.grid.floor_z_m) * robot_.T_base_sensor();
@@ -90,9 +92,22 @@ void Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(co
   PointCloud world;
   world.points.reserve(img.cloud.count_returns());
   const Eigen::Isometry3f T = img.T_world_sensor.cast<float>();
-  for (std::size_t i = 0; i < img.cloud.size(); ++i)
-    if (img.cloud.is_return(i)) world.points.push_back(T * img.cloud.points[i]);
+  // A no-return (kept at max range along its beam) that went below the floor level crossed it
+  // where no floor was: that cell was looked at and holds nothing to see.
+  std::vector<Vec2> crossings;
+  const Vec3f origin = T.translation();
+  const float floor_z = static_cast<float>(c_.grid.floor_z_m) - 0.05f;
+  for (std::size_t i = 0; i < img.cloud.size(); ++i) {
+    const Vec3f p = T * img.cloud.points[i];
+    if (img.cloud.is_return(i)) {
+      world.points.push_back(p);
+    } else if (p.z() < floor_z && origin.z() > floor_z) {
+      const float t = (floor_z - origin.z()) / (p.z() - origin.z());
+      crossings.push_back((origin + t * (p - origin)).head<2>().cast<double>());
+    }
+  }
   grid_.insert(world);
+  grid_.mark_void(crossings);
   ++r_.scans;
   if (r_.modes.empty() || r_.modes.back().mode != to_string(mode)) r_.modes.push_back({to_string(mode), 0});
   ++r_.modes.back().scans;
@@ -103,15 +118,24 @@ void Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(co
   std::ostringstream o;
   o << "depth image " << r_.scans << " at " << fmt_xy({est.x, est.y}) << " heading " << rad2deg(est.yaw) << " deg, "
     << (1.0 - static_cast<double>(img.cloud.count_returns()) / std::max<std::size_t>(1, img.cloud.size())) * 100 << "% no-returns";
+  const double gain_m2 = static_cast<double>(grid_.count(kExplored) - explored_before) * grid_.cell_m() * grid_.cell_m();
+  o << ", +" << gain_m2 << " m2 explored";
+  stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;
   event(mode, "scan", o.str());
   last_no_return_.push_back(img.no_return_share());
   clouds_.push_back(std::move(world));
   if (cb) cb({step_, mode, grid_, clouds_.back(), d, r_, est});
+  return gain_m2;
 }
 
 bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mode,
                      const std::function<void(const StepView&)>& cb) {
-  std::vector<Vec2> leg = {waypoints.empty() ? Vec2(estimate().x, estimate().y) : waypoints.front()};
+  const Vec2 here(estimate().x, estimate().y);
+  // A path planned from elsewhere would be driven blind from here to its start.
+  if (!waypoints.empty() && (waypoints.front() - here).norm() > 2.0 * grid_.cell_m())
+    throw Error("explorer", "internal: a path starts " + std::to_string((waypoints.front() - here).norm()) +
+                                " m from the robot (planned from a stale pose)");
+  std::vector<Vec2> leg = {waypoints.empty() ? here : waypoints.front()};
   const bool localised = s_.pose_source == "ground_truth";
   auto follow = [&](const std::vector<Vec2>& pts, double yaw) {
     const MoveResult m = robot_.follow(pts, yaw);
@@ -275,7 +299,8 @@ void Explorer::explain_leftovers() {
   std::vector<std::uint8_t> seen(grid_.cells().size(), 0);
   auto frontier = [&](int x, int y) {
     if (!grid_.is_ground(x, y)) return false;
-    return !grid_.is_explored(x + 1, y) || !grid_.is_explored(x - 1, y) || !grid_.is_explored(x, y + 1) || !grid_.is_explored(x, y - 1);
+    const auto unknown = [&](int cx, int cy) { return !grid_.is_explored(cx, cy) && !grid_.is_void(cx, cy); };
+    return unknown(x + 1, y) || unknown(x - 1, y) || unknown(x, y + 1) || unknown(x, y - 1);
   };
   struct Cluster {
     std::size_t cells = 0;
@@ -327,12 +352,12 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
   const auto t0 = std::chrono::steady_clock::now();
   scan(Mode::kMakeFirstScan, nullptr, cb);
   fast_room_scan(true, cb);
-  int stall = 0;
+  int stall = 0;  // low-gain views in a row in this region
   bool ended = false;
   while (step_ < s_.max_steps) {
     ++step_;
     const Mode mode = region_ == RegionType::kFloor ? Mode::kExploreFloor : Mode::kExploreRoom;
-    const Pose2 est = estimate();
+    Pose2 est = estimate();
     // Explore the region the robot is in (Sec. IV: room by room), bounded by walls and doors.
     const auto doors = find_doors(grid_, c_.doors);
     const RegionMap regions = segment_regions(grid_, doors);
@@ -358,6 +383,14 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
       if (find_new_room(cb)) continue;
       if (r_.collisions > 0) {
         r_.finish_reason = "collision: " + r_.events.back().detail;
+        ended = true;
+        break;
+      }
+      est = estimate();  // the door attempts may have moved the robot
+      if (stall_all_ >= s_.finish_stall_views) {
+        r_.finished = true;
+        r_.finish_reason = "no open door left and the last " + std::to_string(stall_all_) +
+                           " depth images added little";
         ended = true;
         break;
       }
@@ -396,9 +429,14 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
       ended = true;
       break;
     }
-    const std::size_t before = grid_.count(kExplored);
-    scan(mode, &d, cb);
-    const double gain = static_cast<double>(grid_.count(kExplored) - before) * grid_.cell_m() * grid_.cell_m();
+    const double gain = scan(mode, &d, cb);
+    // The unexplored cells this view aimed at and did not see are hidden in 3D: no view aims at
+    // them again (without this, views creep by a lattice step towards the same hidden cells).
+    std::vector<Vec2> missed;
+    for (const auto& b : simulate_view(grid_, v.position, v.heading, c_.planner))
+      if (b.kind == SimulatedBeam::kUnexplored)
+        missed.push_back(v.position + (b.range_m + 0.5 * grid_.cell_m()) * Vec2(std::cos(b.angle), std::sin(b.angle)));
+    grid_.mark_unseen(missed);
     stall = gain < s_.min_gain_m2 ? stall + 1 : 0;
   }
   if (!ended) r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";

@@ -170,22 +170,56 @@ void NavGrid::stamp_near(int ix, int iy, int delta) {
 // their neighbours are addressed without bounds checks.
 void NavGrid::recheck(std::size_t i) {
   GridCell* c = &cells_[i];
-  c->flags &= ~(kStep | kInterior);
-  if (!(c->flags & kExplored)) return;
-  const std::ptrdiff_t w = width_;
-  const std::ptrdiff_t ring[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
-  bool interior = true;
-  for (const std::ptrdiff_t d : ring) interior = interior && (c[d].flags & kExplored);
-  if (interior) c->flags |= kInterior;
-  if (!(c->flags & kGround)) return;
-  const int g = c->z_min_mm;
-  bool step = false;
-  for (const std::ptrdiff_t d : ring)
-    step = step || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > step_mm_);
-  const std::ptrdiff_t k = slope_cells_;
-  for (const std::ptrdiff_t d : {k, -k, k * w, -k * w})
-    step = step || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > slope_rise_mm_);
-  if (step) c->flags |= kStep;
+  const bool was_edge = c->flags & kStepEdge;
+  c->flags &= ~(kStep | kStepEdge | kInterior);
+  bool step = false, edge = false;
+  if (c->flags & kExplored) {
+    const std::ptrdiff_t w = width_;
+    const std::ptrdiff_t ring[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    // Interior: the floor is known all around (seen, or an obstacle there): a neighbour seen only
+    // from above (the ceiling over a pit whose bottom is hidden) may be a hole.
+    bool interior = true;
+    for (const std::ptrdiff_t d : ring) interior = interior && (c[d].flags & (kHasFloor | kLowObstacle));
+    if (interior) c->flags |= kInterior;
+    if (c->flags & kGround) {
+      const int g = c->z_min_mm;
+      for (const std::ptrdiff_t d : ring)
+        edge = edge || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > step_mm_);
+      step = edge;
+      const std::ptrdiff_t k = slope_cells_;
+      for (const std::ptrdiff_t d : {k, -k, k * w, -k * w})
+        step = step || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > slope_rise_mm_);
+      if (step) c->flags |= kStep;
+      if (edge) c->flags |= kStepEdge;
+    }
+  }
+  // A step's edge keeps the robot's footprint off as an obstacle does: its centre stays a radius
+  // away, so no wheel hangs over a drop. (Cells a slope baseline away are steps, not edges.)
+  if (edge != was_edge) stamp_near(static_cast<int>(i % width_), static_cast<int>(i / width_), edge ? 1 : -1);
+}
+
+std::size_t NavGrid::mark_void(std::span<const Vec2> pts) { return mark_unexplored(pts, kVoid); }
+std::size_t NavGrid::mark_unseen(std::span<const Vec2> pts) { return mark_unexplored(pts, kUnseen); }
+
+std::size_t NavGrid::mark_unexplored(std::span<const Vec2> pts, GridFlag flag) {
+  if (pts.empty()) return 0;
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  std::size_t usable = 0;
+  for (const Vec2& p : pts)
+    if (p.allFinite() && p.cwiseAbs().maxCoeff() < 1e7) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), ++usable;
+  if (usable == 0) return 0;
+  grow_to(lo, hi);
+  std::size_t marked = 0;
+  for (const Vec2& p : pts) {
+    if (!(p.allFinite() && p.cwiseAbs().maxCoeff() < 1e7)) continue;
+    const auto c = cell_of(p);
+    if (!c) continue;
+    GridCell& cell = cells_[index(c->x(), c->y())];
+    if (cell.flags & (kExplored | flag)) continue;
+    cell.flags |= flag;
+    ++marked;
+  }
+  return marked;
 }
 
 InsertStats NavGrid::insert(const PointCloud& pc) {

@@ -17,7 +17,10 @@ int beams_per_turn(const NbvSettings& s) { return static_cast<int>(std::lround(3
 bool multiple_of(double a, double b) { return std::abs(a / b - std::round(a / b)) < 1e-9; }
 
 // What ends a beam in a cell: 0 nothing, 1 a known surface (wall, or an obstacle reaching the
-// scan plane), 2 the unknown.
+// scan plane), 2 the unknown; 3 is void (looked into, nothing there): the beam goes on, and the
+// unknown beyond a void is void too (beyond the edge of the floor the scanner saw nothing, and
+// the far rays of a scan are too sparse to mark every cell). An unseen cell (a view aimed at it
+// and missed: hidden in 3D) lets the beam go on to what lies beyond.
 template <class CodeAt>
 SimulatedBeam trace(const NavGrid& g, const Eigen::Vector2i& from, double angle, double max_range_m, CodeAt code) {
   SimulatedBeam b;
@@ -31,6 +34,7 @@ SimulatedBeam trace(const NavGrid& g, const Eigen::Vector2i& from, double angle,
   const double stx = std::abs(dx) > 1e-12 ? 1.0 / std::abs(dx) : inf;
   const double sty = std::abs(dy) > 1e-12 ? 1.0 / std::abs(dy) : inf;
   double tx = 0.5 * stx, ty = 0.5 * sty;
+  bool in_void = false;
   while (true) {
     double t;
     if (tx < ty) {
@@ -43,6 +47,14 @@ SimulatedBeam trace(const NavGrid& g, const Eigen::Vector2i& from, double angle,
       return b;
     }
     const int c = g.contains(x, y) ? code(x, y) : 2;
+    if (c == 3) {
+      in_void = true;
+      continue;
+    }
+    if (c == 2 && in_void) {
+      b.range_m = max_range_m;
+      return b;
+    }
     if (c) {
       b.kind = c == 1 ? SimulatedBeam::kWall : SimulatedBeam::kUnexplored;
       b.range_m = t * g.cell_m();
@@ -53,7 +65,7 @@ SimulatedBeam trace(const NavGrid& g, const Eigen::Vector2i& from, double angle,
 
 int code_of(const NavGrid& g, int x, int y, const NbvSettings& s) {
   const GridCell& c = g.cell(x, y);
-  if (!(c.flags & kExplored)) return 2;
+  if (!(c.flags & kExplored)) return (c.flags & kVoid) ? 3 : (c.flags & kUnseen) ? 0 : 2;
   if (c.flags & kWall) return 1;
   if (s.obstacles_stop_beams && (c.flags & kLowObstacle) &&
       c.z_max_mm * 1e-3 >= g.settings().floor_z_m + s.scan_height_m)

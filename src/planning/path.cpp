@@ -30,11 +30,19 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
     if (d > dist_[i]) continue;
     ++reached_;
     const int x = i % w, y = i / w;
+    // From an undrivable cell (the robot stands too close to something just seen) the search may
+    // go on through obstacle-free ground, for at most the inflation radius, until it reaches
+    // drivable cells: the way out. Drivable cells lead only to drivable cells.
+    const bool escaping = !g.is_drivable(x, y) && d < static_cast<float>(g.settings().robot_radius_m);
+    auto passable = [&](int cx, int cy) {
+      return g.is_drivable(cx, cy) ||
+             (escaping && g.is_ground(cx, cy) && !g.is_step(cx, cy) && !g.has_low_obstacle(cx, cy));
+    };
     for (int k = 0; k < 8; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
-      if (!g.is_drivable(nx, ny)) continue;
-      // A diagonal step must not cut the corner of an undrivable cell.
-      if (k >= 4 && (!g.is_drivable(x + dx[k], y) || !g.is_drivable(x, y + dy[k]))) continue;
+      if (!passable(nx, ny)) continue;
+      // A diagonal step must not cut the corner of an impassable cell.
+      if (k >= 4 && (!passable(x + dx[k], y) || !passable(x, y + dy[k]))) continue;
       const std::int32_t j = static_cast<std::int32_t>(g.index(nx, ny));
       const float nd = d + (k < 4 ? cm : diag);
       if (nd < dist_[j]) {

@@ -1,5 +1,7 @@
 #include "gridnbv/world/floorplan.hpp"
 
+#include "gridnbv/core/raster_distance.hpp"
+
 #include <stb_image.h>
 
 #include <algorithm>
@@ -219,26 +221,6 @@ std::vector<Gap> find_door_gaps(const OccupancyPlan& p, const FloorPlanSettings&
   return gaps;
 }
 
-// Chamfer (3-4) distance to the nearest cell of `seed`, in thirds of a cell.
-std::vector<int> chamfer_distance(const Mask& seed, int w, int h) {
-  const int inf = std::numeric_limits<int>::max() / 2;
-  std::vector<int> d(seed.size(), inf);
-  for (std::size_t i = 0; i < d.size(); ++i)
-    if (seed[i]) d[i] = 0;
-  auto relax = [&](int c, int r, int dc, int dr, int cost) {
-    const int cc = c + dc, rr = r + dr;
-    if (cc < 0 || rr < 0 || cc >= w || rr >= h) return;
-    int& a = d[static_cast<std::size_t>(r) * w + c];
-    a = std::min(a, d[static_cast<std::size_t>(rr) * w + cc] + cost);
-  };
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c)
-      relax(c, r, -1, 0, 3), relax(c, r, 0, -1, 3), relax(c, r, -1, -1, 4), relax(c, r, 1, -1, 4);
-  for (int r = h - 1; r >= 0; --r)
-    for (int c = w - 1; c >= 0; --c)
-      relax(c, r, 1, 0, 3), relax(c, r, 0, 1, 3), relax(c, r, 1, 1, 4), relax(c, r, -1, 1, 4);
-  return d;
-}
 
 // Free cells connected to the plan's border through free cells are outside the building (unknown
 // cells of a SLAM map do not connect: they were never seen). Gaps in walls narrower
@@ -268,7 +250,10 @@ Mask inside_mask(const OccupancyPlan& p, const std::vector<int>& wall_dist, doub
     if (r > 0) seed(c, r - 1, false);
     if (r + 1 < h) seed(c, r + 1, false);
   }
-  const auto grown = chamfer_distance(flood, w, h);
+  // Grown back through free cells only: across a wall it would eat into the building.
+  Mask free(p.cells.size(), 0);
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = p.cells[i] == OccupancyPlan::kFree;
+  const auto grown = geodesic_distance(flood, free, w, h, r3);
   Mask inside(p.cells.size(), 0);
   for (std::size_t i = 0; i < inside.size(); ++i)
     inside[i] = p.cells[i] == OccupancyPlan::kFree && grown[i] > r3;

@@ -3,9 +3,12 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/io/image.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
+#include "gridnbv/world/floorplan.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/world_spec.hpp"
+#include "test_util.hpp"
 
 namespace gridnbv {
 namespace {
@@ -86,6 +89,24 @@ TEST(Explorer, StepLimitEndsTheMission) {
   EXPECT_NE(r.finish_reason.find("step limit"), std::string::npos) << r.finish_reason;
 }
 
+// Views that add (by this setting) nothing: each region stalls at once, the door is crossed,
+// and after the second room the mission ends on the stall rule though views still rate well.
+TEST(Explorer, ViewsAddingLittleEverywhereEndTheMission) {
+  Config c;
+  c.explorer.min_gain_m2 = 1e6;
+  c.explorer.stall_views = 1;
+  c.explorer.finish_stall_views = 1;
+  c.explorer.min_quality = 0.0;  // every reachable view is still worth it
+  Mission m(two_rooms(), c);
+  SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  const MissionResult r = Explorer(robot, m.c).run();
+  EXPECT_TRUE(r.finished) << r.finish_reason;
+  EXPECT_NE(r.finish_reason.find("added little"), std::string::npos) << r.finish_reason;
+  EXPECT_EQ(r.regions.size(), 2u);  // the door was still crossed
+  c.explorer.finish_stall_views = 0;
+  EXPECT_THROW(c.explorer.validate(), Error);
+}
+
 // A robot whose every drive ends in a collision.
 class BumpingRobot : public SimulatedRobot {
  public:
@@ -156,6 +177,34 @@ TEST(Coverage, ReferenceOfTheLab) {
   EXPECT_FALSE(cov.reachable({19.0, 1.0}));   // below the step
   EXPECT_FALSE(cov.reachable({25.0, 1.0}));   // outside
   EXPECT_GT(cov.wall_samples(), 10000u);
+}
+
+// A plan drawn in outlines, 1 px (4.55 cm, thinner than a coverage cell) wide: a room with a
+// hollow pillar. Neither the pillar's inside nor a wall line counts as reachable floor.
+TEST(Coverage, ThinOutlineWallsAreNotFloor) {
+  test::TempDir tmp;
+  ImageRgb img(120, 80);
+  auto rect = [&](int c0, int r0, int c1, int r1) {
+    for (int c = c0; c <= c1; ++c) img.set(c, r0, {0, 0, 0}), img.set(c, r1, {0, 0, 0});
+    for (int r = r0; r <= r1; ++r) img.set(c0, r, {0, 0, 0}), img.set(c1, r, {0, 0, 0});
+  };
+  rect(5, 5, 114, 74);   // the room
+  rect(60, 30, 90, 50);  // a pillar of 1.4 m x 0.9 m, drawn hollow
+  write_png(tmp.file("plan.png"), img);
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.0455;
+  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const RayCaster rc(w.mesh);
+  const double mpp = s.meters_per_pixel;
+  auto at = [&](double col, double row) { return Vec2((col + 0.5) * mpp, (79 - row + 0.5) * mpp); };
+  const CoverageReference cov(w, rc, Pose2{at(30, 40).x(), at(30, 40).y(), 0.0});
+  EXPECT_TRUE(cov.reachable(at(30, 40)));
+  EXPECT_TRUE(cov.reachable(at(55, 40)));   // beside the pillar
+  EXPECT_FALSE(cov.reachable(at(75, 40)));  // inside it
+  EXPECT_FALSE(cov.reachable(at(75, 33)));
+  // The room's inside less its walls and the pillar: 108 x 68 px less 31 x 21 px, within 10 %.
+  const double expected = (108.0 * 68.0 - 31.0 * 21.0) * mpp * mpp;
+  EXPECT_NEAR(cov.reachable_floor_m2(), expected, 0.1 * expected);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "gridnbv/core/error.hpp"
@@ -86,6 +87,34 @@ TEST(Planning, BeamsEndAtWallsAndUnexploredCellsAtTheRightRange) {
   EXPECT_NEAR(beams.front().range_m, 2.025, 0.026);
   EXPECT_EQ(beams.back().kind, SimulatedBeam::kWall);
   EXPECT_NEAR(beams.back().range_m, 4.0 - 2.025, 0.026);
+}
+
+// The east part was looked into and returned nothing (it is outside, past an open end): beams
+// pass its void cells, neither they nor the unknown beyond them draw a view, and the grid grew
+// to hold the marks.
+TEST(Planning, VoidCellsDoNotDrawViews) {
+  NavGrid g = half_known_room();
+  std::vector<Vec2> crossings;
+  for (double x = 4.025; x < 6.0; x += 0.05)  // a 2 m band; the unknown beyond it is void too
+    for (double y = -4.5; y < 8.5; y += 0.05) crossings.emplace_back(x, y);
+  const std::size_t marked = g.mark_void(crossings);
+  EXPECT_GT(marked, 1000u);
+  EXPECT_EQ(g.mark_void(crossings), 0u);  // marked once
+  EXPECT_TRUE(g.is_void(cell(g, 5.0, 2.0).x(), cell(g, 5.0, 2.0).y()));
+  EXPECT_FALSE(g.is_void(cell(g, 2.0, 2.0).x(), cell(g, 2.0, 2.0).y()));  // explored stays explored
+  EXPECT_TRUE(g.cell_of({5.9, 8.4}).has_value());
+  const auto east = simulate_view(g, {2.0, 2.0}, 0.0);
+  for (const auto& b : east) EXPECT_NE(b.kind, SimulatedBeam::kUnexplored);
+  // A point seen later in a void cell makes it explored, no longer void.
+  PointCloud later;
+  later.points.emplace_back(5.025f, 2.025f, 0.0f);
+  g.insert(later);
+  EXPECT_FALSE(g.is_void(cell(g, 5.025, 2.025).x(), cell(g, 5.025, 2.025).y()));
+  // Bad marks are ignored, not grown to.
+  const int w = g.width();
+  const std::vector<Vec2> wild = {Vec2(std::nan(""), 0.0), Vec2(1e9, 0.0)};
+  EXPECT_EQ(g.mark_void(wild), 0u);
+  EXPECT_EQ(g.width(), w);
 }
 
 TEST(Planning, ShortestPathGoesAroundAWallInCollisionFreeSegments) {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gridnbv/grid/nav_grid.hpp"
+#include "gridnbv/io/image.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "gridnbv/world/world.hpp"
 
@@ -11,8 +12,8 @@ namespace gridnbv {
 // Ground-truth references for coverage (simulation only):
 // - the reachable floor: 5 cm cells whose floor lies at the main floor's level with nothing in the
 //   column up to robot height, inside the building (floor plans: their inside mask), that the
-//   robot's footprint can reach from the start (the floor
-//   eroded by the radius, flooded from the start, grown back by the radius);
+//   robot's footprint can reach from the start (the floor eroded by the radius, flooded from the
+//   start, grown back by the radius across floor only, never through a wall);
 // - wall and furniture surface: vertical faces sampled every 5 cm, kept where they are exposed
 //   (no other surface within 10 cm in front) and face a reachable floor cell 0.3 m in front.
 struct CoverageSettings {
@@ -38,6 +39,9 @@ class CoverageReference {
     return samples_.empty() ? 0.0 : static_cast<double>(covered_count_) / static_cast<double>(samples_.size());
   }
   bool reachable(const Vec2& p) const;
+  // The reachable floor seen from above, one pixel per 5 cm cell, x right and y up: explored in
+  // green, missed in red, the rest of the world grey (where an exploration fell short).
+  ImageRgb render(const NavGrid& grid) const;
 
  private:
   CoverageSettings s_;

@@ -79,7 +79,7 @@ class Explorer {
 
  private:
   Pose2 estimate() const;
-  void scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb);
+  double scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb);
   void event(Mode mode, const std::string& type, const std::string& detail);
   bool drive(const std::vector<Vec2>& waypoints, double heading, Mode mode, const std::function<void(const StepView&)>& cb);
   void fast_room_scan(bool first_taken, const std::function<void(const StepView&)>& cb);
@@ -94,6 +94,7 @@ class Explorer {
   MissionResult r_;
   int step_ = 0;
   double since_scan_m_ = 0.0;
+  int stall_all_ = 0;  // depth images in a row, of any kind and anywhere, adding less than min_gain_m2
   RegionType region_ = RegionType::kRoom;
   std::vector<Vec2> crossed_doors_;
   std::vector<Vec2> failed_doors_;

@@ -9,6 +9,8 @@ struct ExplorerSettings {
   int max_steps = 400;                // every mission ends
   int stall_views = 4;                // views in a row adding less than min_gain_m2: the region is done
   double min_gain_m2 = 0.5;
+  int finish_stall_views = 12;        // depth images in a row adding less than min_gain_m2, in any
+                                      // region: with no new room left, the mission is done
   double min_quality = 5.0;           // views rated lower are not worth the drive
   std::string pose_source = "ground_truth";  // ground_truth (simulation) or odometry
   double door_clearance_m = 0.7;      // a door is approached and left this far from its centre

@@ -52,7 +52,11 @@ enum GridFlag : std::uint16_t {
   kGround = 1 << 4,        // indirect: a ground-level point and no low obstacle
   kStep = 1 << 5,          // indirect: ground differing from a neighbour by a step, or too steep
   kHasFloor = 1 << 6,      // the lowest point is at ground level
-  kInterior = 1 << 7,      // all 8 neighbours explored (no hole to fall into next to it)
+  kInterior = 1 << 7,      // floor (or an obstacle) seen in all 8 neighbours: no hole next to it
+  kVoid = 1 << 8,          // unexplored, but looked at: a ray crossed the floor level here and
+                           // returned nothing (outside the building, beyond a window, a shaft)
+  kStepEdge = 1 << 9,      // a step against an 8-neighbour (its edge; kStep also covers slopes)
+  kUnseen = 1 << 10,       // unexplored, though a view was taken to see it: hidden in 3D
   kTouched = 1 << 14,      // scratch during insertion
   kRecheck = 1 << 15,      // scratch during insertion
 };
@@ -72,7 +76,14 @@ class NavGrid {
   // Inserts points in the world frame (no-returns are skipped). Only the cells the points fall in
   // and their neighbours are re-evaluated (Sec. II, incremental).
   InsertStats insert(const PointCloud& world_points);
-  // Clears and inserts all clouds again (after a loop closure moved their poses).
+  // Marks where rays without a return crossed the floor level (world xy): nothing is there to
+  // see, so no view should be chosen to look at it again. Explored cells stay as they are; the
+  // grid grows to hold the marks. Returns the cells newly marked. (Beyond the paper.)
+  std::size_t mark_void(std::span<const Vec2> floor_crossings);
+  // Marks unexplored cells a view was chosen to see and did not (hidden in 3D: behind clutter,
+  // under furniture): the next views' beams pass them, so no view aims at them again.
+  std::size_t mark_unseen(std::span<const Vec2> cells);
+  // Clears and inserts all clouds again (after a loop closure moved their poses); void marks go.
   void rebuild(std::span<const PointCloud> world_clouds);
   void clear();
   // Grows the grid now to cover [lo, hi] (plus the margin), e.g. a building's known extent, so
@@ -93,7 +104,7 @@ class NavGrid {
   }
   const GridCell& cell(int ix, int iy) const { return cells_[index(ix, iy)]; }
   const std::vector<GridCell>& cells() const { return cells_; }
-  // Low-obstacle cells within robot_radius_m of the cell.
+  // Low-obstacle and step cells within robot_radius_m of the cell.
   std::uint16_t near_count(int ix, int iy) const { return near_[index(ix, iy)]; }
 
   bool has(int ix, int iy, GridFlag f) const { return contains(ix, iy) && (cell(ix, iy).flags & f); }
@@ -103,12 +114,14 @@ class NavGrid {
   bool is_wall(int ix, int iy) const { return has(ix, iy, kWall); }
   bool is_ground(int ix, int iy) const { return has(ix, iy, kGround); }
   bool is_step(int ix, int iy) const { return has(ix, iy, kStep); }
+  bool is_void(int ix, int iy) const { return has(ix, iy, kVoid) && !is_explored(ix, iy); }
+  bool is_unseen(int ix, int iy) const { return has(ix, iy, kUnseen) && !is_explored(ix, iy); }
   // No obstacle in the cell, but a low obstacle within the robot's radius (Sec. II).
   bool is_near_obstacle(int ix, int iy) const {
     return contains(ix, iy) && near_[index(ix, iy)] > 0 && !(cell(ix, iy).flags & kLowObstacle);
   }
-  // Where the robot's centre may go: ground, no step or steep slope, no low obstacle within the
-  // robot's radius, no unexplored neighbour (a hole it could fall into).
+  // Where the robot's centre may go: ground, no step or steep slope, no low obstacle or step
+  // within the robot's radius, no neighbour whose floor is unseen (a hole it could fall into).
   bool is_drivable(int ix, int iy) const {
     if (!contains(ix, iy)) return false;
     const GridCell& c = cell(ix, iy);
@@ -128,6 +141,7 @@ class NavGrid {
 
  private:
   void grow_to(const Vec2& lo, const Vec2& hi);
+  std::size_t mark_unexplored(std::span<const Vec2> pts, GridFlag flag);
   void classify(GridCell& c) const;
   void recheck(std::size_t i);
   void stamp_near(int ix, int iy, int delta);

@@ -12,8 +12,9 @@ namespace gridnbv {
 // straight segments by testing direct lines for collisions.
 class PathField {
  public:
-  // Searches from the cell holding `start`. The start cell itself may be undrivable (the robot
-  // stands a little too close to something): the search leaves it to any drivable neighbour.
+  // Searches from the cell holding `start`. The start may be undrivable (the robot stands a
+  // little too close to something just seen): the search then leaves it through obstacle-free
+  // ground until it reaches drivable cells.
   PathField(const NavGrid& grid, const Vec2& start);
 
   bool start_in_grid() const { return start_ok_; }

@@ -1,0 +1,57 @@
+#include "gridnbv/core/raster_distance.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <queue>
+
+namespace gridnbv {
+
+std::vector<int> chamfer_distance(const std::vector<std::uint8_t>& seed, int w, int h) {
+  const int inf = std::numeric_limits<int>::max() / 2;
+  std::vector<int> d(seed.size(), inf);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (seed[i]) d[i] = 0;
+  auto relax = [&](int c, int r, int dc, int dr, int cost) {
+    const int cc = c + dc, rr = r + dr;
+    if (cc < 0 || rr < 0 || cc >= w || rr >= h) return;
+    int& a = d[static_cast<std::size_t>(r) * w + c];
+    a = std::min(a, d[static_cast<std::size_t>(rr) * w + cc] + cost);
+  };
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      relax(c, r, -1, 0, 3), relax(c, r, 0, -1, 3), relax(c, r, -1, -1, 4), relax(c, r, 1, -1, 4);
+  for (int r = h - 1; r >= 0; --r)
+    for (int c = w - 1; c >= 0; --c)
+      relax(c, r, 1, 0, 3), relax(c, r, 0, 1, 3), relax(c, r, 1, 1, 4), relax(c, r, -1, 1, 4);
+  return d;
+}
+
+std::vector<int> geodesic_distance(const std::vector<std::uint8_t>& seed, const std::vector<std::uint8_t>& passable,
+                                   int w, int h, int limit) {
+  const int far = std::numeric_limits<int>::max() / 2;
+  std::vector<int> d(seed.size(), far);
+  using Item = std::pair<int, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  for (std::size_t i = 0; i < seed.size(); ++i)
+    if (seed[i]) d[i] = 0, q.push({0, i});
+  while (!q.empty()) {
+    const auto [di, i] = q.top();
+    q.pop();
+    if (di > d[i] || (di > 0 && !passable[i])) continue;  // entered, not passed
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
+        const int nd = di + (dx != 0 && dy != 0 ? 4 : 3);
+        if (nd > limit || nd >= d[j]) continue;
+        d[j] = nd;
+        q.push({nd, j});
+      }
+  }
+  return d;
+}
+
+}  // namespace gridnbv
