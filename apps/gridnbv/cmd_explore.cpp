@@ -155,7 +155,7 @@ void register_explore(CLI::App& app) {
                      {"wall_samples", cov.wall_samples()}};
     s["regions"] = nlohmann::json::array();
     for (const auto& r : result.regions)
-      s["regions"].push_back({{"type", r.type}, {"spot", {r.spot.x(), r.spot.y()}}, {"no_return_share", r.no_return_share}, {"scans", r.scans}});
+      s["regions"].push_back({{"type", r.type}, {"spot", {r.spot.x(), r.spot.y()}}, {"no_return_share", r.no_return_share}, {"scans", r.scans}, {"area_m2", r.area_m2}});
     s["doors_found"] = find_doors(ex.grid(), c.doors).size();
     s["collisions"] = result.collisions;
     s["leftovers"] = nlohmann::json::array();

@@ -443,6 +443,13 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
   r_.modes.push_back({to_string(Mode::kFinished), 0});
   event(Mode::kFinished, "finish", r_.finish_reason);
   explain_leftovers();
+  {
+    const RegionMap regions = segment_regions(grid_, find_doors(grid_, c_.doors));
+    for (auto& rec : r_.regions)
+      if (const auto c = grid_.cell_of(rec.spot); c && regions.at(c->x(), c->y()) >= 0)
+        for (const auto& reg : regions.regions)
+          if (reg.id == regions.at(c->x(), c->y())) rec.area_m2 = reg.area_m2;
+  }
   r_.mission_time_s = robot_.clock_s();
   r_.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r_;

@@ -166,7 +166,7 @@ void NavGrid::stamp_near(int ix, int iy, int delta) {
 
 // Indirect attributes that depend on neighbours: steps and slopes (Sec. II, last paragraph) and
 // whether an unexplored cell (a possible hole) lies next to the cell.
-// Explored cells lie at least grow_margin_m (more than the slope baseline) inside the grid, so
+// Rechecked cells lie at least a slope baseline and two cells inside the grid (insert's guard), so
 // their neighbours are addressed without bounds checks.
 void NavGrid::recheck(std::size_t i) {
   GridCell* c = &cells_[i];
@@ -246,8 +246,13 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     cells = cells_.data();
   };
   refresh();
-  // A point outside the grid grows it once to hold all the points still to come, and the cells
-  // already touched are re-addressed; so there is no separate bounds pass in the common case.
+  // A touched cell marks cells a slope baseline away for a recheck, which reads as far again: so
+  // every touched cell lies at least `guard` cells inside the grid, and the offsets need no bounds
+  // checks. A point outside the grid or within the guard band of its edge grows it once to hold
+  // all the points still to come (plus the band and the margin), and the cells already touched
+  // are re-addressed; so there is no separate bounds pass in the common case.
+  const float guard = static_cast<float>(2 * slope_cells_ + 2);
+  const double guard_m = guard * s_.cell_m;
   auto grow_for_rest = [&](std::size_t from) {
     constexpr float inf = std::numeric_limits<float>::infinity();
     float x0 = inf, y0 = inf, x1 = -inf, y1 = -inf;
@@ -258,7 +263,7 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     }
     const Vec2 old_origin = origin_;
     const std::uint32_t old_w = w;
-    grow_to(Vec2(x0, y0), Vec2(x1, y1));
+    grow_to(Vec2(x0 - guard_m, y0 - guard_m), Vec2(x1 + guard_m, y1 + guard_m));
     const long long dx = std::llround((old_origin.x() - origin_.x()) / s_.cell_m);
     const long long dy = std::llround((old_origin.y() - origin_.y()) / s_.cell_m);
     for (std::size_t k = 0; k < n_before; ++k) {
@@ -273,7 +278,7 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     ++st.points;
     const Vec3f& p = pc.points[i];
     const float fx = (p.x() - ox) * inv, fy = (p.y() - oy) * inv;
-    if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(w) && fy < static_cast<float>(h))) {
+    if (!(fx >= guard && fy >= guard && fx < static_cast<float>(w) - guard && fy < static_cast<float>(h) - guard)) {
       grow_for_rest(i);
       --st.points, --i;  // this point again, in the grown grid
       continue;
@@ -293,7 +298,7 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
   if (n_before == 0) return st;
 
   // Re-read the touched cells; a change of a cell's ground marks its neighbours (and the cells a
-  // slope baseline away) for a recheck. Touched cells lie a grow margin inside the grid, so the
+  // slope baseline away) for a recheck. Touched cells lie the guard band inside the grid, so the
   // offsets need no bounds checks; marked cells are then swept in memory order.
   const std::int64_t sw = width_, sk = slope_cells_;
   const std::int64_t around[13] = {-sw - 1, -sw, -sw + 1, -1, 0, 1, sw - 1, sw, sw + 1, sk, -sk, sk * sw, -sk * sw};

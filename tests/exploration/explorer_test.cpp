@@ -58,6 +58,10 @@ TEST(Explorer, TwoRoomsEndToEnd) {
   EXPECT_EQ(r.regions[0].type, "room");
   EXPECT_EQ(r.regions[1].type, "room");
   EXPECT_GT(r.regions[1].spot.x(), 4.0);  // the second ring is in the second room
+  for (const auto& reg : r.regions) {      // 4 m x 4 m rooms less their walls
+    EXPECT_GT(reg.area_m2, 10.0);
+    EXPECT_LT(reg.area_m2, 16.5);
+  }
   EXPECT_GE(cov.floor_coverage(ex.grid()), 0.9);
   EXPECT_EQ(r.scans, static_cast<int>(r.trajectory.size()));
   EXPECT_GT(r.mission_time_s, r.scans * m.c.scanner.scan_duration_s);  // scanning plus travel

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -188,6 +189,24 @@ TEST(NavGrid, GrowsWithDataAndRefusesUnboundedGrowth) {
   nr.points = {Vec3f(100, 100, 0)};
   nr.returned = {0};
   EXPECT_EQ(g.insert(nr).points, 0u);
+}
+
+// A point inside the grid but in its outermost cells (the grid grew for something else, say void
+// marks) must still find every cell a recheck reads inside the grid: it grows the grid.
+TEST(NavGrid, PointsAtTheGridsEdgeGrowIt) {
+  NavGrid g;
+  PointCloud c;
+  fill(c, 0, 0, 1, 1, {0.0});
+  g.insert(c);
+  for (const Vec2& corner : {g.cell_center(0, 0), g.cell_center(g.width() - 1, g.height() - 1)}) {
+    PointCloud edge;
+    edge.points.emplace_back(static_cast<float>(corner.x()), static_cast<float>(corner.y()), 0.0f);
+    edge.points.emplace_back(static_cast<float>(corner.x()), static_cast<float>(corner.y()), 0.5f);
+    EXPECT_TRUE(g.insert(edge).grew);
+    const auto p = at(g, corner.x(), corner.y());
+    EXPECT_GE(std::min({p.x(), p.y(), g.width() - 1 - p.x(), g.height() - 1 - p.y()}), 12);
+    EXPECT_TRUE(g.has_low_obstacle(p.x(), p.y()));
+  }
 }
 
 TEST(NavGrid, SixteenBytesPerCell) {

@@ -27,6 +27,7 @@ struct RegionRecord {
   Vec2 spot = Vec2::Zero();
   double no_return_share = 0.0;
   int scans = 0;
+  double area_m2 = 0.0;  // at the end: the explored region (walls and doors bound it) holding spot
 };
 
 struct ModeSpan {
