@@ -8,7 +8,26 @@ namespace {
 
 using namespace gridnbv;
 
+// As a robot's loop takes images: into one DepthImage whose buffers are reused.
 void BM_ScanLab(benchmark::State& state) {
+  const World lab = load_world("builtin:lab");
+  const RayCaster rc(lab.mesh);
+  const RosiScanner sc;
+  const Iso3 T = sc.sensor_pose(*lab.start);
+  std::uint64_t seed = 0;
+  DepthImage img;
+  for (auto _ : state) {
+    sc.scan_into(img, rc, T, ++seed);
+    benchmark::DoNotOptimize(img.cloud.points.data());
+  }
+  state.counters["beams"] = 64800;
+  state.counters["beams_per_s"] = benchmark::Counter(64800.0 * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ScanLab)->Unit(benchmark::kMillisecond);
+
+// A new DepthImage each time: its 2.5 MB of fresh pages are faulted in on every image (on this
+// VM that costs more than the rays).
+void BM_ScanLabFreshImage(benchmark::State& state) {
   const World lab = load_world("builtin:lab");
   const RayCaster rc(lab.mesh);
   const RosiScanner sc;
@@ -18,10 +37,8 @@ void BM_ScanLab(benchmark::State& state) {
     DepthImage img = sc.scan(rc, T, ++seed);
     benchmark::DoNotOptimize(img.cloud.points.data());
   }
-  state.counters["beams"] = 64800;
-  state.counters["beams_per_s"] = benchmark::Counter(64800.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ScanLab)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanLabFreshImage)->Unit(benchmark::kMillisecond);
 
 // The bare rays alone (no noise, no depth image), for comparison with Embree's own figure.
 void BM_RaysLab(benchmark::State& state) {

@@ -53,16 +53,24 @@ Iso3 RosiScanner::sensor_pose(const Pose2& base, double floor_z) const {
 
 DepthImage RosiScanner::scan(const RayCaster& world, const Iso3& T_world_sensor, std::uint64_t seed,
                              double stamp_s) const {
+  DepthImage img;
+  scan_into(img, world, T_world_sensor, seed, stamp_s);
+  return img;
+}
+
+void RosiScanner::scan_into(DepthImage& img, const RayCaster& world, const Iso3& T_world_sensor, std::uint64_t seed,
+                            double stamp_s) const {
   const std::size_t n = dirs_.size();
   const Eigen::Matrix3f R = T_world_sensor.linear().cast<float>();
   const Vec3f origin = T_world_sensor.translation().cast<float>();
-  std::vector<Vec3f> world_dirs(n);
+  thread_local std::vector<Vec3f> world_dirs;
+  thread_local std::vector<float> t;
+  world_dirs.resize(n);
+  t.resize(n);
   for (std::size_t k = 0; k < n; ++k) world_dirs[k] = R * dirs_[k];
-  std::vector<float> t(n);
   const float max_r = static_cast<float>(s_.max_range_m);
   world.cast(origin, world_dirs.data(), n, max_r, t.data());
 
-  DepthImage img;
   img.lines = s_.lines;
   img.beams = s_.beams_per_line;
   img.T_world_sensor = T_world_sensor;
@@ -75,6 +83,7 @@ DepthImage RosiScanner::scan(const RayCaster& world, const Iso3& T_world_sensor,
   c.returned.resize(n);
   c.line = line_;
   c.beam = beam_;
+  c.intensity.clear();
   Rng rng(seed);
   const double sigma = s_.range_noise_sigma_m;
   for (std::size_t k = 0; k < n; ++k) {
@@ -87,7 +96,6 @@ DepthImage RosiScanner::scan(const RayCaster& world, const Iso3& T_world_sensor,
     c.range_m[k] = r;
     c.returned[k] = ret ? 1 : 0;
   }
-  return img;
 }
 
 }  // namespace gridnbv

@@ -89,6 +89,14 @@ TEST(Rosi, NoiseIsGaussianWithTheSetSigmaAndSeeded) {
   const DepthImage a = sc.scan(rc, T, 7), b = sc.scan(rc, T, 7), c = sc.scan(rc, T, 8);
   EXPECT_EQ(a.cloud.range_m, b.cloud.range_m);
   EXPECT_NE(a.cloud.range_m, c.cloud.range_m);
+  // Into a reused image (one that held another scan): the same image.
+  DepthImage reused = c;
+  reused.cloud.intensity.assign(reused.cloud.size(), 1.0f);
+  sc.scan_into(reused, rc, T, 7);
+  EXPECT_EQ(reused.cloud.range_m, a.cloud.range_m);
+  EXPECT_EQ(reused.cloud.returned, a.cloud.returned);
+  EXPECT_EQ(reused.cloud.line, a.cloud.line);
+  EXPECT_TRUE(reused.cloud.intensity.empty());
   double sum = 0, sum2 = 0;
   for (std::size_t k = 0; k < a.cloud.size(); ++k) {
     const Vec3 d = T.linear() * sc.directions()[k].cast<double>();

@@ -45,6 +45,10 @@ class RosiScanner {
   // with their estimate.
   DepthImage scan(const RayCaster& world, const Iso3& T_world_sensor, std::uint64_t seed,
                   double stamp_s = 0.0) const;
+  // The same into `out`, reusing its buffers (and per-thread scratch): a loop taking image after
+  // image allocates nothing after the first (fresh pages cost more than the rays on some VMs).
+  void scan_into(DepthImage& out, const RayCaster& world, const Iso3& T_world_sensor, std::uint64_t seed,
+                 double stamp_s = 0.0) const;
   // The sensor pose of a robot standing at `base` on a floor at height floor_z.
   Iso3 sensor_pose(const Pose2& base, double floor_z = 0.0) const;
 
