@@ -429,14 +429,15 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
       ended = true;
       break;
     }
-    const double gain = scan(mode, &d, cb);
-    // The unexplored cells this view aimed at and did not see are hidden in 3D: no view aims at
-    // them again (without this, views creep by a lattice step towards the same hidden cells).
-    std::vector<Vec2> missed;
+    // The unexplored cells this view aims at (its beams' ends, as rated) ...
+    std::vector<Vec2> aimed;
     for (const auto& b : simulate_view(grid_, v.position, v.heading, c_.planner))
       if (b.kind == SimulatedBeam::kUnexplored)
-        missed.push_back(v.position + (b.range_m + 0.5 * grid_.cell_m()) * Vec2(std::cos(b.angle), std::sin(b.angle)));
-    grid_.mark_unseen(missed);
+        aimed.push_back(v.position + (b.range_m + 0.5 * grid_.cell_m()) * Vec2(std::cos(b.angle), std::sin(b.angle)));
+    const double gain = scan(mode, &d, cb);
+    // ... and did not see are hidden in 3D: no view aims at them again (without this, views creep
+    // by a lattice step towards the same hidden cells). mark_unseen leaves explored cells alone.
+    grid_.mark_unseen(aimed);
     stall = gain < s_.min_gain_m2 ? stall + 1 : 0;
   }
   if (!ended) r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
