@@ -109,7 +109,7 @@ TEST(Cli, ExploreWritesEveryProduct) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("step "), std::string::npos);  // progress lines
   for (const char* f : {"e/summary.json", "e/model.ply", "e/map.pgm", "e/map.yaml", "e/trajectory.csv", "e/events.jsonl",
-                        "e/explore.gif", "e/grid.gnbv", "e/steps/001.png"})
+                        "e/explore.gif", "e/grid.gnbv", "e/coverage.png", "e/steps/001.png"})
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
   const auto s = nlohmann::json::parse(std::ifstream(tmp.file("e/summary.json")));
   for (const char* k : {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans", "path_length_m",
@@ -117,6 +117,8 @@ TEST(Cli, ExploreWritesEveryProduct) {
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_FALSE(s["finished"].get<bool>());  // three steps are not enough: the step limit ended it
   EXPECT_EQ(s["coverage_curve"].size(), s["scans"].get<std::size_t>());
+  for (const auto& reg : s["regions"]) EXPECT_TRUE(reg.contains("type") && reg.contains("area_m2") && reg.contains("scans"));
+  EXPECT_TRUE(s["coverage"].contains("floor") && s["coverage"].contains("walls"));
   // A start inside a wall is refused.
   const CliRun bad = run_cli("explore --world builtin:lab --start 0,0,0 --out " + tmp.file("f"));
   EXPECT_NE(bad.code, 0);
