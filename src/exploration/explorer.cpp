@@ -84,7 +84,6 @@ void Explorer::event(Mode mode, const std::string& type, const std::string& deta
 }
 
 double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb) {
-  const std::size_t explored_before = grid_.count(kExplored);
   DepthImage img = robot_.take_depth_image();
   const Pose2 est = estimate();
   img.T_world_sensor = to_iso3(est, c_.grid.floor_z_m) * robot_.T_base_sensor();
@@ -106,7 +105,7 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
       crossings.push_back((origin + t * (p - origin)).head<2>().cast<double>());
     }
   }
-  grid_.insert(world);
+  const InsertStats inserted = grid_.insert(world);
   grid_.mark_void(crossings);
   ++r_.scans;
   if (r_.modes.empty() || r_.modes.back().mode != to_string(mode)) r_.modes.push_back({to_string(mode), 0});
@@ -118,7 +117,7 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
   std::ostringstream o;
   o << "depth image " << r_.scans << " at " << fmt_xy({est.x, est.y}) << " heading " << rad2deg(est.yaw) << " deg, "
     << (1.0 - static_cast<double>(img.cloud.count_returns()) / std::max<std::size_t>(1, img.cloud.size())) * 100 << "% no-returns";
-  const double gain_m2 = static_cast<double>(grid_.count(kExplored) - explored_before) * grid_.cell_m() * grid_.cell_m();
+  const double gain_m2 = static_cast<double>(inserted.cells_newly_explored) * grid_.cell_m() * grid_.cell_m();
   o << ", +" << gain_m2 << " m2 explored";
   stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;
   event(mode, "scan", o.str());
@@ -448,8 +447,7 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
     const RegionMap regions = segment_regions(grid_, find_doors(grid_, c_.doors));
     for (auto& rec : r_.regions)
       if (const auto c = grid_.cell_of(rec.spot); c && regions.at(c->x(), c->y()) >= 0)
-        for (const auto& reg : regions.regions)
-          if (reg.id == regions.at(c->x(), c->y())) rec.area_m2 = reg.area_m2;
+        rec.area_m2 = regions.regions[regions.at(c->x(), c->y())].area_m2;
   }
   r_.mission_time_s = robot_.clock_s();
   r_.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

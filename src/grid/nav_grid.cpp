@@ -302,12 +302,13 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
   // offsets need no bounds checks; marked cells are then swept in memory order.
   const std::int64_t sw = width_, sk = slope_cells_;
   const std::int64_t around[13] = {-sw - 1, -sw, -sw + 1, -1, 0, 1, sw - 1, sw, sw + 1, sk, -sk, sk * sw, -sk * sw};
-  constexpr std::uint16_t kShape = kExplored | kGround | kHasFloor;
+  constexpr std::uint16_t kShape = kExplored | kGround | kHasFloor | kLowObstacle;  // what neighbours read
   std::uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
   for (std::size_t k = 0; k < n_before; ++k) {
     const Before& b = before[k];
     GridCell& c = cells[b.idx];
     c.flags &= ~kTouched;
+    st.cells_newly_explored += !(b.flags & kExplored);
     classify(c);
     const bool was_low = b.flags & kLowObstacle, is_low = c.flags & kLowObstacle;
     if (was_low != is_low)

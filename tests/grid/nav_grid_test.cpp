@@ -137,8 +137,11 @@ TEST(NavGrid, IncrementalInsertionEqualsOneBatchAndRebuild) {
   fill(b, 0.9, 0.9, 1.1, 1.1, {-0.2});  // lowers the ground under the old obstacle
   NavGrid inc;
   inc.insert(a);
+  const std::size_t explored_a = inc.count(kExplored);
   const InsertStats st = inc.insert(b);
   EXPECT_GT(st.cells_rechecked, 0u);
+  EXPECT_EQ(st.cells_newly_explored, inc.count(kExplored) - explored_a);
+  EXPECT_LT(st.cells_newly_explored, st.cells_touched);  // b also touches cells a explored
   PointCloud ab = a;
   ab.append(b);
   NavGrid batch;

@@ -64,6 +64,7 @@ enum GridFlag : std::uint16_t {
 struct InsertStats {
   std::size_t points = 0;         // returned points inserted
   std::size_t cells_touched = 0;  // cells that received points
+  std::size_t cells_newly_explored = 0;  // of those, the ones unexplored before
   std::size_t cells_rechecked = 0;  // cells whose step/slope/interior flags were recomputed
   bool grew = false;
 };
