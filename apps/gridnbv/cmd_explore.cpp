@@ -136,6 +136,15 @@ void register_explore(CLI::App& app) {
       for (const auto& e : result.events)
         f << nlohmann::json{{"step", e.step}, {"time_s", e.time_s}, {"mode", e.mode}, {"type", e.type}, {"detail", e.detail}}.dump() << '\n';
     });
+    // Sec. V-A: the merged model against the ground-truth surface.
+    const PointCloud merged = merge_model(ex.clouds(), c.evaluation.merge_resolution_m);
+    nlohmann::json model_error = nullptr;
+    if (!merged.empty()) {
+      const SurfaceDistance surface(w.mesh);
+      const ModelErrorResult me = evaluate_model(merged, w, surface, c.evaluation, "model");
+      model_error = model_error_json(me, c.evaluation);
+      write_png((fs::path(*out) / "model_error.png").string(), render_error_top_view(merged, me.distances, w, c.evaluation));
+    }
     nlohmann::json s;
     s["world"] = *world;
     s["planner"] = "strand";
@@ -153,6 +162,7 @@ void register_explore(CLI::App& app) {
                      {"walls", cov.wall_coverage()},
                      {"reachable_floor_m2", cov.reachable_floor_m2()},
                      {"wall_samples", cov.wall_samples()}};
+    s["model_error"] = model_error;
     s["regions"] = nlohmann::json::array();
     for (const auto& r : result.regions)
       s["regions"].push_back({{"type", r.type}, {"spot", {r.spot.x(), r.spot.y()}}, {"no_return_share", r.no_return_share}, {"scans", r.scans}, {"area_m2", r.area_m2}});
@@ -162,10 +172,12 @@ void register_explore(CLI::App& app) {
     for (const auto& l : result.leftovers) s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});
     s["coverage_curve"] = curve;
     write_file_atomic((fs::path(*out) / "summary.json").string(), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
-    std::printf("%s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, %d collisions -> %s/\n",
+    std::printf("%s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model error %.2f +- %.2f cm, "
+                "%d collisions -> %s/\n",
                 w.name.c_str(), result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
                 result.path_length_m, result.mission_time_s, 100 * s["coverage"]["floor"].get<double>(),
-                100 * cov.wall_coverage(), result.collisions, out->c_str());
+                100 * cov.wall_coverage(), model_error.is_null() ? 0.0 : 100 * model_error["mean_m"].get<double>(),
+                model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(), result.collisions, out->c_str());
   });
 }
 

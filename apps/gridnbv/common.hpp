@@ -3,7 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "gridnbv/config/config.hpp"
+#include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv::cli {
@@ -20,6 +23,8 @@ struct CommonOptions {
 void add_world_options(CLI::App& app, CommonOptions& o);
 // The config file (if any) with the command-line overrides applied, validated.
 Config make_config(const CommonOptions& o);
+// A model error as summary.json and gridnbv evaluate --json write it.
+nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
 World load_world_for_cli(const std::string& spec, const Config& c);
 // "x,y,yaw_deg" -> Pose2 (yaw in degrees on the command line).
 Pose2 parse_pose(const std::string& text, const std::string& option);
@@ -30,5 +35,6 @@ void register_config(CLI::App& app);
 void register_grid(CLI::App& app);
 void register_plan(CLI::App& app);
 void register_explore(CLI::App& app);
+void register_evaluate(CLI::App& app);
 
 }  // namespace gridnbv::cli

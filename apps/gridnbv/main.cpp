@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
   CLI::App app{"gridnbv: grid-based next-best-view exploration with a rotating 3D laser scanner"};
   app.require_subcommand(1);
   gridnbv::cli::register_explore(app);
+  gridnbv::cli::register_evaluate(app);
   gridnbv::cli::register_world(app);
   gridnbv::cli::register_scan(app);
   gridnbv::cli::register_config(app);

@@ -129,6 +129,17 @@ void fields(SimSettings& s, V& v) {
 }
 
 template <class V>
+void fields(EvalSettings& s, V& v) {
+  v("merge_resolution_m", s.merge_resolution_m, "the merged model keeps one point per cube of this size (Sec. V-A)");
+  v("within_m", s.within_m, "reported: the share of model points at most this far from the surface");
+  v("histogram_range_m", s.histogram_range_m, "the error histogram spans [-range, range]");
+  v("histogram_bins", s.histogram_bins, "bins of the error histogram");
+  v("error_clip_m", s.error_clip_m, "colours of the error top view saturate at this distance");
+  v("top_view_m_per_px", s.top_view_m_per_px, "scale of the error top view");
+  v("threads", s.threads, "threads for the distance queries; 0: all");
+}
+
+template <class V>
 void sections(Config& c, V& v) {
   v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
   v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
@@ -139,6 +150,7 @@ void sections(Config& c, V& v) {
   v.section("planner", "next-best-view rating and path planning (Sec. III)", [&](auto& f) { fields(c.planner, f); });
   v.section("explorer", "the exploration strategy (Sec. IV)", [&](auto& f) { fields(c.explorer, f); });
   v.section("sim", "the simulated robot", [&](auto& f) { fields(c.sim, f); });
+  v.section("evaluation", "the model against ground truth (Sec. V-A)", [&](auto& f) { fields(c.evaluation, f); });
 }
 
 struct Loader {
@@ -267,6 +279,7 @@ void Config::validate() const {
   planner.validate();
   explorer.validate();
   sim.validate();
+  evaluation.validate();
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     bad("regions.floor_no_return_share", "must lie in [0, 1]");
   if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");

@@ -113,8 +113,38 @@ TEST(Cli, ExploreWritesEveryProduct) {
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
   const auto s = nlohmann::json::parse(std::ifstream(tmp.file("e/summary.json")));
   for (const char* k : {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans", "path_length_m",
-                        "mission_time_s", "compute_s", "coverage", "regions", "doors_found", "collisions", "coverage_curve"})
+                        "mission_time_s", "compute_s", "coverage", "regions", "doors_found", "collisions", "coverage_curve",
+                        "model_error"})
     EXPECT_TRUE(s.contains(k)) << k;
+  for (const char* k : {"mean_m", "std_m", "p95_m"}) EXPECT_TRUE(s["model_error"].contains(k)) << k;
+  EXPECT_LT(s["model_error"]["std_m"].get<double>(), 0.05);  // ground-truth poses: the scanner's noise
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("e/model_error.png")));
+
+  // gridnbv evaluate on that model: Table I's experiment, sigma growing with the offset.
+  const CliRun ev = run_cli("evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --offsets 0,0.03,0.09,0.15,0.21 --json --out " +
+                            tmp.file("ev"));
+  ASSERT_EQ(ev.code, 0) << ev.out;
+  const auto j = nlohmann::json::parse(ev.out);
+  ASSERT_EQ(j["offsets"].size(), 5u);
+  for (std::size_t i = 1; i < 5; ++i)
+    EXPECT_GT(j["offsets"][i]["std_m"].get<double>(), j["offsets"][i - 1]["std_m"].get<double>()) << i;
+  EXPECT_NEAR(j["offsets"][0]["std_m"].get<double>(), j["std_m"].get<double>(), 1e-9);
+  EXPECT_FALSE(j["regions"].empty());
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("ev/histogram.png")));
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("ev/error_top.png")));
+  // Bad input: one line, non-zero exit, the input named. mm.ply: the model in millimetres.
+  PointCloud mm = read_cloud(tmp.file("e/model.ply")).cloud;
+  mm.points.resize(std::min<std::size_t>(mm.size(), 5000));
+  for (auto& p : mm.points) p *= 1000.0f;
+  write_cloud(tmp.file("mm.ply"), mm);
+  for (const std::string& args : {"evaluate --model " + tmp.file("none.ply") + " --world builtin:lab",
+                                  "evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --offsets 0,x",
+                                  "evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --resolution -1",
+                                  "evaluate --model " + tmp.file("mm.ply") + " --world builtin:lab"}) {
+    const CliRun b = run_cli(args + " --out " + tmp.file("ev2"));
+    EXPECT_NE(b.code, 0) << args;
+    EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 1) << args << ": " << b.out;
+  }
   EXPECT_FALSE(s["finished"].get<bool>());  // three steps are not enough: the step limit ended it
   EXPECT_EQ(s["coverage_curve"].size(), s["scans"].get<std::size_t>());
   for (const auto& reg : s["regions"]) EXPECT_TRUE(reg.contains("type") && reg.contains("area_m2") && reg.contains("scans"));

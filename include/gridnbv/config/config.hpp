@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "gridnbv/eval/eval_settings.hpp"
 #include "gridnbv/grid/doors.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/planning/nbv.hpp"
@@ -23,6 +24,7 @@ struct Config {
   NbvSettings planner;
   ExplorerSettings explorer;
   SimSettings sim;
+  EvalSettings evaluation;
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.
