@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
-#include <sstream>
 
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
@@ -17,19 +16,10 @@ namespace gridnbv::cli {
 namespace {
 
 std::vector<double> parse_offsets(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string tok;
-  while (std::getline(ss, tok, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(tok, &used));
-      if (used != tok.size() || !std::isfinite(v.back()) || std::abs(v.back()) > 100) throw std::invalid_argument(tok);
-    } catch (const std::exception&) {
-      throw Error("--offsets", "'" + text + "' is not a list of offsets in metres (e.g. 0,0.03,0.09)");
-    }
-  }
+  const std::vector<double> v = parse_numbers(text, "--offsets", "a list of offsets in metres (e.g. 0,0.03,0.09)");
   if (v.empty()) throw Error("--offsets", "no offsets given");
+  for (double x : v)
+    if (std::abs(x) > 100) throw Error("--offsets", "'" + text + "': offsets beyond 100 m");
   return v;
 }
 

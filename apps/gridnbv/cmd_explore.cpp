@@ -122,22 +122,35 @@ void register_explore(CLI::App& app) {
     frames.shrink_to_fit();
 
     // The model, the map, the trajectory, the events, the animation, the summary.
-    write_ply_points((fs::path(*out) / "model.ply").string(), ex.clouds());
+    std::vector<PointCloud> model = ex.clouds();  // world frame, by the final poses
+    write_ply_points((fs::path(*out) / "model.ply").string(), model);
     write_ros_map(ex.grid(), (fs::path(*out) / "map.yaml").string());
     ex.grid().save((fs::path(*out) / "grid.gnbv").string());  // for gridnbv plan
     write_png((fs::path(*out) / "coverage.png").string(), cov.render(ex.grid()));
     write_file_atomic((fs::path(*out) / "trajectory.csv").string(), [&](std::ostream& f) {
-      f << "scan,time_s,x,y,yaw_deg\n";
-      for (std::size_t i = 0; i < result.trajectory.size(); ++i)
+      // x, y, yaw: the estimate when the image was taken; final_*: after the last graph update;
+      // true_*: the simulator's ground truth.
+      f << "scan,time_s,x,y,yaw_deg,final_x,final_y,final_yaw_deg,true_x,true_y,true_yaw_deg\n";
+      for (std::size_t i = 0; i < result.trajectory.size(); ++i) {
         f << i + 1 << ',' << result.trajectory_t[i] << ',' << result.trajectory[i].x << ',' << result.trajectory[i].y << ','
-          << rad2deg(result.trajectory[i].yaw) << '\n';
+          << rad2deg(result.trajectory[i].yaw);
+        for (const auto* v : {&result.final_poses, &result.truth}) {
+          if (i < v->size())
+            f << ',' << (*v)[i].x << ',' << (*v)[i].y << ',' << rad2deg((*v)[i].yaw);
+          else
+            f << ",,,";
+        }
+        f << '\n';
+      }
     });
     write_file_atomic((fs::path(*out) / "events.jsonl").string(), [&](std::ostream& f) {
       for (const auto& e : result.events)
         f << nlohmann::json{{"step", e.step}, {"time_s", e.time_s}, {"mode", e.mode}, {"type", e.type}, {"detail", e.detail}}.dump() << '\n';
     });
     // Sec. V-A: the merged model against the ground-truth surface.
-    const PointCloud merged = merge_model(ex.clouds(), c.evaluation.merge_resolution_m);
+    const PointCloud merged = merge_model(model, c.evaluation.merge_resolution_m);
+    model.clear();
+    model.shrink_to_fit();
     nlohmann::json model_error = nullptr;
     if (!merged.empty()) {
       const SurfaceDistance surface(w.mesh);
@@ -163,6 +176,30 @@ void register_explore(CLI::App& app) {
                      {"reachable_floor_m2", cov.reachable_floor_m2()},
                      {"wall_samples", cov.wall_samples()}};
     s["model_error"] = model_error;
+    {
+      // Absolute trajectory error: every depth image's final pose against the truth (RMS).
+      nlohmann::json loc;
+      loc["pose_source"] = c.explorer.pose_source;
+      const std::size_t n = std::min(result.final_poses.size(), result.truth.size());
+      double se = 0, sa = 0, worst = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double e = std::hypot(result.final_poses[i].x - result.truth[i].x, result.final_poses[i].y - result.truth[i].y);
+        const double a = rad2deg(std::abs(wrap_angle(result.final_poses[i].yaw - result.truth[i].yaw)));
+        se += e * e, sa += a * a, worst = std::max(worst, e);
+      }
+      loc["ate_m"] = n ? std::sqrt(se / n) : 0.0;
+      loc["ate_deg"] = n ? std::sqrt(sa / n) : 0.0;
+      loc["max_error_m"] = worst;
+      const auto& st = result.localization;
+      if (c.explorer.pose_source == "registration")
+        loc["registration"] = {{"images", st.images},         {"accepted", st.accepted},
+                               {"failed", st.failed},         {"no_reference", st.no_reference},
+                               {"loop_edges", st.loop_edges}, {"optimizations", st.optimizations},
+                               {"mean_rms_m", st.accepted ? st.rms_sum_m / st.accepted : 0.0},
+                               {"icp_s", st.icp_s},           {"graph_s", st.graph_s},
+                               {"map_rebuilds", result.map_rebuilds}};
+      s["localization"] = loc;
+    }
     s["regions"] = nlohmann::json::array();
     for (const auto& r : result.regions)
       s["regions"].push_back({{"type", r.type}, {"spot", {r.spot.x(), r.spot.y()}}, {"no_return_share", r.no_return_share}, {"scans", r.scans}, {"area_m2", r.area_m2}});
@@ -173,11 +210,12 @@ void register_explore(CLI::App& app) {
     s["coverage_curve"] = curve;
     write_file_atomic((fs::path(*out) / "summary.json").string(), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
     std::printf("%s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model error %.2f +- %.2f cm, "
-                "%d collisions -> %s/\n",
+                "ATE %.3f m, %d collisions -> %s/\n",
                 w.name.c_str(), result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
                 result.path_length_m, result.mission_time_s, 100 * s["coverage"]["floor"].get<double>(),
                 100 * cov.wall_coverage(), model_error.is_null() ? 0.0 : 100 * model_error["mean_m"].get<double>(),
-                model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(), result.collisions, out->c_str());
+                model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(), s["localization"]["ate_m"].get<double>(),
+                result.collisions, out->c_str());
   });
 }
 

@@ -29,7 +29,7 @@ World load_world_for_cli(const std::string& spec, const Config& c) {
   return load_world(spec, c.world_load());
 }
 
-Pose2 parse_pose(const std::string& text, const std::string& option) {
+std::vector<double> parse_numbers(const std::string& text, const std::string& option, const std::string& form) {
   std::stringstream ss(text);
   std::string tok;
   std::vector<double> v;
@@ -39,9 +39,14 @@ Pose2 parse_pose(const std::string& text, const std::string& option) {
       v.push_back(std::stod(tok, &used));
       if (used != tok.size() || !std::isfinite(v.back())) throw std::invalid_argument(tok);
     } catch (const std::exception&) {
-      throw Error(option, "'" + text + "' is not x,y,yaw_deg (numbers)");
+      throw Error(option, "'" + text + "' is not " + form + " (numbers)");
     }
   }
+  return v;
+}
+
+Pose2 parse_pose(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parse_numbers(text, option, "x,y,yaw_deg");
   if (v.size() != 2 && v.size() != 3) throw Error(option, "'" + text + "' is not x,y[,yaw_deg]");
   return {v[0], v[1], v.size() == 3 ? deg2rad(v[2]) : 0.0};
 }

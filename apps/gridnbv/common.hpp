@@ -26,6 +26,8 @@ Config make_config(const CommonOptions& o);
 // A model error as summary.json and gridnbv evaluate --json write it.
 nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
 World load_world_for_cli(const std::string& spec, const Config& c);
+// A comma-separated list of finite numbers; Error(option, "... is not <form>") otherwise.
+std::vector<double> parse_numbers(const std::string& text, const std::string& option, const std::string& form);
 // "x,y,yaw_deg" -> Pose2 (yaw in degrees on the command line).
 Pose2 parse_pose(const std::string& text, const std::string& option);
 
@@ -36,5 +38,6 @@ void register_grid(CLI::App& app);
 void register_plan(CLI::App& app);
 void register_explore(CLI::App& app);
 void register_evaluate(CLI::App& app);
+void register_register(CLI::App& app);
 
 }  // namespace gridnbv::cli

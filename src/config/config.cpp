@@ -111,7 +111,8 @@ void fields(ExplorerSettings& s, V& v) {
   v("finish_stall_views", s.finish_stall_views, "depth images in a row adding little, anywhere: with no new room left, done");
   v("min_gain_m2", s.min_gain_m2, "newly explored area a view must add to count as progress");
   v("min_quality", s.min_quality, "views rated lower are not worth the drive");
-  v("pose_source", s.pose_source, "poses of the depth images: ground_truth (simulation) or odometry");
+  v("pose_source", s.pose_source, "poses of the depth images: registration (ICP + pose graph), odometry, or ground_truth (simulation)");
+  v("registration_scan_m", s.registration_scan_m, "with registration, a longer drive is cut by a scan (odometry drifts in between)");
   v("door_clearance_m", s.door_clearance_m, "a door is approached and left this far from its centre");
 }
 
@@ -140,6 +141,41 @@ void fields(EvalSettings& s, V& v) {
 }
 
 template <class V>
+void fields(LocalizerSettings& s, V& v) {
+  auto& i = s.icp;
+  v("method", i.method, "ICP variant: point_to_plane (default) or point_to_point (the paper's SVD)");
+  v("target_resolution_m", i.target_resolution_m, "a reference image is thinned to this constant resolution (Sec. I)");
+  v("source_resolution_m", i.source_resolution_m, "the registered image's sample is thinned to this");
+  v("silhouette_jump_m", i.silhouette_jump_m, "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");
+  v("silhouette_iterations", i.silhouette_iterations, "the first iterations register the silhouettes only (Sec. I)");
+  v("max_iterations", i.max_iterations, "ICP iterations at most");
+  v("max_correspondence_m", i.max_correspondence_m, "outlier threshold of the first iteration; it shrinks each iteration");
+  v("min_correspondence_m", i.min_correspondence_m, "... down to this");
+  v("shrink", i.shrink, "the threshold's factor per iteration");
+  v("normal_radius_m", i.normal_radius_m, "neighbours a normal is fitted to (point_to_plane)");
+  v("converged_translation_m", i.converged_translation_m, "an update below this and converged_rotation_deg: converged");
+  v("converged_rotation_deg", i.converged_rotation_deg, "see converged_translation_m");
+  v("min_inliers", i.min_inliers, "fewer matched points: the registration is refused");
+  v("min_overlap", i.min_overlap, "a smaller matched share of the sample: refused (no overlap)");
+  v("max_rms_m", i.max_rms_m, "a larger residual: refused");
+  v("max_correction_m", i.max_correction_m, "further from the odometry guess: refused (diverged)");
+  v("max_correction_deg", i.max_correction_deg, "see max_correction_m");
+  v("weak_constraint", i.weak_constraint, "a translation direction with less than this share of the strongest's information (a corridor) keeps the odometry guess");
+  v("max_references", s.max_references, "earlier images each new image is registered against, by overlap (Sec. IV)");
+  v("min_reference_overlap", s.min_reference_overlap, "share of the new image's footprint an earlier image must share");
+  v("footprint_cell_m", s.footprint_cell_m, "cell size the footprints' overlap is counted on");
+  v("max_image_reach_m", s.max_image_reach_m, "images further apart than twice this are not compared");
+  v("odom_sigma_share", s.odom_sigma_share, "odometry edges: translation sigma per metre driven");
+  v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m, "odometry edges: heading sigma per metre driven");
+  v("odom_yaw_sigma_share", s.odom_yaw_sigma_share, "odometry edges: heading sigma per radian turned");
+  v("min_sigma_m", s.min_sigma_m, "registration edges are never more certain than this");
+  v("min_sigma_deg", s.min_sigma_deg, "see min_sigma_m");
+  v("rebuild_change_m", s.rebuild_change_m, "a graph update moving an earlier image more rebuilds the map");
+  v("graph_max_iterations", s.graph.max_iterations, "Ceres iterations of a pose graph update");
+  v("graph_huber_loss", s.graph.huber_loss, "robust loss on whitened edge residuals; 0: none");
+}
+
+template <class V>
 void sections(Config& c, V& v) {
   v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
   v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
@@ -150,6 +186,7 @@ void sections(Config& c, V& v) {
   v.section("planner", "next-best-view rating and path planning (Sec. III)", [&](auto& f) { fields(c.planner, f); });
   v.section("explorer", "the exploration strategy (Sec. IV)", [&](auto& f) { fields(c.explorer, f); });
   v.section("sim", "the simulated robot", [&](auto& f) { fields(c.sim, f); });
+  v.section("registration", "ICP and the pose graph: the default pose source (Sec. I)", [&](auto& f) { fields(c.registration, f); });
   v.section("evaluation", "the model against ground truth (Sec. V-A)", [&](auto& f) { fields(c.evaluation, f); });
 }
 
@@ -280,6 +317,7 @@ void Config::validate() const {
   explorer.validate();
   sim.validate();
   evaluation.validate();
+  registration.validate();
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     bad("regions.floor_no_return_share", "must lie in [0, 1]");
   if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");

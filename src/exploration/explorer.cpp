@@ -31,8 +31,9 @@ void ExplorerSettings::validate() const {
   if (stall_views < 1) bad("stall_views must be >= 1");
   if (finish_stall_views < stall_views) bad("finish_stall_views must be >= stall_views");
   if (!(min_gain_m2 >= 0) || !(min_quality >= 0)) bad("min_gain_m2 and min_quality must be >= 0");
-  if (pose_source != "ground_truth" && pose_source != "odometry")
-    bad("pose_source must be ground_truth or odometry, got '" + pose_source + "'");
+  if (pose_source != "ground_truth" && pose_source != "odometry" && pose_source != "registration")
+    bad("pose_source must be registration, odometry or ground_truth, got '" + pose_source + "'");
+  if (!(registration_scan_m > 0)) bad("registration_scan_m must be > 0");
   if (!(door_clearance_m > 0)) bad("door_clearance_m must be > 0");
 }
 
@@ -72,7 +73,36 @@ Explorer::Explorer(Robot& robot, const Config& config)
   s_.validate();
   c_.validate();
   if (s_.pose_source == "ground_truth" && !robot_.ground_truth())
-    throw Error("explorer", "pose_source ground_truth needs a simulated robot; use odometry on a real one");
+    throw Error("explorer", "pose_source ground_truth needs a simulated robot; use registration on a real one");
+  if (s_.pose_source == "registration") localizer_ = std::make_unique<ScanLocalizer>(c_.registration, robot_.T_base_sensor());
+}
+
+std::vector<PointCloud> Explorer::clouds() const {
+  std::vector<PointCloud> out(sensor_clouds_.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = sensor_clouds_[i];
+    out[i].transform(to_iso3(poses_[i], c_.grid.floor_z_m) * robot_.T_base_sensor());
+  }
+  return out;
+}
+
+// After a loop closure moved earlier images: the map again from every image at its new pose, so
+// the grid stays consistent with the model (issue 6).
+void Explorer::rebuild_grid() {
+  const Vec2 lo = grid_.origin(), hi = lo + Vec2(grid_.width(), grid_.height()) * grid_.cell_m();
+  grid_ = NavGrid(c_.grid);
+  if (hi.x() > lo.x()) grid_.cover(lo, hi);  // one allocation, not one per image
+  for (std::size_t i = 0; i < sensor_clouds_.size(); ++i) {
+    PointCloud w = sensor_clouds_[i];
+    w.transform(to_iso3(poses_[i], c_.grid.floor_z_m) * robot_.T_base_sensor());
+    grid_.insert(w);
+    std::vector<Vec2> cr;
+    const Iso3 T = to_iso3(poses_[i]);
+    for (const auto& b : crossings_base_[i]) cr.push_back((T * Vec3(b.x(), b.y(), 0.0)).head<2>());
+    grid_.mark_void(cr);
+  }
+  grid_.mark_unseen(unseen_marks_);
+  ++r_.map_rebuilds;
 }
 
 Pose2 Explorer::estimate() const {
@@ -85,6 +115,17 @@ void Explorer::event(Mode mode, const std::string& type, const std::string& deta
 
 double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb) {
   DepthImage img = robot_.take_depth_image();
+  if (robot_.ground_truth()) r_.truth.push_back(*robot_.ground_truth());
+  LocalizeResult loc;
+  if (localizer_) {
+    // Sec. I: the image registered against the earlier ones it overlaps; the robot's frame follows.
+    loc = localizer_->add(img.cloud, robot_.odometry());
+    robot_.set_pose_estimate(loc.pose);
+    if (!loc.detail.empty()) event(mode, "registration", loc.detail);
+    if (loc.registrations == 0 && r_.scans > 0)
+      event(mode, "registration", "no registration accepted (" + (loc.failure.empty() ? std::string("no overlapping image") : loc.failure) +
+                                      "): odometry only");
+  }
   const Pose2 est = estimate();
   img.T_world_sensor = to_iso3(est, c_.grid.floor_z_m) * robot_.T_base_sensor();
   // Keep the returns only: they are the model; the no-return share is read before.
@@ -105,8 +146,33 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
       crossings.push_back((origin + t * (p - origin)).head<2>().cast<double>());
     }
   }
-  const InsertStats inserted = grid_.insert(world);
-  grid_.mark_void(crossings);
+  // Kept for rebuilding the map: the returns in the sensor frame, the crossings in the base frame.
+  {
+    PointCloud own;
+    own.points.reserve(world.size());
+    for (std::size_t i = 0; i < img.cloud.size(); ++i)
+      if (img.cloud.is_return(i)) own.points.push_back(img.cloud.points[i]);
+    sensor_clouds_.push_back(std::move(own));
+    std::vector<Vec2> base;
+    const Iso3 Tinv = to_iso3(est).inverse();
+    for (const auto& c : crossings) base.push_back((Tinv * Vec3(c.x(), c.y(), 0.0)).head<2>());
+    crossings_base_.push_back(std::move(base));
+    poses_.push_back(est);
+  }
+  std::size_t newly = 0;
+  if (localizer_ && loc.rebuild) {
+    const std::size_t before = grid_.count_explored();
+    poses_ = localizer_->poses();
+    rebuild_grid();
+    newly = grid_.count_explored() > before ? grid_.count_explored() - before : 0;
+    std::ostringstream m;
+    m << "loop closed: earlier poses moved up to " << loc.max_change_m << " m, map rebuilt from " << poses_.size() << " images";
+    event(mode, "loop", m.str());
+  } else {
+    if (localizer_) poses_ = localizer_->poses();
+    newly = grid_.insert(world).cells_newly_explored;
+    grid_.mark_void(crossings);
+  }
   ++r_.scans;
   if (r_.modes.empty() || r_.modes.back().mode != to_string(mode)) r_.modes.push_back({to_string(mode), 0});
   ++r_.modes.back().scans;
@@ -117,13 +183,13 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
   std::ostringstream o;
   o << "depth image " << r_.scans << " at " << fmt_xy({est.x, est.y}) << " heading " << rad2deg(est.yaw) << " deg, "
     << (1.0 - static_cast<double>(img.cloud.count_returns()) / std::max<std::size_t>(1, img.cloud.size())) * 100 << "% no-returns";
-  const double gain_m2 = static_cast<double>(inserted.cells_newly_explored) * grid_.cell_m() * grid_.cell_m();
+  const double gain_m2 = static_cast<double>(newly) * grid_.cell_m() * grid_.cell_m();
   o << ", +" << gain_m2 << " m2 explored";
   stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;
   event(mode, "scan", o.str());
   last_no_return_.push_back(img.no_return_share());
-  clouds_.push_back(std::move(world));
-  if (cb) cb({step_, mode, grid_, clouds_.back(), d, r_, est});
+  last_world_ = std::move(world);
+  if (cb) cb({step_, mode, grid_, last_world_, d, r_, est});
   return gain_m2;
 }
 
@@ -165,17 +231,19 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
     robot_.set_pose_estimate(*robot_.ground_truth());
     return true;
   };
+  // With registration the pose is corrected at scans only: drives are cut more often.
+  const double every_m = localizer_ ? std::min(s_.intermediate_scan_m, s_.registration_scan_m) : s_.intermediate_scan_m;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     Vec2 from = leg.back();
     const Vec2 to = waypoints[i];
     // A long drive is cut by an intermediate scan (relocalisation, Sec. V-C).
-    while (since_scan_m_ + (to - from).norm() > s_.intermediate_scan_m) {
-      const double rest = s_.intermediate_scan_m - since_scan_m_;
+    while (since_scan_m_ + (to - from).norm() > every_m) {
+      const double rest = every_m - since_scan_m_;
       const Vec2 cut = from + (to - from).normalized() * rest;
       const double yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
       leg.push_back(cut);
       if (!go(leg, yaw)) return false;
-      event(mode, "intermediate", "scan on the way after " + std::to_string(s_.intermediate_scan_m) + " m");
+      event(mode, "intermediate", "scan on the way after " + std::to_string(every_m) + " m");
       scan(mode, nullptr, cb);
       from = cut;
       leg = {cut};
@@ -437,12 +505,15 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
     // ... and did not see are hidden in 3D: no view aims at them again (without this, views creep
     // by a lattice step towards the same hidden cells). mark_unseen leaves explored cells alone.
     grid_.mark_unseen(aimed);
+    unseen_marks_.insert(unseen_marks_.end(), aimed.begin(), aimed.end());
     stall = gain < s_.min_gain_m2 ? stall + 1 : 0;
   }
   if (!ended) r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
   r_.modes.push_back({to_string(Mode::kFinished), 0});
   event(Mode::kFinished, "finish", r_.finish_reason);
   explain_leftovers();
+  r_.final_poses = poses_;
+  if (localizer_) r_.localization = localizer_->stats();
   {
     const RegionMap regions = segment_regions(grid_, find_doors(grid_, c_.doors));
     for (auto& rec : r_.regions)

@@ -410,4 +410,9 @@ NavGrid NavGrid::load(const std::string& path) {
   return g;
 }
 
+std::size_t NavGrid::count_explored() const {
+  return static_cast<std::size_t>(
+      std::count_if(cells_.begin(), cells_.end(), [](const GridCell& c) { return (c.flags & kExplored) != 0; }));
+}
+
 }  // namespace gridnbv

@@ -155,6 +155,27 @@ TEST(Cli, ExploreWritesEveryProduct) {
   EXPECT_NE(bad.out.find("--start"), std::string::npos) << bad.out;
 }
 
+TEST(Cli, RegisterTwoScans) {
+  test::TempDir tmp;
+  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 1.5,4,0 --frame sensor --out " + tmp.file("a.pcd")).code, 0);
+  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 1.7,4.1,8 --frame sensor --out " + tmp.file("b.ply")).code, 0);
+  const CliRun r = run_cli("register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --init 0.1,0,0,5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["accepted"].get<bool>()) << j["failure"];
+  EXPECT_NEAR(j["translation_m"][0].get<double>(), 0.2, 0.01);
+  EXPECT_NEAR(j["translation_m"][1].get<double>(), 0.1, 0.01);
+  EXPECT_NEAR(j["yaw_pitch_roll_deg"][0].get<double>(), 8.0, 0.1);
+  EXPECT_EQ(j["information"].size(), 6u);
+  for (const std::string& args : {"register --source " + tmp.file("none.ply") + " --target " + tmp.file("a.pcd"),
+                                  "register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --init 1,2",
+                                  "register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --method magic"}) {
+    const CliRun b = run_cli(args);
+    EXPECT_NE(b.code, 0) << args;
+    EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 1) << args << ": " << b.out;
+  }
+}
+
 TEST(Cli, ConfigDumpIsLoadable) {
   test::TempDir tmp;
   const CliRun r = run_cli("config --dump");

@@ -3,6 +3,7 @@
 
 #include "gridnbv/eval/eval_settings.hpp"
 #include "gridnbv/grid/doors.hpp"
+#include "gridnbv/registration/localizer.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/planning/nbv.hpp"
 #include "gridnbv/sim/sim_settings.hpp"
@@ -25,6 +26,7 @@ struct Config {
   ExplorerSettings explorer;
   SimSettings sim;
   EvalSettings evaluation;
+  LocalizerSettings registration;
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.

@@ -6,6 +6,7 @@
 #include "gridnbv/config/config.hpp"
 #include "gridnbv/exploration/explorer_settings.hpp"
 #include "gridnbv/exploration/robot.hpp"
+#include "gridnbv/registration/localizer.hpp"
 
 namespace gridnbv {
 
@@ -54,8 +55,12 @@ struct MissionResult {
   std::vector<RegionRecord> regions;
   std::vector<Leftover> leftovers;
   std::vector<MissionEvent> events;
-  std::vector<Pose2> trajectory;      // the estimate at every scan
+  std::vector<Pose2> trajectory;      // the estimate at every scan, when it was taken
   std::vector<double> trajectory_t;
+  std::vector<Pose2> final_poses;     // every scan's pose at the end (after the last graph update)
+  std::vector<Pose2> truth;           // every scan's true pose (simulation only; else empty)
+  LocalizerStats localization;        // registration statistics (pose_source registration)
+  int map_rebuilds = 0;
 };
 
 // After every depth image: the grid, the new image (world frame, by the pose estimate), the
@@ -76,7 +81,8 @@ class Explorer {
   Explorer(Robot& robot, const Config& config);
   MissionResult run(const std::function<void(const StepView&)>& on_scan = {});
   const NavGrid& grid() const { return grid_; }
-  const std::vector<PointCloud>& clouds() const { return clouds_; }
+  // Every depth image's returns in the world frame, by the final poses.
+  std::vector<PointCloud> clouds() const;
 
  private:
   Pose2 estimate() const;
@@ -86,12 +92,18 @@ class Explorer {
   void fast_room_scan(bool first_taken, const std::function<void(const StepView&)>& cb);
   bool find_new_room(const std::function<void(const StepView&)>& cb);
   void explain_leftovers();
+  void rebuild_grid();
 
   Robot& robot_;
   Config c_;
   ExplorerSettings s_;
   NavGrid grid_;
-  std::vector<PointCloud> clouds_;
+  std::vector<PointCloud> sensor_clouds_;           // returns, sensor frame
+  std::vector<std::vector<Vec2>> crossings_base_;   // no-return floor crossings, base frame
+  std::vector<Pose2> poses_;                        // per image, the current estimate
+  std::vector<Vec2> unseen_marks_;                  // re-applied when the grid is rebuilt
+  PointCloud last_world_;
+  std::unique_ptr<ScanLocalizer> localizer_;
   MissionResult r_;
   int step_ = 0;
   double since_scan_m_ = 0.0;

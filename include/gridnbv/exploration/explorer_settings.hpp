@@ -12,7 +12,11 @@ struct ExplorerSettings {
   int finish_stall_views = 12;        // depth images in a row adding less than min_gain_m2, in any
                                       // region: with no new room left, the mission is done
   double min_quality = 5.0;           // views rated lower are not worth the drive
-  std::string pose_source = "ground_truth";  // ground_truth (simulation) or odometry
+  std::string pose_source = "ground_truth";  // ground_truth (simulation only), odometry, or
+                                             // registration (ICP + pose graph; not yet robust to
+                                             // large odometry errors, docs/registration.md)
+  double registration_scan_m = 3.0;  // with registration: a longer drive is cut by a scan (the
+                                     // odometry drifts between scans)
   double door_clearance_m = 0.7;      // a door is approached and left this far from its centre
   void validate() const;              // throws Error("explorer", ...)
 };

@@ -96,6 +96,7 @@ class NavGrid {
   Vec2 origin() const { return origin_; }  // world position of cell (0, 0)'s lower-left corner
   double cell_m() const { return s_.cell_m; }
   bool empty() const { return cells_.empty(); }
+  std::size_t count_explored() const;
   bool contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
   std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * width_ + ix; }
   // The cell holding p, if inside the grid.

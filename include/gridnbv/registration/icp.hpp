@@ -1,0 +1,98 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gridnbv/core/point_cloud.hpp"
+
+namespace gridnbv {
+
+// ICP for RoSi depth images (Sec. I, docs/registration.md): the dense centre thinned to constant
+// resolution, only the silhouettes in the first iterations, more detail later, outliers rejected
+// by a shrinking distance threshold; correspondences from a k-d tree (nanoflann), the transform by
+// SVD (point_to_point) or by linearised point-to-plane least squares (point_to_plane, the default).
+struct IcpSettings {
+  std::string method = "point_to_plane";  // or point_to_point (the paper's SVD)
+  double target_resolution_m = 0.1;       // the target (reference) image thinned to this (centroids)
+  double source_resolution_m = 0.15;      // the source image's sample thinned to this
+  double silhouette_jump_m = 0.3;         // a range jump to a neighbour beyond this (+ 5% of the
+                                          // range) makes the nearer point a silhouette
+  int silhouette_iterations = 6;          // first iterations: silhouettes only
+  int max_iterations = 40;
+  double max_correspondence_m = 1.0;      // first iteration's threshold; it shrinks each iteration
+  double min_correspondence_m = 0.1;      // ... down to this
+  double shrink = 0.7;
+  double normal_radius_m = 0.5;           // neighbours a normal is fitted to
+  double converged_translation_m = 1e-4;  // an update smaller than both ends the iterations
+  double converged_rotation_deg = 5e-3;
+  // Acceptance: a result failing any of these is reported, never silently accepted.
+  int min_inliers = 100;
+  double min_overlap = 0.25;              // share of the source sample with a match (IcpResult::overlap)
+  double max_rms_m = 0.05;
+  double max_correction_m = 1.5;          // further from the initial guess: diverged
+  double max_correction_deg = 30.0;
+  // A translation direction whose information is below this share of the strongest (along a
+  // corridor) keeps the initial guess; the result reports it (weak_directions) and its
+  // information carries nothing there, so a pose graph takes that direction from odometry.
+  double weak_constraint = 0.1;
+  void validate() const;                  // throws Error("registration", ...)
+};
+
+// A depth image prepared for registration, in its own (sensor) frame. Build once per image: it
+// serves as target (points, normals, k-d tree) and as source (sample, silhouettes).
+class ScanFeatures {
+ public:
+  enum class Role { kBoth, kSource, kTarget };  // a source needs no normals and no k-d tree
+  ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role role = Role::kBoth);
+  ~ScanFeatures();
+  ScanFeatures(ScanFeatures&&) noexcept;
+  ScanFeatures& operator=(ScanFeatures&&) noexcept;
+
+  const std::vector<Vec3f>& points() const { return points_; }    // thinned to target resolution
+  const std::vector<Vec3f>& normals() const { return normals_; }  // unit, or zero (no plane fits)
+  const std::vector<Vec3f>& sample() const { return sample_; }    // thinned to source resolution
+  const std::vector<Vec3f>& silhouettes() const { return silhouettes_; }
+  bool has_structure() const { return structured_; }
+  bool is_target() const { return role_ != Role::kSource; }  // line/beam/range known: silhouettes found
+  // The nearest target point to q: index, or -1 if none within max_dist_m.
+  int nearest(const Vec3f& q, float max_dist_m, float* dist2 = nullptr) const;
+
+ private:
+  struct Tree;
+  std::vector<Vec3f> points_, normals_, sample_, silhouettes_;
+  bool structured_ = false;
+  Role role_ = Role::kBoth;
+  std::unique_ptr<Tree> tree_;
+};
+
+// Silhouettes of a depth image (indices into `cloud`): returns whose range differs from a
+// neighbour in the image (beam +-1 in its line, the same beam in lines +-1) by more than the jump,
+// or whose neighbour is a no-return, and which are the nearer of the two (the occluding contour;
+// the far side of a jump is a shadow's edge and moves with the viewpoint). Needs line, beam, range.
+std::vector<std::size_t> find_silhouettes(const PointCloud& cloud, double jump_m);
+
+// Constant point resolution (Sec. I): one point per occupied cube of `resolution_m`, the first of
+// the input in it (indices, in input order); `centroids`, if given, receives each cube's centroid.
+std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& points, double resolution_m,
+                                            std::vector<Vec3f>* centroids = nullptr);
+
+struct IcpResult {
+  Iso3 T_target_source = Iso3::Identity();
+  bool converged = false;   // the updates became small before max_iterations
+  bool accepted = false;    // converged and every acceptance test passed
+  std::string failure;      // why not accepted ("" when accepted)
+  int iterations = 0;
+  std::size_t inliers = 0;
+  double overlap = 0.0;     // share of the source sample with a target point within min_correspondence_m
+  double rms_m = 0.0;       // of the inlier residuals (point-to-plane: along the normals)
+  double constraint = 0.0;  // weakest / strongest eigenvalue of the translation information
+  int weak_directions = 0;  // translation directions below weak_constraint, kept at the initial guess
+  // Information of the estimate (inverse covariance) in the order tx ty tz rx ry rz, for a pose
+  // graph: the point-to-plane normal equations over the residual variance.
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target, const Iso3& T_target_source_init,
+                         const IcpSettings& s);
+
+}  // namespace gridnbv

@@ -1,0 +1,71 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gridnbv/registration/icp.hpp"
+#include "gridnbv/registration/pose_graph.hpp"
+
+namespace gridnbv {
+
+// Registration as a pose source (Sec. I, Sec. IV; docs/registration.md): every new depth image is
+// registered by ICP against the earlier images it overlaps most on the grid (the ring's previous
+// image, the ring's first one when the ring closes, any earlier image of a place seen again), and
+// all images' base poses are kept in one pose graph with odometry edges, optimised with Ceres.
+struct LocalizerSettings {
+  IcpSettings icp;
+  int max_references = 3;              // registrations per new image
+  double min_reference_overlap = 0.2;  // share of the new image's footprint a reference must share
+  double footprint_cell_m = 0.5;       // the grid an image's footprint (overlap) is counted on
+  double max_image_reach_m = 8.0;      // images further apart than twice this share nothing
+  double odom_sigma_share = 0.05;      // odometry model for the odometry edges: per metre driven ...
+  double odom_yaw_sigma_deg_per_m = 2.0;
+  double odom_yaw_sigma_share = 0.05;  // ... and per radian turned
+  double min_sigma_m = 0.01;           // registration edges are never trusted beyond these
+  double min_sigma_deg = 0.1;
+  double rebuild_change_m = 0.02;      // a graph update moving a past image more: rebuild the map
+  PoseGraphSettings graph;
+  void validate() const;               // throws Error("registration", ...)
+};
+
+struct LocalizeResult {
+  Pose2 pose;                   // the new image's base pose, after the graph update
+  int registrations = 0;        // accepted
+  int failed = 0;
+  std::string failure;          // the last failed registration's reason
+  bool rebuild = false;         // earlier poses moved by more than rebuild_change_m
+  double max_change_m = 0.0;    // largest move of an earlier pose in this update
+  double icp_s = 0.0, graph_s = 0.0;
+  std::string detail;           // one line per registration tried: reference, outcome, figures
+};
+
+struct LocalizerStats {
+  int images = 0, accepted = 0, failed = 0, no_reference = 0, optimizations = 0, loop_edges = 0;
+  double rms_sum_m = 0.0;  // over accepted registrations
+  double icp_s = 0.0, graph_s = 0.0;
+};
+
+class ScanLocalizer {
+ public:
+  ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sensor);
+  // A new depth image (its points in the sensor frame) taken where odometry says `odometry`.
+  LocalizeResult add(const PointCloud& sensor_cloud, const Pose2& odometry);
+  const std::vector<Pose2>& poses() const { return graph_.nodes(); }
+  const LocalizerStats& stats() const { return stats_; }
+
+ private:
+  std::vector<std::uint64_t> footprint(const ScanFeatures& f, const Pose2& base) const;
+  LocalizerSettings s_;
+  Iso3 T_base_sensor_;
+  PoseGraph graph_;
+  std::vector<ScanFeatures> features_;
+  std::vector<Pose2> odometry_;
+  struct Footprint {
+    std::vector<std::uint64_t> cells;
+    Pose2 at;
+  };
+  std::vector<Footprint> footprints_;
+  LocalizerStats stats_;
+};
+
+}  // namespace gridnbv

@@ -1,0 +1,194 @@
+#include "gridnbv/registration/localizer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "gridnbv/core/error.hpp"
+
+namespace gridnbv {
+
+void LocalizerSettings::validate() const {
+  icp.validate();
+  auto bad = [](const std::string& k, const std::string& w) { throw Error("config", "registration." + k + ": " + w); };
+  if (max_references < 1 || max_references > 20) bad("max_references", "must lie in [1, 20]");
+  if (!(min_reference_overlap >= 0 && min_reference_overlap <= 1)) bad("min_reference_overlap", "must lie in [0, 1]");
+  if (!(footprint_cell_m > 0.05)) bad("footprint_cell_m", "must be > 0.05");
+  if (!(odom_sigma_share > 0) || !(odom_yaw_sigma_deg_per_m > 0) || !(odom_yaw_sigma_share > 0))
+    bad("odom_sigma_share", "odometry sigmas must be > 0");
+  if (!(min_sigma_m > 0) || !(min_sigma_deg > 0)) bad("min_sigma_m", "must be > 0");
+  if (!(rebuild_change_m > 0)) bad("rebuild_change_m", "must be > 0");
+}
+
+ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sensor) : s_(s), T_base_sensor_(T_base_sensor) {
+  s_.validate();
+}
+
+std::vector<std::uint64_t> ScanLocalizer::footprint(const ScanFeatures& f, const Pose2& base) const {
+  const Eigen::Isometry3f T = (to_iso3(base) * T_base_sensor_).cast<float>();
+  const float inv = static_cast<float>(1.0 / s_.footprint_cell_m);
+  std::vector<std::uint64_t> cells;
+  cells.reserve(f.sample().size());
+  for (const auto& p : f.sample()) {
+    const Vec3f q = T * p;
+    const auto x = static_cast<std::int64_t>(std::floor(q.x() * inv)) + (1 << 30);
+    const auto y = static_cast<std::int64_t>(std::floor(q.y() * inv)) + (1 << 30);
+    cells.push_back((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y));
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
+}
+
+namespace {
+
+// (x, y, yaw) information of a 6-DoF ICP estimate, never more certain than the floors.
+Eigen::Matrix3d planar_information(const IcpResult& r, double min_sigma_m, double min_sigma_rad) {
+  Eigen::Matrix3d info;
+  const int idx[3] = {0, 1, 5};
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) info(a, b) = r.information(idx[a], idx[b]);
+  Eigen::Matrix3d cov = (info + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
+  cov += Eigen::Vector3d(min_sigma_m * min_sigma_m, min_sigma_m * min_sigma_m, min_sigma_rad * min_sigma_rad).asDiagonal();
+  return cov.inverse();
+}
+
+Pose2 planar(const Iso3& T) {
+  return {T.translation().x(), T.translation().y(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
+}
+
+}  // namespace
+
+LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
+  using clock = std::chrono::steady_clock;
+  LocalizeResult out;
+  const auto t0 = clock::now();
+  ScanFeatures f(cloud, s_.icp);
+  ++stats_.images;
+  if (graph_.nodes().empty()) {
+    graph_.add_node(odom);
+    footprints_.push_back({footprint(f, odom), odom});
+    features_.push_back(std::move(f));
+    odometry_.push_back(odom);
+    out.pose = odom;
+    return out;
+  }
+  // The odometry increment from the last image, applied to its corrected pose.
+  const int k_prev = static_cast<int>(graph_.nodes().size()) - 1;
+  const Pose2 inc = relative_pose(odometry_.back(), odom);
+  const Pose2 predicted = compose(graph_.node(k_prev), inc);
+  const int k = graph_.add_node(predicted);
+  {
+    const double d = std::hypot(inc.x, inc.y);
+    const double sxy = std::max(s_.min_sigma_m, s_.odom_sigma_share * d);
+    const double syaw = std::max(deg2rad(s_.min_sigma_deg), deg2rad(s_.odom_yaw_sigma_deg_per_m) * d + s_.odom_yaw_sigma_share * std::abs(inc.yaw));
+    PoseEdge e{k_prev, k, inc, Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(), false};
+    graph_.add_edge(e);
+  }
+  // References: the earlier images sharing most of the new one's footprint (overlap on the grid).
+  const auto fp = footprint(f, predicted);
+  std::vector<std::pair<double, int>> ranked;
+  const double reach = 2.0 * s_.max_image_reach_m;
+  for (int j = 0; j < k; ++j) {
+    const Pose2 pj = graph_.node(j);
+    if (std::hypot(pj.x - predicted.x, pj.y - predicted.y) > reach) continue;
+    // Footprints are cached, and refreshed when the graph has moved their image.
+    auto& c = footprints_[static_cast<std::size_t>(j)];
+    if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m || std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
+      c = {footprint(features_[static_cast<std::size_t>(j)], pj), pj};
+    const auto& other = c.cells;
+    std::vector<std::uint64_t> both;
+    std::set_intersection(fp.begin(), fp.end(), other.begin(), other.end(), std::back_inserter(both));
+    const double share = fp.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(fp.size());
+    if (share >= s_.min_reference_overlap) ranked.emplace_back(share, j);
+  }
+  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); });
+  if (ranked.empty()) ++stats_.no_reference;
+  const Iso3 T_w_s_pred = to_iso3(predicted) * T_base_sensor_;
+  // The odometry increment's uncertainty gates the registrations (3 sigma and a margin): ICP
+  // caught in a wrong minimum (a room turned by a wall's angle) lands far outside it.
+  const double d_inc = std::hypot(inc.x, inc.y);
+  const double gate_m = 3.0 * s_.odom_sigma_share * d_inc + 0.15;
+  const double gate_rad = 3.0 * (deg2rad(s_.odom_yaw_sigma_deg_per_m) * d_inc + s_.odom_yaw_sigma_share * std::abs(inc.yaw)) + deg2rad(2.0);
+  struct Candidate {
+    int j;
+    Pose2 meas, world;
+    Eigen::Matrix3d info;
+    double rms;
+  };
+  std::vector<Candidate> cands;
+  for (std::size_t n = 0; n < ranked.size() && n < static_cast<std::size_t>(s_.max_references); ++n) {
+    const int j = ranked[n].second;
+    const Iso3 T_w_r = to_iso3(graph_.node(j)) * T_base_sensor_;
+    const IcpResult r = register_scans(f, features_[static_cast<std::size_t>(j)], T_w_r.inverse() * T_w_s_pred, s_.icp);
+    {
+      const Iso3 corr = (T_w_r.inverse() * T_w_s_pred).inverse() * r.T_target_source;
+      char line[256];
+      std::snprintf(line, sizeof(line), "%simage %d (overlap %.0f%%): %s, %d it, rms %.4f m, match %.0f%%, constraint %.3f (%d weak), correction %.3f m %.2f deg",
+                    out.detail.empty() ? "" : "; ", j + 1, 100 * ranked[n].first, r.accepted ? "accepted" : r.failure.c_str(),
+                    r.iterations, r.rms_m, 100 * r.overlap, r.constraint, r.weak_directions, corr.translation().norm(),
+                    rad2deg(Eigen::AngleAxisd(corr.linear()).angle()));
+      out.detail += line;
+    }
+    if (!r.accepted) {
+      ++out.failed, ++stats_.failed;
+      out.failure = r.failure;
+      continue;
+    }
+    // The base-to-base motion the registration measured.
+    const Pose2 meas = planar(T_base_sensor_ * r.T_target_source * T_base_sensor_.inverse());
+    const Pose2 world = compose(graph_.node(j), meas);
+    if (std::hypot(world.x - predicted.x, world.y - predicted.y) > gate_m || std::abs(wrap_angle(world.yaw - predicted.yaw)) > gate_rad) {
+      ++out.failed, ++stats_.failed;
+      out.failure = "outside the odometry gate";
+      out.detail += " (outside the odometry gate: refused)";
+      continue;
+    }
+    cands.push_back({j, meas, world, planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m});
+  }
+  // The registrations must agree with each other: the largest group within 5 cm and 1 deg of
+  // one another's pose for the new image is kept (with one candidate, it stands alone).
+  std::size_t best = 0, best_n = 0;
+  auto agree = [](const Pose2& a, const Pose2& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) < 0.05 && std::abs(wrap_angle(a.yaw - b.yaw)) < deg2rad(1.0);
+  };
+  for (std::size_t a = 0; a < cands.size(); ++a) {
+    std::size_t n = 0;
+    for (const auto& b : cands) n += agree(cands[a].world, b.world);
+    if (n > best_n) best = a, best_n = n;
+  }
+  for (const auto& c : cands) {
+    if (!agree(cands[best].world, c.world)) {
+      ++out.failed, ++stats_.failed;
+      out.failure = "disagrees with the other registrations";
+      out.detail += "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused";
+      continue;
+    }
+    graph_.add_edge({c.j, k, c.meas, c.info, true});
+    ++out.registrations, ++stats_.accepted;
+    stats_.rms_sum_m += c.rms;
+    if (c.j != k_prev) ++stats_.loop_edges;
+  }
+  const auto t1 = clock::now();
+  const std::vector<Pose2> before = graph_.nodes();
+  if (out.registrations > 0) {
+    graph_.optimize(s_.graph);
+    ++stats_.optimizations;
+  }
+  const auto t2 = clock::now();
+  for (int j = 0; j < k; ++j)
+    out.max_change_m = std::max(out.max_change_m, std::hypot(graph_.node(j).x - before[static_cast<std::size_t>(j)].x,
+                                                             graph_.node(j).y - before[static_cast<std::size_t>(j)].y));
+  out.rebuild = out.max_change_m > s_.rebuild_change_m;
+  out.pose = graph_.node(k);
+  out.icp_s = std::chrono::duration<double>(t1 - t0).count();
+  out.graph_s = std::chrono::duration<double>(t2 - t1).count();
+  stats_.icp_s += out.icp_s;
+  stats_.graph_s += out.graph_s;
+  footprints_.push_back({fp, predicted});
+  features_.push_back(std::move(f));
+  odometry_.push_back(odom);
+  return out;
+}
+
+}  // namespace gridnbv

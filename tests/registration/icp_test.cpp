@@ -1,0 +1,193 @@
+// Registration (Sec. I): ICP on simulated and real pairs, silhouettes, failure detection, the
+// pose graph's loop closing.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../../bench/icp_pair.hpp"
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/registration/localizer.hpp"
+#include "test_util.hpp"
+
+namespace gridnbv {
+namespace {
+
+TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
+  for (auto [dist, yaw] : {std::pair{0.3, 10.0}, std::pair{0.5, -5.0}, std::pair{0.1, 20.0}}) {
+    const bench::IcpPair p = bench::make_lab_pair(dist, yaw);
+    const IcpSettings s;
+    const ScanFeatures src(p.source, s), dst(p.target, s);
+    const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
+    ASSERT_TRUE(r.accepted) << r.failure;
+    const auto [t, a] = bench::pose_error(r.T_target_source, p.T_target_source);
+    EXPECT_LT(t, 0.005) << dist << " m, " << yaw << " deg";
+    EXPECT_LT(a, 0.1) << dist << " m, " << yaw << " deg";
+    EXPECT_GT(r.overlap, 0.5);
+    EXPECT_GT(r.information.trace(), 0.0);
+  }
+}
+
+TEST(Icp, SilhouettesOfAConstructedDepthImage) {
+  // 20 lines x 20 beams: background at 5 m, a square of lines/beams 5..9 at 2 m in front, and
+  // beams 15..19 of line 0 without return.
+  PointCloud c;
+  for (int l = 0; l < 20; ++l)
+    for (int b = 0; b < 20; ++b) {
+      const bool front = l >= 5 && l <= 9 && b >= 5 && b <= 9;
+      const bool none = l == 0 && b >= 15;
+      const float r = front ? 2.0f : 5.0f;
+      c.points.emplace_back(r, 0.05f * b, 0.05f * l);
+      c.line.push_back(static_cast<std::uint16_t>(l));
+      c.beam.push_back(static_cast<std::uint16_t>(b));
+      c.range_m.push_back(none ? 8.0f : r);
+      c.returned.push_back(none ? 0 : 1);
+    }
+  std::set<std::pair<int, int>> got;
+  for (std::size_t i : find_silhouettes(c, 0.3)) got.insert({c.line[i], c.beam[i]});
+  std::set<std::pair<int, int>> want;
+  for (int k = 5; k <= 9; ++k) want.insert({5, k}), want.insert({9, k}), want.insert({k, 5}), want.insert({k, 9});
+  // The returns beside the no-returns are edges too (line 0, beam 14; line 1, beams 15..19).
+  want.insert({0, 14});
+  for (int b = 15; b < 20; ++b) want.insert({1, b});
+  EXPECT_EQ(got, want);
+  // Without the image structure there are none.
+  PointCloud bare;
+  bare.points = c.points;
+  EXPECT_TRUE(find_silhouettes(bare, 0.3).empty());
+}
+
+TEST(Icp, ThinningGivesOnePointPerCube) {
+  std::vector<Vec3f> pts;
+  for (int i = 0; i < 1000; ++i) pts.emplace_back(0.001f * i, 0.0f, 0.0f);  // 1 m of points 1 mm apart
+  std::vector<Vec3f> centroids;
+  const auto kept = thin_to_resolution(pts, 0.1, &centroids);
+  EXPECT_EQ(kept.size(), 10u);
+  ASSERT_EQ(centroids.size(), 10u);
+  EXPECT_NEAR(centroids[3].x(), 0.3495, 1e-4);
+}
+
+TEST(Icp, NonOverlappingPairIsRefused) {
+  // Room A's west end against the far end of the corridor: nothing in common.
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  const auto a = sc.scan(rc, sc.sensor_pose({1.5, 4.0, 0.0}), 1).cloud;
+  const auto b = sc.scan(rc, sc.sensor_pose({18.0, 1.0, 0.0}), 2).cloud;
+  const IcpSettings s;
+  const ScanFeatures fa(a, s), fb(b, s);
+  const IcpResult r = register_scans(fa, fb, Iso3::Identity(), s);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_FALSE(r.failure.empty());
+}
+
+TEST(Icp, FeaturelessCorridorKeepsTheGuessAlongIt) {
+  // A 40 m corridor, 2 m wide, 2.5 m high: nothing fixes the motion along x.
+  World w;
+  w.mesh.add_aabb({-20, -1.2, -0.1}, {20, 1.2, 0.0});   // floor
+  w.mesh.add_aabb({-20, -1.2, 2.5}, {20, 1.2, 2.6});    // ceiling
+  w.mesh.add_aabb({-20, -1.2, 0.0}, {20, -1.0, 2.5});   // walls
+  w.mesh.add_aabb({-20, 1.0, 0.0}, {20, 1.2, 2.5});
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  const Iso3 Ta = sc.sensor_pose({0, 0, 0}), Tb = sc.sensor_pose({0.3, 0.05, 0.02});
+  const auto a = sc.scan(rc, Ta, 1).cloud, b = sc.scan(rc, Tb, 2).cloud;
+  IcpSettings s;
+  const ScanFeatures fa(a, s), fb(b, s);
+  Iso3 guess = Iso3::Identity();
+  guess.translation().x() = 0.2;  // odometry says 0.2 m, the truth is 0.3 m
+  const IcpResult r = register_scans(fb, fa, guess, s);
+  EXPECT_GE(r.weak_directions, 1);
+  EXPECT_NEAR(r.T_target_source.translation().x(), 0.2, 0.01);  // along the corridor: the guess
+  EXPECT_NEAR(r.T_target_source.translation().y(), 0.05, 0.01);  // across it: the data
+  EXPECT_LT(r.information(0, 0), 1e-4 * r.information(1, 1)) << r.information;
+}
+
+TEST(Icp, RealPairWithReferenceTransform) {
+  GRIDNBV_REQUIRE_DATA(src_path, "scans/small-gicp-pair/source.ply");
+  GRIDNBV_REQUIRE_DATA(dst_path, "scans/small-gicp-pair/target.ply");
+  GRIDNBV_REQUIRE_DATA(ref_path, "scans/small-gicp-pair/T_target_source.txt");
+  std::ifstream in(ref_path);
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) in >> M(r, c);
+  ASSERT_TRUE(in) << ref_path;
+  const IcpSettings s;
+  const ScanFeatures src(read_cloud(src_path).cloud, s, ScanFeatures::Role::kSource);
+  const ScanFeatures dst(read_cloud(dst_path).cloud, s, ScanFeatures::Role::kTarget);
+  const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
+  ASSERT_TRUE(r.accepted) << r.failure;
+  const auto [t, a] = bench::pose_error(r.T_target_source, Iso3(M));
+  EXPECT_LT(t, 0.02);
+  EXPECT_LT(a, 0.2);
+}
+
+TEST(PoseGraph, RingClosureCutsTheEndToStartError) {
+  // A FastRoomScan ring of 4 images at one spot, 90 deg apart; odometry overturns each turn by
+  // 2 deg and slips 2 cm. The closing edge (last image to the first, by registration) is exact.
+  PoseGraph g;
+  const Pose2 truth[4] = {{0, 0, 0}, {0, 0, deg2rad(90)}, {0, 0, deg2rad(180)}, {0, 0, deg2rad(-90)}};
+  Pose2 odo = truth[0];
+  g.add_node(odo);
+  for (int k = 1; k < 4; ++k) {
+    const Pose2 inc{0.02, 0.0, deg2rad(92)};
+    odo = compose(odo, inc);
+    g.add_node(odo);
+    g.add_edge({k - 1, k, inc, Eigen::Vector3d(100, 100, 1 / std::pow(deg2rad(3), 2)).asDiagonal(), false});
+  }
+  const auto err = [&](int k) {
+    return std::abs(wrap_angle(g.node(k).yaw - truth[k].yaw)) + std::hypot(g.node(k).x - truth[k].x, g.node(k).y - truth[k].y);
+  };
+  const double before = err(3);
+  g.add_edge({3, 0, relative_pose(truth[3], truth[0]), Eigen::Vector3d(1e4, 1e4, 1e5).asDiagonal(), true});
+  const PoseGraphResult r = g.optimize();
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(err(3), 0.1 * before);
+  EXPECT_NEAR(g.node(0).x, 0.0, 1e-12);  // the first node holds the map frame
+}
+
+TEST(Localizer, RingOfSimulatedImagesIsClosed) {
+  // The ring at the lab's start with odometry 3 deg off per turn: registered, the poses come back.
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  ScanLocalizer loc(LocalizerSettings{}, sc.settings().T_base_sensor());
+  const Pose2 start = *w.start;
+  double worst_odo = 0.0;
+  LocalizeResult last;
+  std::string details;
+  for (int k = 0; k < 4; ++k) {
+    const Pose2 truth{start.x, start.y, wrap_angle(start.yaw + deg2rad(90.0 * k))};
+    const Pose2 odo{start.x, start.y, wrap_angle(start.yaw + deg2rad(93.0 * k))};
+    worst_odo = std::max(worst_odo, std::abs(wrap_angle(odo.yaw - truth.yaw)));
+    last = loc.add(sc.scan(rc, sc.sensor_pose(truth), 10 + k).cloud, odo);
+    details += last.detail + "\n";
+  }
+  EXPECT_GE(loc.stats().accepted, 3) << details;
+  EXPECT_GT(loc.stats().loop_edges, 0);  // the ring's closing pair
+  for (int k = 0; k < 4; ++k) {
+    const Pose2 truth{start.x, start.y, wrap_angle(start.yaw + deg2rad(90.0 * k))};
+    EXPECT_LT(std::abs(wrap_angle(loc.poses()[k].yaw - truth.yaw)), deg2rad(0.2)) << k;
+    EXPECT_LT(std::hypot(loc.poses()[k].x - truth.x, loc.poses()[k].y - truth.y), 0.01) << k;
+  }
+  EXPECT_GT(worst_odo, deg2rad(8));
+}
+
+TEST(Icp, BadSettingsAreErrors) {
+  IcpSettings s;
+  s.method = "magic";
+  EXPECT_THROW(s.validate(), Error);
+  s = {};
+  s.min_correspondence_m = 2.0;
+  EXPECT_THROW(s.validate(), Error);
+  const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
+  const ScanFeatures src(p.source, {}, ScanFeatures::Role::kSource);
+  Iso3 bad = Iso3::Identity();
+  bad(0, 3) = std::nan("");
+  EXPECT_THROW(register_scans(src, src, Iso3::Identity(), {}), Error);  // a source-only target
+  const ScanFeatures dst(p.target, {});
+  EXPECT_THROW(register_scans(src, dst, bad, {}), Error);
+}
+
+}  // namespace
+}  // namespace gridnbv
