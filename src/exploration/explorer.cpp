@@ -121,6 +121,7 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     // Sec. I: the image registered against the earlier ones it overlaps; the robot's frame follows.
     loc = localizer_->add(img.cloud, robot_.odometry());
     robot_.set_pose_estimate(loc.pose);
+    localizer_->odometry_reset(loc.pose);  // the next increment starts from the corrected pose
     if (!loc.detail.empty()) event(mode, "registration", loc.detail);
     if (loc.registrations == 0 && r_.scans > 0)
       event(mode, "registration", "no registration accepted (" + (loc.failure.empty() ? std::string("no overlapping image") : loc.failure) +

@@ -168,8 +168,13 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
     }
   // The target points are the centroids of their cubes: the range noise averaged, and no bias
   // from choosing which noisy point stands for a cube.
-  const std::vector<std::size_t> kept = thin_to_resolution(returns, s.target_resolution_m, &points_);
-  for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m)) sample_.push_back(points_[i]);
+  std::vector<std::size_t> kept;
+  if (role == Role::kSource) {  // a source needs the sample only: one thinning, to its resolution
+    thin_to_resolution(returns, s.source_resolution_m, &sample_);
+  } else {
+    kept = thin_to_resolution(returns, s.target_resolution_m, &points_);
+    for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m)) sample_.push_back(points_[i]);
+  }
   structured_ = cloud.has_line() && cloud.has_beam() && cloud.has_range();
   if (structured_ && role != Role::kTarget) {
     std::vector<Vec3f> sil;
@@ -180,11 +185,11 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
   tree_ = std::make_unique<Tree>(&points_);
   normals_.assign(points_.size(), Vec3f::Zero());
   const float r2 = static_cast<float>(s.normal_radius_m * s.normal_radius_m);
-  constexpr int kMax = 25;
+  constexpr int kMax = 16;
   Vec3f nb[kMax];
   if (structured_) {
-    // Normals from the depth image's own neighbours: a 5 x 5 window of lines and beams around
-    // each kept point, two apart, those within normal_radius_m (no search needed).
+    // Normals from the depth image's own neighbours: a 3 x 3 window of lines and beams around
+    // each kept point, three apart, those within normal_radius_m (no search needed).
     int lines = 0, beams = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i)
       lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
@@ -197,8 +202,8 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
       const int l = cloud.line[i], b = cloud.beam[i];
       const Vec3f& p = cloud.points[i];
       int n = 0;
-      for (int dl = -4; dl <= 4; dl += 2)
-        for (int db = -4; db <= 4; db += 2) {
+      for (int dl = -3; dl <= 3; dl += 3)
+        for (int db = -3; db <= 3; db += 3) {
           const int ll = l + dl, bb = b + db;
           if (ll < 0 || bb < 0 || ll >= lines || bb >= beams) continue;
           const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
@@ -234,6 +239,7 @@ int ScanFeatures::nearest(const Vec3f& q, float max_dist, float* dist2) const {
   float d2 = 0.0f;
   nanoflann::KNNResultSet<float, std::uint32_t> rs(1);
   rs.init(&i, &d2);
+  d2 = max_dist * max_dist;  // the search prunes beyond the threshold (outliers cost little)
   tree_->index.findNeighbors(rs, q.data(), nanoflann::SearchParams(10));
   if (rs.size() == 0 || d2 > max_dist * max_dist) return -1;
   if (dist2) *dist2 = d2;
@@ -344,7 +350,9 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     if (p.inliers < 6) break;
     Iso3 step;
     if (plane) {
-      const Mat6 A = p.H + 1e-6 * p.H.trace() / 6.0 * Mat6::Identity();  // damped: a weak direction stays put
+      // Damped (Levenberg-Marquardt): a direction the data hardly fixes (along a corridor) stays
+      // put instead of sliding, so the iterations converge and the remapping below applies.
+      const Mat6 A = p.H + 1e-3 * p.H.trace() / 6.0 * Mat6::Identity();
       const Vec6 x = A.ldlt().solve(-p.b);
       if (!x.allFinite()) break;
       step = exp_se3(x);
@@ -353,7 +361,16 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
       step = svd_step(p.pairs);
     }
     T = step * T;
-    const double dt = step.translation().norm();
+    // Convergence counts the translation the data fixes: along a corridor's weak direction the
+    // estimate may creep forever, and it is remapped to the guess at the end anyway.
+    Vec3 t_step = step.translation();
+    if (plane) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(p.H.topLeftCorner<3, 3>());
+      for (int k = 0; k < 3; ++k)
+        if (es.eigenvalues()(2) > 0 && std::max(0.0, es.eigenvalues()(k)) / es.eigenvalues()(2) < s.weak_constraint)
+          t_step -= es.eigenvectors().col(k) * es.eigenvectors().col(k).dot(t_step);
+    }
+    const double dt = t_step.norm();
     const double dr = Eigen::AngleAxisd(step.linear()).angle();
     const bool at_floor = thr <= s.min_correspondence_m * 1.0001;
     if (!silhouettes_only && at_floor && dt < s.converged_translation_m && dr < deg2rad(s.converged_rotation_deg)) {

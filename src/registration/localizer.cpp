@@ -1,5 +1,6 @@
 #include "gridnbv/registration/localizer.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,7 +50,20 @@ Eigen::Matrix3d planar_information(const IcpResult& r, double min_sigma_m, doubl
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) info(a, b) = r.information(idx[a], idx[b]);
   Eigen::Matrix3d cov = (info + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
-  cov += Eigen::Vector3d(min_sigma_m * min_sigma_m, min_sigma_m * min_sigma_m, min_sigma_rad * min_sigma_rad).asDiagonal();
+  // The floor grows along a weakly fixed direction (a corridor with a door frame in view): there
+  // the fit rests on a few surfaces, and its error is their modelling error, not the range noise
+  // the information counts. sigma = min_sigma * sqrt(0.02 / share of the strongest), at least min_sigma.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(info.topLeftCorner<2, 2>());
+  const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(0.0);
+  Eigen::Matrix3d floor = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < 2; ++k) {
+    const double share = ev(1) > 0 ? ev(k) / ev(1) : 0.0;
+    const double sig = min_sigma_m * std::max(1.0, std::sqrt(0.02 / std::max(share, 1e-6)));
+    const Eigen::Vector2d u = es.eigenvectors().col(k);
+    floor.topLeftCorner<2, 2>() += sig * sig * u * u.transpose();
+  }
+  floor(2, 2) = min_sigma_rad * min_sigma_rad;
+  cov += floor;
   return cov.inverse();
 }
 
@@ -68,6 +82,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   if (graph_.nodes().empty()) {
     graph_.add_node(odom);
     footprints_.push_back({footprint(f, odom), odom});
+    drift_m_.push_back(0.0);
+    drift_rad_.push_back(0.0);
     features_.push_back(std::move(f));
     odometry_.push_back(odom);
     out.pose = odom;
@@ -107,14 +123,20 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   const Iso3 T_w_s_pred = to_iso3(predicted) * T_base_sensor_;
   // The odometry increment's uncertainty gates the registrations (3 sigma and a margin): ICP
   // caught in a wrong minimum (a room turned by a wall's angle) lands far outside it.
+  // The gate grows with the odometry driven since the last image a well-constrained
+  // registration fixed (a corridor's images fix only part of the pose).
   const double d_inc = std::hypot(inc.x, inc.y);
-  const double gate_m = 3.0 * s_.odom_sigma_share * d_inc + 0.15;
-  const double gate_rad = 3.0 * (deg2rad(s_.odom_yaw_sigma_deg_per_m) * d_inc + s_.odom_yaw_sigma_share * std::abs(inc.yaw)) + deg2rad(2.0);
+  const double sig_m = drift_m_.back() + s_.odom_sigma_share * d_inc;
+  const double sig_rad = drift_rad_.back() + deg2rad(s_.odom_yaw_sigma_deg_per_m) * d_inc + s_.odom_yaw_sigma_share * std::abs(inc.yaw);
+  const double gate_m = 3.0 * sig_m + 0.15;
+  const double gate_rad = 3.0 * sig_rad + deg2rad(2.0);
+  bool fixed = false;  // a registration without weak directions was accepted
   struct Candidate {
     int j;
     Pose2 meas, world;
     Eigen::Matrix3d info;
     double rms;
+    bool full;  // no weak direction
   };
   std::vector<Candidate> cands;
   for (std::size_t n = 0; n < ranked.size() && n < static_cast<std::size_t>(s_.max_references); ++n) {
@@ -144,7 +166,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       out.detail += " (outside the odometry gate: refused)";
       continue;
     }
-    cands.push_back({j, meas, world, planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m});
+    cands.push_back({j, meas, world, planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m, r.weak_directions == 0});
   }
   // The registrations must agree with each other: the largest group within 5 cm and 1 deg of
   // one another's pose for the new image is kept (with one candidate, it stands alone).
@@ -152,10 +174,13 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   auto agree = [](const Pose2& a, const Pose2& b) {
     return std::hypot(a.x - b.x, a.y - b.y) < 0.05 && std::abs(wrap_angle(a.yaw - b.yaw)) < deg2rad(1.0);
   };
+  // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong one).
+  double best_off = 1e18;
   for (std::size_t a = 0; a < cands.size(); ++a) {
     std::size_t n = 0;
     for (const auto& b : cands) n += agree(cands[a].world, b.world);
-    if (n > best_n) best = a, best_n = n;
+    const double off = std::hypot(cands[a].world.x - predicted.x, cands[a].world.y - predicted.y);
+    if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
   }
   for (const auto& c : cands) {
     if (!agree(cands[best].world, c.world)) {
@@ -165,6 +190,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       continue;
     }
     graph_.add_edge({c.j, k, c.meas, c.info, true});
+    fixed = fixed || c.full;
     ++out.registrations, ++stats_.accepted;
     stats_.rms_sum_m += c.rms;
     if (c.j != k_prev) ++stats_.loop_edges;
@@ -186,6 +212,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   stats_.icp_s += out.icp_s;
   stats_.graph_s += out.graph_s;
   footprints_.push_back({fp, predicted});
+  drift_m_.push_back(fixed ? 0.0 : sig_m);
+  drift_rad_.push_back(fixed ? 0.0 : (out.registrations > 0 ? deg2rad(s_.min_sigma_deg) : sig_rad));
   features_.push_back(std::move(f));
   odometry_.push_back(odom);
   return out;

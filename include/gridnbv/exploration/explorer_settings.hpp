@@ -15,7 +15,7 @@ struct ExplorerSettings {
   std::string pose_source = "ground_truth";  // ground_truth (simulation only), odometry, or
                                              // registration (ICP + pose graph; not yet robust to
                                              // large odometry errors, docs/registration.md)
-  double registration_scan_m = 3.0;  // with registration: a longer drive is cut by a scan (the
+  double registration_scan_m = 1.0;  // with registration: a longer drive is cut by a scan (the
                                      // odometry drifts between scans)
   double door_clearance_m = 0.7;      // a door is approached and left this far from its centre
   void validate() const;              // throws Error("explorer", ...)

@@ -34,7 +34,7 @@ struct IcpSettings {
   // A translation direction whose information is below this share of the strongest (along a
   // corridor) keeps the initial guess; the result reports it (weak_directions) and its
   // information carries nothing there, so a pose graph takes that direction from odometry.
-  double weak_constraint = 0.1;
+  double weak_constraint = 0.008;
   void validate() const;                  // throws Error("registration", ...)
 };
 

@@ -50,6 +50,11 @@ class ScanLocalizer {
   ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sensor);
   // A new depth image (its points in the sensor frame) taken where odometry says `odometry`.
   LocalizeResult add(const PointCloud& sensor_cloud, const Pose2& odometry);
+  // The caller moved its odometry frame so that odometry now reads `p` where it read the last
+  // image's pose (Robot::set_pose_estimate): later increments are taken from there.
+  void odometry_reset(const Pose2& p) {
+    if (!odometry_.empty()) odometry_.back() = p;
+  }
   const std::vector<Pose2>& poses() const { return graph_.nodes(); }
   const LocalizerStats& stats() const { return stats_; }
 
@@ -65,6 +70,8 @@ class ScanLocalizer {
     Pose2 at;
   };
   std::vector<Footprint> footprints_;
+  // Per image: odometry sigma accumulated since a registration last fixed the whole pose.
+  std::vector<double> drift_m_, drift_rad_;
   LocalizerStats stats_;
 };
 
