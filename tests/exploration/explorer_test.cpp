@@ -36,6 +36,28 @@ struct Mission {
   explicit Mission(World w, Config cfg = {}) : world(std::move(w)), rc(world.mesh), sc(cfg.scanner), c(cfg) {}
 };
 
+// Registration as the pose source, odometry 5 % of distance and 2 deg per metre (issue 6): the
+// two rooms explored, the poses within centimetres, the rings closed.
+TEST(Explorer, RegistrationKeepsThePosesOnNoisyOdometry) {
+  Config c;
+  c.explorer.pose_source = "registration";
+  c.sim.odom_distance_sigma = 0.05;
+  c.sim.odom_yaw_drift_deg_per_m = 2.0;
+  Mission m(two_rooms(), c);
+  SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  Explorer ex(robot, m.c);
+  const MissionResult r = ex.run();
+  EXPECT_TRUE(r.finished) << r.finish_reason;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_EQ(r.final_poses.size(), r.truth.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.truth.size(); ++i)
+    worst = std::max(worst, std::hypot(r.final_poses[i].x - r.truth[i].x, r.final_poses[i].y - r.truth[i].y));
+  EXPECT_LT(worst, 0.05);
+  EXPECT_GT(r.localization.loop_edges, 0);
+  EXPECT_GT(r.localization.accepted, r.scans - 1);  // about one registration or more per image
+}
+
 TEST(Explorer, TwoRoomsEndToEnd) {
   Mission m(two_rooms());
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
