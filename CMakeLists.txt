@@ -79,6 +79,9 @@ if(GRIDNBV_BUILD_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE gridnbv gridnbv_flags benchmark::benchmark)
   endforeach()
+  # Not a benchmark: the ICP's convergence basin as a table (docs/registration.md).
+  add_executable(icp_basin ${CMAKE_SOURCE_DIR}/bench/icp_basin.cpp)
+  target_link_libraries(icp_basin PRIVATE gridnbv gridnbv_flags)
   # Peers for side-by-side figures, linked only where they are compared.
   find_package(octomap REQUIRED)
   target_include_directories(bench_grid SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

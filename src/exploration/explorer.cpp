@@ -90,7 +90,7 @@ std::vector<PointCloud> Explorer::clouds() const {
 // the grid stays consistent with the model (issue 6).
 void Explorer::rebuild_grid() {
   const Vec2 lo = grid_.origin(), hi = lo + Vec2(grid_.width(), grid_.height()) * grid_.cell_m();
-  grid_ = NavGrid(c_.grid);
+  grid_.clear();
   if (hi.x() > lo.x()) grid_.cover(lo, hi);  // one allocation, not one per image
   for (std::size_t i = 0; i < sensor_clouds_.size(); ++i) {
     PointCloud w = sensor_clouds_[i];
