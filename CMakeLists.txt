@@ -79,9 +79,12 @@ if(GRIDNBV_BUILD_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE gridnbv gridnbv_flags benchmark::benchmark)
   endforeach()
-  # Not a benchmark: the ICP's convergence basin as a table (docs/registration.md).
+  # Not benchmarks: the ICP's convergence basin as a table, and the localiser on a fixed drive
+  # (docs/registration.md).
   add_executable(icp_basin ${CMAKE_SOURCE_DIR}/bench/icp_basin.cpp)
   target_link_libraries(icp_basin PRIVATE gridnbv gridnbv_flags)
+  add_executable(localizer_drive ${CMAKE_SOURCE_DIR}/bench/localizer_drive.cpp)
+  target_link_libraries(localizer_drive PRIVATE gridnbv gridnbv_flags)
   # Peers for side-by-side figures, linked only where they are compared.
   find_package(octomap REQUIRED)
   target_include_directories(bench_grid SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -56,6 +56,7 @@ class ScanLocalizer {
     if (!odometry_.empty()) odometry_.back() = p;
   }
   const std::vector<Pose2>& poses() const { return graph_.nodes(); }
+  const PoseGraph& graph() const { return graph_; }
   const LocalizerStats& stats() const { return stats_; }
 
  private:

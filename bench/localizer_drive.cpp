@@ -1,0 +1,93 @@
+// localizer_drive: ScanLocalizer on a fixed drive through builtin:lab (room A ring, its door, the
+// corridor out and back), an image a metre, odometry 5 % and 2 deg per m: the ATE of odometry and of
+// the localiser, and the registration edges more than 2 cm or 0.2 deg off the truth. Options as
+// key value pairs (weak, refs, minsig, tres, sres, huber, overlap, nrad); an odd count lists every pose.
+// Run: build/bin/localizer_drive
+#include <cstdio>
+#include <random>
+#include <Eigen/Eigenvalues>
+#include "gridnbv/registration/localizer.hpp"
+#include "icp_pair.hpp"
+using namespace gridnbv;
+// A drive through the lab: room A ring, out of its door, along the corridor and back; an image
+// every metre; odometry 5 % / 2 deg per m. Prints the ATE of odometry alone and of the localiser.
+int main(int argc, char** argv) {
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  LocalizerSettings ls;
+  for (int a = 1; a + 1 < argc; a += 2) {
+    std::string k = argv[a]; double v = atof(argv[a + 1]);
+    if (k == "weak") ls.icp.weak_constraint = v;
+    if (k == "refs") ls.max_references = (int)v;
+    if (k == "minsig") ls.min_sigma_m = v;
+    if (k == "tres") ls.icp.target_resolution_m = v;
+    if (k == "sres") ls.icp.source_resolution_m = v;
+    if (k == "huber") ls.graph.huber_loss = v;
+    if (k == "overlap") ls.min_reference_overlap = v;
+    if (k == "nrad") ls.icp.normal_radius_m = v;
+
+  }
+  ScanLocalizer loc(ls, sc.settings().T_base_sensor());
+  // Waypoints (truth): room A centre, door (3.55, 2.0), corridor y = 1.0 to x = 17, back to x = 4.
+  std::vector<Pose2> truth;
+  truth.push_back({1.5, 4.0, 0.0});
+  for (int k = 1; k < 4; ++k) truth.push_back({1.5, 4.0, deg2rad(90.0 * k)});
+  auto go = [&](Vec2 to) {
+    Pose2 p = truth.back();
+    Vec2 from(p.x, p.y);
+    const double len = (to - from).norm(), yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
+    const int n = std::max(1, (int)std::ceil(len / 1.0));
+    for (int i = 1; i <= n; ++i) { Vec2 q = from + (to - from) * (double(i) / n); truth.push_back({q.x(), q.y(), yaw}); }
+  };
+  go({3.55, 3.0}); go({3.55, 1.0}); go({17.0, 1.0}); go({4.0, 1.2});
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> N(0, 1);
+  Pose2 odo = truth[0];
+  double se_odo = 0, se = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0) {
+      Pose2 inc = relative_pose(truth[i - 1], truth[i]);
+      const double d = std::hypot(inc.x, inc.y);
+      inc.x *= 1 + 0.05 * N(rng);
+      inc.yaw += deg2rad(2.0) * d * N(rng) + 0.005 * inc.yaw * N(rng);
+      odo = compose(odo, inc);
+    }
+    auto r = loc.add(sc.scan(rc, sc.sensor_pose(truth[i]), 100 + i).cloud, odo);
+    loc.odometry_reset(r.pose);
+    odo = r.pose;
+  }
+  // odometry alone
+  Pose2 o = truth[0];
+  std::mt19937_64 rng2(5);
+  std::normal_distribution<double> N2(0, 1);
+  double worst = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0) {
+      Pose2 inc = relative_pose(truth[i - 1], truth[i]);
+      const double d = std::hypot(inc.x, inc.y);
+      inc.x *= 1 + 0.05 * N2(rng2);
+      inc.yaw += deg2rad(2.0) * d * N2(rng2) + 0.005 * inc.yaw * N2(rng2);
+      o = compose(o, inc);
+    }
+    se_odo += std::pow(std::hypot(o.x - truth[i].x, o.y - truth[i].y), 2);
+    const Pose2 p = loc.poses()[i];
+    const double e = std::hypot(p.x - truth[i].x, p.y - truth[i].y);
+    worst = std::max(worst, e);
+    se += e * e;
+    if (argc % 2 == 0) printf("%zu %.3f %.3f e %.3f\n", i, truth[i].x, truth[i].y, e);
+  }
+  for (const auto& e : loc.graph().edges()) {
+    if (!e.loop && e.j != e.i + 1) continue;
+    const Pose2 t = relative_pose(truth[e.i], truth[e.j]);
+    const double et = std::hypot(e.T_i_j.x - t.x, e.T_i_j.y - t.y), ea = rad2deg(std::abs(wrap_angle(e.T_i_j.yaw - t.yaw)));
+    if (e.loop && (et > 0.02 || ea > 0.2)) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(e.information.topLeftCorner<2, 2>());
+      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j, e.loop ? "reg" : "odo", et, ea,
+             e.T_i_j.x - t.x, e.T_i_j.y - t.y, es.eigenvalues()(0), es.eigenvalues()(1));
+    }
+  }
+  const auto& st = loc.stats();
+  printf("images %zu ATE odometry %.3f m, localiser %.4f m (worst %.3f); accepted %d failed %d loops %d\n", truth.size(),
+         std::sqrt(se_odo / truth.size()), std::sqrt(se / truth.size()), worst, st.accepted, st.failed, st.loop_edges);
+}
