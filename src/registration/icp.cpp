@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "gridnbv/core/error.hpp"
 
@@ -267,9 +268,7 @@ struct Pass {
   double sq = 0.0;   // sum of squared residuals
   Mat6 H = Mat6::Zero();  // point-to-plane normal equations
   Vec6 b = Vec6::Zero();
-  // point-to-point: the pairs' sums for the SVD
-  Vec3 src_sum = Vec3::Zero(), dst_sum = Vec3::Zero();
-  std::vector<std::pair<Vec3, Vec3>> pairs;
+  std::vector<std::pair<Vec3, Vec3>> pairs;  // point-to-point: the pairs for the SVD
 };
 
 // One association pass over `pts` at threshold `thr`.
