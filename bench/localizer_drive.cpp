@@ -41,35 +41,29 @@ int main(int argc, char** argv) {
     for (int i = 1; i <= n; ++i) { Vec2 q = from + (to - from) * (double(i) / n); truth.push_back({q.x(), q.y(), yaw}); }
   };
   go({3.55, 3.0}); go({3.55, 1.0}); go({17.0, 1.0}); go({4.0, 1.2});
+  // The odometry increments, 5 % of distance and 2 deg per metre (plus 0.5 % of each turn), drawn once.
   std::mt19937_64 rng(5);
   std::normal_distribution<double> N(0, 1);
+  std::vector<Pose2> incs(truth.size());
+  for (std::size_t i = 1; i < truth.size(); ++i) {
+    Pose2 inc = relative_pose(truth[i - 1], truth[i]);
+    const double d = std::hypot(inc.x, inc.y);
+    inc.x *= 1 + 0.05 * N(rng);
+    inc.yaw += deg2rad(2.0) * d * N(rng) + 0.005 * inc.yaw * N(rng);
+    incs[i] = inc;
+  }
   Pose2 odo = truth[0];
-  double se_odo = 0, se = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (i > 0) {
-      Pose2 inc = relative_pose(truth[i - 1], truth[i]);
-      const double d = std::hypot(inc.x, inc.y);
-      inc.x *= 1 + 0.05 * N(rng);
-      inc.yaw += deg2rad(2.0) * d * N(rng) + 0.005 * inc.yaw * N(rng);
-      odo = compose(odo, inc);
-    }
+    if (i > 0) odo = compose(odo, incs[i]);
     auto r = loc.add(sc.scan(rc, sc.sensor_pose(truth[i]), 100 + i).cloud, odo);
     loc.odometry_reset(r.pose);
     odo = r.pose;
   }
-  // odometry alone
+  // The same increments integrated alone (odometry only) against the localiser's final poses.
   Pose2 o = truth[0];
-  std::mt19937_64 rng2(5);
-  std::normal_distribution<double> N2(0, 1);
-  double worst = 0;
+  double se_odo = 0, se = 0, worst = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (i > 0) {
-      Pose2 inc = relative_pose(truth[i - 1], truth[i]);
-      const double d = std::hypot(inc.x, inc.y);
-      inc.x *= 1 + 0.05 * N2(rng2);
-      inc.yaw += deg2rad(2.0) * d * N2(rng2) + 0.005 * inc.yaw * N2(rng2);
-      o = compose(o, inc);
-    }
+    if (i > 0) o = compose(o, incs[i]);
     se_odo += std::pow(std::hypot(o.x - truth[i].x, o.y - truth[i].y), 2);
     const Pose2 p = loc.poses()[i];
     const double e = std::hypot(p.x - truth[i].x, p.y - truth[i].y);
@@ -78,12 +72,12 @@ int main(int argc, char** argv) {
     if (argc % 2 == 0) printf("%zu %.3f %.3f e %.3f\n", i, truth[i].x, truth[i].y, e);
   }
   for (const auto& e : loc.graph().edges()) {
-    if (!e.loop && e.j != e.i + 1) continue;
+    if (!e.loop) continue;  // registration edges only
     const Pose2 t = relative_pose(truth[e.i], truth[e.j]);
     const double et = std::hypot(e.T_i_j.x - t.x, e.T_i_j.y - t.y), ea = rad2deg(std::abs(wrap_angle(e.T_i_j.yaw - t.yaw)));
-    if (e.loop && (et > 0.02 || ea > 0.2)) {
+    if (et > 0.02 || ea > 0.2) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(e.information.topLeftCorner<2, 2>());
-      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j, e.loop ? "reg" : "odo", et, ea,
+      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j, "reg", et, ea,
              e.T_i_j.x - t.x, e.T_i_j.y - t.y, es.eigenvalues()(0), es.eigenvalues()(1));
     }
   }
