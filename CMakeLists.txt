@@ -31,6 +31,7 @@ find_package(nanoflann REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(GIF REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(octomap REQUIRED)  # the volumetric baseline planner (issue 8)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Warning and sanitizer flags go on our targets only, never globally.
@@ -45,9 +46,10 @@ endif()
 file(GLOB_RECURSE GRIDNBV_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(gridnbv ${GRIDNBV_SOURCES})
 target_include_directories(gridnbv PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(gridnbv SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(gridnbv
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE gridnbv_flags embree nanoflann::nanoflann Ceres::ceres assimp::assimp tinyxml2::tinyxml2 PNG::PNG PkgConfig::STB OpenMP::OpenMP_CXX GIF::GIF)
+  PRIVATE gridnbv_flags embree nanoflann::nanoflann Ceres::ceres assimp::assimp tinyxml2::tinyxml2 PNG::PNG PkgConfig::STB OpenMP::OpenMP_CXX GIF::GIF ${OCTOMAP_LIBRARIES})
 
 add_executable(gridnbv_cli)
 file(GLOB GRIDNBV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/gridnbv/*.cpp)
@@ -86,7 +88,6 @@ if(GRIDNBV_BUILD_BENCH)
   add_executable(localizer_drive ${CMAKE_SOURCE_DIR}/bench/localizer_drive.cpp)
   target_link_libraries(localizer_drive PRIVATE gridnbv gridnbv_flags)
   # Peers for side-by-side figures, linked only where they are compared.
-  find_package(octomap REQUIRED)
   target_include_directories(bench_grid SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(bench_grid PRIVATE ${OCTOMAP_LIBRARIES})
   find_package(PCL QUIET COMPONENTS common registration)

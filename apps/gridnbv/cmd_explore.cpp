@@ -56,21 +56,27 @@ void register_explore(CLI::App& app) {
   auto out = std::make_shared<std::string>("out/explore");
   auto seed = std::make_shared<std::uint64_t>(1);
   auto quiet = std::make_shared<bool>(false);
+  auto no_images = std::make_shared<bool>(false);
+  auto planner = std::make_shared<std::string>();
   cmd->add_option("--world", *world, "builtin:lab, builtin:clinic, or a world file")->capture_default_str();
   cmd->add_option("--start", *start, "start pose x,y,yaw_deg (default: the world's, or the inside rule for plans)");
   cmd->add_option("--seed", *seed, "seed of the simulated noise")->capture_default_str();
   cmd->add_option("--out", *out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress lines");
+  cmd->add_option("--planner", *planner, "strand (the paper's, default), frontier (explore_lite) or volumetric (nbvplanner)")
+      ->check(CLI::IsMember({"strand", "frontier", "volumetric"}));
+  cmd->add_flag("--no-images", *no_images, "no steps/*.png and explore.gif (faster; the benchmark uses it)");
   add_world_options(*cmd, *o);
   cmd->callback([=] {
     Config c = make_config(*o);
     c.sim.seed = *seed;
+    if (!planner->empty()) c.explorer.planner = *planner;
     const World w = load_world_for_cli(*world, c);
     if (start->empty() && !w.start) throw Error(*world, "the world has no start pose: give --start x,y,yaw_deg");
     const Pose2 start_pose = start->empty() ? *w.start : parse_pose(*start, "--start");
     namespace fs = std::filesystem;
     std::error_code ec;
-    fs::create_directories(fs::path(*out) / "steps", ec);
+    fs::create_directories(*no_images ? fs::path(*out) : fs::path(*out) / "steps", ec);
     if (ec) throw Error(*out, "cannot create folder: " + ec.message());
 
     const RayCaster rc(w.mesh);
@@ -90,6 +96,10 @@ void register_explore(CLI::App& app) {
       const double floor = cov.floor_coverage(v.grid);
       curve.push_back({{"scan", v.so_far.scans}, {"time_s", robot.clock_s()}, {"path_m", v.so_far.path_length_m},
                        {"floor", floor}, {"walls", walls}});
+      if (!*quiet)
+        std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n", v.step, to_string(v.mode),
+                    v.so_far.scans, 100 * floor, 100 * walls, v.so_far.path_length_m);
+      if (*no_images) return;
       char name[32];
       std::snprintf(name, sizeof(name), "steps/%03d.png", v.so_far.scans);
       const auto doors = find_doors(v.grid, c.doors);
@@ -103,9 +113,6 @@ void register_explore(CLI::App& app) {
         for (std::size_t i = 0; i < frames.size(); i += 2) kept.push_back(std::move(frames[i]));
         frames = std::move(kept);
       }
-      if (!*quiet)
-        std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n", v.step, to_string(v.mode),
-                    v.so_far.scans, 100 * floor, 100 * walls, v.so_far.path_length_m);
     });
 
     // The animation at one pixel per cell; legend columns differ with the grid, so frames are
@@ -160,7 +167,7 @@ void register_explore(CLI::App& app) {
     }
     nlohmann::json s;
     s["world"] = *world;
-    s["planner"] = "strand";
+    s["planner"] = c.explorer.planner;
     s["seed"] = *seed;
     s["start"] = {{"x", start_pose.x}, {"y", start_pose.y}, {"yaw_deg", rad2deg(start_pose.yaw)}};
     s["finished"] = result.finished;
@@ -171,6 +178,9 @@ void register_explore(CLI::App& app) {
     s["path_length_m"] = result.path_length_m;
     s["mission_time_s"] = result.mission_time_s;
     s["compute_s"] = result.compute_s;
+    s["planning"] = {{"decisions", result.decisions},
+                     {"compute_s", result.planning_s},
+                     {"per_decision_ms", result.decisions ? 1e3 * result.planning_s / result.decisions : 0.0}};
     s["coverage"] = {{"floor", curve.empty() ? 0.0 : curve.back()["floor"].get<double>()},
                      {"walls", cov.wall_coverage()},
                      {"reachable_floor_m2", cov.reachable_floor_m2()},
@@ -209,9 +219,9 @@ void register_explore(CLI::App& app) {
     for (const auto& l : result.leftovers) s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});
     s["coverage_curve"] = curve;
     write_file_atomic((fs::path(*out) / "summary.json").string(), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
-    std::printf("%s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model error %.2f +- %.2f cm, "
+    std::printf("%s, %s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model error %.2f +- %.2f cm, "
                 "ATE %.3f m, %d collisions -> %s/\n",
-                w.name.c_str(), result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
+                w.name.c_str(), c.explorer.planner.c_str(), result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
                 result.path_length_m, result.mission_time_s, 100 * s["coverage"]["floor"].get<double>(),
                 100 * cov.wall_coverage(), model_error.is_null() ? 0.0 : 100 * model_error["mean_m"].get<double>(),
                 model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(), s["localization"]["ate_m"].get<double>(),

@@ -104,6 +104,7 @@ void fields(NbvSettings& s, V& v) {
 
 template <class V>
 void fields(ExplorerSettings& s, V& v) {
+  v("planner", s.planner, "strand (the paper's), frontier (explore_lite baseline) or volumetric (nbvplanner baseline); --planner sets it");
   v("fast_room_scan_images", s.fast_room_scan_images, "FastRoomScan: n depth images 360/n apart (Sec. IV)");
   v("intermediate_scan_m", s.intermediate_scan_m, "a longer drive is cut by a scan on the way (relocalisation)");
   v("max_steps", s.max_steps, "every mission ends after at most this many decisions");
@@ -114,6 +115,30 @@ void fields(ExplorerSettings& s, V& v) {
   v("pose_source", s.pose_source, "poses of the depth images: registration (ICP + pose graph), odometry, or ground_truth (simulation)");
   v("registration_scan_m", s.registration_scan_m, "with registration, a longer drive is cut by a scan (odometry drifts in between)");
   v("door_clearance_m", s.door_clearance_m, "a door is approached and left this far from its centre");
+}
+
+template <class V>
+void fields(FrontierSettings& s, V& v) {
+  v("potential_scale", s.potential_scale, "cost per metre of path to the frontier (explore_lite)");
+  v("gain_scale", s.gain_scale, "cost bonus per metre of frontier size (explore_lite)");
+  v("min_frontier_size_m", s.min_frontier_size_m, "smaller frontiers are ignored");
+  v("goal_radius_m", s.goal_radius_m, "the goal: the reachable cell nearest to the frontier's centroid within this of one of its cells");
+  v("blacklist_radius_m", s.blacklist_radius_m, "frontiers whose goal lies this close to a failed goal are skipped");
+}
+
+template <class V>
+void fields(VolumetricSettings& s, V& v) {
+  v("resolution_m", s.resolution_m, "OctoMap voxel size");
+  v("max_range_m", s.max_range_m, "insertion and gain range; no-returns clear free space up to it");
+  v("ray_step_deg", s.ray_step_deg, "angular spacing of the gain rays over the sphere");
+  v("candidates", s.candidates, "views sampled over the reachable floor per batch");
+  v("max_candidates", s.max_candidates, "batches are drawn until a view sees min_gain_voxels, up to this many views");
+  v("lambda_per_m", s.lambda_per_m, "gain * exp(-lambda * path length) (nbvplanner)");
+  v("min_gain_voxels", s.min_gain_voxels, "no view seeing this many unknown voxels: done");
+  v("min_z_m", s.min_z_m, "the explored volume's lower bound above the floor");
+  v("max_z_m", s.max_z_m, "the explored volume's upper bound above the floor");
+  v("seed", s.seed, "seed of the candidate sampling");
+  v("threads", s.threads, "threads rating candidates; 0: all");
 }
 
 template <class V>
@@ -185,6 +210,8 @@ void sections(Config& c, V& v) {
   v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
   v.section("planner", "next-best-view rating and path planning (Sec. III)", [&](auto& f) { fields(c.planner, f); });
   v.section("explorer", "the exploration strategy (Sec. IV)", [&](auto& f) { fields(c.explorer, f); });
+  v.section("frontier", "baseline planner: frontier exploration as in explore_lite", [&](auto& f) { fields(c.frontier, f); });
+  v.section("volumetric", "baseline planner: volumetric next best view as in nbvplanner", [&](auto& f) { fields(c.volumetric, f); });
   v.section("sim", "the simulated robot", [&](auto& f) { fields(c.sim, f); });
   v.section("registration", "ICP and the pose graph: the default pose source (Sec. I)", [&](auto& f) { fields(c.registration, f); });
   v.section("evaluation", "the model against ground truth (Sec. V-A)", [&](auto& f) { fields(c.evaluation, f); });
@@ -315,6 +342,8 @@ void Config::validate() const {
   doors.validate();
   planner.validate();
   explorer.validate();
+  frontier.validate();
+  volumetric.validate();
   sim.validate();
   evaluation.validate();
   registration.validate();

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/random.hpp"
+#include "gridnbv/planning/frontier.hpp"
 
 namespace gridnbv {
 
@@ -19,12 +21,16 @@ const char* to_string(Mode m) {
     case Mode::kExploreFloor: return "ExploreFloor";
     case Mode::kFindNewRoom: return "FindNewRoom";
     case Mode::kFinished: return "Finished";
+    case Mode::kFrontier: return "Frontier";
+    case Mode::kVolumetric: return "Volumetric";
   }
   return "?";
 }
 
 void ExplorerSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("explorer", m); };
+  if (planner != "strand" && planner != "frontier" && planner != "volumetric")
+    bad("planner must be strand, frontier or volumetric, got '" + planner + "'");
   if (fast_room_scan_images < 1 || fast_room_scan_images > 36) bad("fast_room_scan_images must lie in [1, 36]");
   if (!(intermediate_scan_m > 0)) bad("intermediate_scan_m must be > 0");
   if (max_steps < 1) bad("max_steps must be >= 1");
@@ -66,6 +72,19 @@ bool near_any(const std::vector<Vec2>& list, const Vec2& p, double r) {
   return std::any_of(list.begin(), list.end(), [&](const Vec2& q) { return (q - p).norm() < r; });
 }
 
+// Adds the scope's wall-clock time to `acc` (the planning compute of a mission).
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { acc_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double& acc_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 }  // namespace
 
 Explorer::Explorer(Robot& robot, const Config& config)
@@ -75,6 +94,8 @@ Explorer::Explorer(Robot& robot, const Config& config)
   if (s_.pose_source == "ground_truth" && !robot_.ground_truth())
     throw Error("explorer", "pose_source ground_truth needs a simulated robot; use registration on a real one");
   if (s_.pose_source == "registration") localizer_ = std::make_unique<ScanLocalizer>(c_.registration, robot_.T_base_sensor());
+  if (s_.planner == "volumetric")
+    volume_ = std::make_unique<VolumetricMap>(c_.volumetric, c_.grid.floor_z_m, robot_.T_base_sensor().translation().z());
 }
 
 std::vector<PointCloud> Explorer::clouds() const {
@@ -102,6 +123,14 @@ void Explorer::rebuild_grid() {
     grid_.mark_void(cr);
   }
   grid_.mark_unseen(unseen_marks_);
+  if (volume_) {
+    volume_->clear();
+    for (std::size_t i = 0; i < sensor_clouds_.size(); ++i) {
+      const Iso3 T = to_iso3(poses_[i], c_.grid.floor_z_m) * robot_.T_base_sensor();
+      volume_->insert(sensor_clouds_[i], T);
+      if (i < sensor_misses_.size()) volume_->insert(sensor_misses_[i], T);
+    }
+  }
   ++r_.map_rebuilds;
 }
 
@@ -129,6 +158,17 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
   }
   const Pose2 est = estimate();
   img.T_world_sensor = to_iso3(est, c_.grid.floor_z_m) * robot_.T_base_sensor();
+  if (volume_) {
+    volume_->insert(img.cloud, img.T_world_sensor);
+    if (localizer_) {  // kept for rebuilds after loop closures
+      PointCloud misses;
+      misses.returned.clear();
+      for (std::size_t i = 0; i < img.cloud.size(); ++i)
+        if (!img.cloud.is_return(i)) misses.points.push_back(img.cloud.points[i]);
+      misses.returned.assign(misses.points.size(), 0);
+      sensor_misses_.push_back(std::move(misses));
+    }
+  }
   // Keep the returns only: they are the model; the no-return share is read before.
   PointCloud world;
   world.points.reserve(img.cloud.count_returns());
@@ -279,6 +319,7 @@ void Explorer::fast_room_scan(bool first_taken, const std::function<void(const S
 }
 
 bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
+  std::optional<Stopwatch> deciding(std::in_place, r_.planning_s);
   const auto doors = find_doors(grid_, c_.doors);
   r_.doors_found = std::max<int>(r_.doors_found, static_cast<int>(doors.size()));
   const Pose2 est = estimate();
@@ -322,6 +363,7 @@ bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
     options.push_back({*snapped, d.center + n * s_.door_clearance_m, std::atan2(n.y(), n.x()), cost, d.center});
   }
   std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
+  deciding.reset();
   for (const Option& o : options) {
     ++step_;
     event(Mode::kFindNewRoom, "door", "approaching the open door at " + fmt_xy(o.center));
@@ -408,7 +450,10 @@ void Explorer::explain_leftovers() {
     std::ostringstream o;
     o.precision(3);
     o << "frontier at " << fmt_xy(c.sum / static_cast<double>(c.cells)) << ", " << c.cells * cell2 << " m2";
-    r_.leftovers.push_back({o.str(), c.reachable ? "reachable, but no view from there rates above min_quality"
+    const char* why_left = s_.planner == "frontier"     ? "reachable, but blacklisted (its images added little) or below min_frontier_size_m"
+                           : s_.planner == "volumetric" ? "reachable, but no sampled view saw min_gain_voxels unknown voxels"
+                                                        : "reachable, but no view from there rates above min_quality";
+    r_.leftovers.push_back({o.str(), c.reachable ? why_left
                                      : c.step    ? "behind a step (not drivable)"
                                                  : "unreachable (no drivable path)"});
   }
@@ -416,9 +461,14 @@ void Explorer::explain_leftovers() {
     r_.leftovers.push_back({std::to_string(clusters.size() - 20) + " smaller frontiers", "not listed"});
 }
 
-MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
-  const auto t0 = std::chrono::steady_clock::now();
-  scan(Mode::kMakeFirstScan, nullptr, cb);
+bool Explorer::stalled() {
+  if (stall_all_ < s_.finish_stall_views) return false;
+  r_.finished = true;
+  r_.finish_reason = "the last " + std::to_string(stall_all_) + " depth images added little";
+  return true;
+}
+
+void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
   fast_room_scan(true, cb);
   int stall = 0;  // low-gain views in a row in this region
   bool ended = false;
@@ -426,6 +476,8 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
     ++step_;
     const Mode mode = region_ == RegionType::kFloor ? Mode::kExploreFloor : Mode::kExploreRoom;
     Pose2 est = estimate();
+    ++r_.decisions;
+    std::optional<Stopwatch> deciding(std::in_place, r_.planning_s);
     // Explore the region the robot is in (Sec. IV: room by room), bounded by walls and doors.
     const auto doors = find_doors(grid_, c_.doors);
     const RegionMap regions = segment_regions(grid_, doors);
@@ -443,6 +495,7 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
     };
     NbvDecision d = decide_next_view(grid_, est, region_, c_.planner, in_region);
     bool good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality && stall < s_.stall_views;
+    deciding.reset();
     if (!good) {
       event(mode, "decision", !d.path.reachable ? "region done: " + d.path.reason
                               : stall >= s_.stall_views ? "region done: the last views added little"
@@ -465,13 +518,16 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
       // No new room: back to an unfinished region, if a view anywhere is still worth it; in a
       // hall wider than the scanner's range no view sees enough walls, so, beyond the paper, the
       // overlap is then left to the floor and the minimum of wall hits dropped.
-      d = decide_next_view(grid_, est, region_, c_.planner, fresh);
-      good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality;
-      if (!good) {
-        NbvSettings open_hall = c_.planner;
-        open_hall.min_wall_hits = 0;
-        d = decide_next_view(grid_, est, region_, open_hall, fresh);
+      {
+        const Stopwatch sw(r_.planning_s);
+        d = decide_next_view(grid_, est, region_, c_.planner, fresh);
         good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality;
+        if (!good) {
+          NbvSettings open_hall = c_.planner;
+          open_hall.min_wall_hits = 0;
+          d = decide_next_view(grid_, est, region_, open_hall, fresh);
+          good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality;
+        }
       }
       if (!good) {
         r_.finished = true;
@@ -510,6 +566,104 @@ MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
     stall = gain < s_.min_gain_m2 ? stall + 1 : 0;
   }
   if (!ended) r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
+}
+
+// Baseline (issue 8): explore_lite's loop. The cheapest frontier is driven to and looked at with
+// one depth image; a goal that cannot be reached, or whose image adds less than min_gain_m2 (no
+// progress), is blacklisted. Done when no frontier is left.
+void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
+  std::vector<Vec2> blacklist;
+  while (step_ < s_.max_steps) {
+    ++step_;
+    const Pose2 est = estimate();
+    ++r_.decisions;
+    FrontierResult fr;
+    {
+      const Stopwatch sw(r_.planning_s);
+      fr = find_frontiers(grid_, PathField(grid_, {est.x, est.y}), c_.frontier, blacklist);
+    }
+    const Frontier* f = fr.best();
+    if (!f) {
+      r_.finished = true;
+      std::ostringstream o;
+      o << "no frontier left (" << fr.candidates << " frontiers: " << fr.candidates - fr.reachable << " unreachable, "
+        << fr.blacklisted << " blacklisted)";
+      r_.finish_reason = o.str();
+      return;
+    }
+    if (stalled()) return;
+    PathResult path;
+    {
+      const Stopwatch sw(r_.planning_s);
+      path = plan_path(grid_, PathField(grid_, {est.x, est.y}), f->goal);
+    }
+    if (!path.reachable) {
+      event(Mode::kFrontier, "decision", "frontier goal " + fmt_xy(f->goal) + " blacklisted: " + path.reason);
+      blacklist.push_back(f->goal);
+      continue;
+    }
+    std::ostringstream o;
+    o.precision(3);
+    o << "frontier at " << fmt_xy(f->centroid) << ", " << f->size_m << " m: goal " << fmt_xy(f->goal) << " heading "
+      << rad2deg(f->heading) << " deg, path " << f->path_m << " m, cost " << f->cost << " (" << fr.reachable
+      << " reachable frontiers)";
+    event(Mode::kFrontier, "decision", o.str());
+    const Vec2 goal = f->goal;
+    if (!drive(path.waypoints, f->heading, Mode::kFrontier, cb)) {
+      r_.finish_reason = "collision: " + r_.events.back().detail;
+      return;
+    }
+    if (scan(Mode::kFrontier, nullptr, cb) < s_.min_gain_m2) {
+      blacklist.push_back(goal);
+      event(Mode::kFrontier, "decision", "frontier goal " + fmt_xy(goal) + " blacklisted: its image added little");
+    }
+  }
+  r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
+}
+
+// Baseline (issue 8): nbvplanner's idea on our robot: views sampled over the reachable floor,
+// rated by the unknown voxels of the OctoMap they would see, discounted by the path to them.
+void Explorer::run_volumetric(const std::function<void(const StepView&)>& cb) {
+  Rng rng(c_.volumetric.seed);
+  while (step_ < s_.max_steps) {
+    ++step_;
+    const Pose2 est = estimate();
+    ++r_.decisions;
+    VolumetricDecision d;
+    {
+      const Stopwatch sw(r_.planning_s);
+      d = volume_->decide(grid_, est, rng);
+    }
+    const VolumetricCandidate* v = d.best();
+    if (!v) {
+      r_.finished = true;
+      r_.finish_reason = "no worthwhile view: " + d.path.reason;
+      return;
+    }
+    if (stalled()) return;
+    std::ostringstream o;
+    o.precision(4);
+    o << "next view " << fmt_xy(v->position) << " heading " << rad2deg(v->heading) << " deg, " << v->gain_voxels
+      << " unknown voxels, path " << d.path.length_m << " m, score " << v->score << " (" << d.sampled << " sampled)";
+    event(Mode::kVolumetric, "decision", o.str());
+    if (!drive(d.path.waypoints, v->heading, Mode::kVolumetric, cb)) {
+      r_.finish_reason = "collision: " + r_.events.back().detail;
+      return;
+    }
+    scan(Mode::kVolumetric, nullptr, cb);
+  }
+  r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
+}
+
+MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
+  const auto t0 = std::chrono::steady_clock::now();
+  scan(Mode::kMakeFirstScan, nullptr, cb);
+  if (s_.planner == "frontier")
+    run_frontier(cb);
+  else if (s_.planner == "volumetric")
+    run_volumetric(cb);
+  else
+    run_strand(cb);
   r_.modes.push_back({to_string(Mode::kFinished), 0});
   event(Mode::kFinished, "finish", r_.finish_reason);
   explain_leftovers();

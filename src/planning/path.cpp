@@ -23,6 +23,8 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
   dist_[si] = 0.0f;
   q.push({0.0f, si});
   const int w = g.width();
+  const bool start_floor = g.is_ground(s->x(), s->y());
+  const double start_z = start_floor ? g.min_z(s->x(), s->y()) : 0.0;
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!q.empty()) {
     const auto [d, i] = q.top();
@@ -32,11 +34,14 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
     const int x = i % w, y = i / w;
     // From an undrivable cell (the robot stands too close to something just seen) the search may
     // go on through obstacle-free ground, for at most the inflation radius, until it reaches
-    // drivable cells: the way out. Drivable cells lead only to drivable cells.
+    // drivable cells: the way out. Step cells on the robot's own level count as ground then (it
+    // may stand on a step's edge band, seen as a step only once it got there), never those across
+    // the step. Drivable cells lead only to drivable cells.
     const bool escaping = !g.is_drivable(x, y) && d < static_cast<float>(g.settings().robot_radius_m);
     auto passable = [&](int cx, int cy) {
-      return g.is_drivable(cx, cy) ||
-             (escaping && g.is_ground(cx, cy) && !g.is_step(cx, cy) && !g.has_low_obstacle(cx, cy));
+      if (g.is_drivable(cx, cy)) return true;
+      if (!escaping || !g.is_ground(cx, cy) || g.has_low_obstacle(cx, cy)) return false;
+      return !g.is_step(cx, cy) || (start_floor && std::abs(g.min_z(cx, cy) - start_z) <= g.settings().step_max_m);
     };
     for (int k = 0; k < 8; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
@@ -52,6 +57,14 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
       }
     }
   }
+}
+
+bool footprint_known(const NavGrid& g, int ix, int iy, double radius_m) {
+  const int r = static_cast<int>(std::ceil(radius_m / g.cell_m()));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if (dx * dx + dy * dy <= r * r && !g.is_explored(ix + dx, iy + dy)) return false;
+  return true;
 }
 
 double PathField::distance(int ix, int iy) const {

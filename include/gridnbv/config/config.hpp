@@ -5,7 +5,9 @@
 #include "gridnbv/grid/doors.hpp"
 #include "gridnbv/registration/localizer.hpp"
 #include "gridnbv/grid/regions.hpp"
+#include "gridnbv/planning/frontier.hpp"
 #include "gridnbv/planning/nbv.hpp"
+#include "gridnbv/planning/volumetric.hpp"
 #include "gridnbv/sim/sim_settings.hpp"
 #include "gridnbv/exploration/explorer_settings.hpp"
 #include "gridnbv/sensor/rosi.hpp"
@@ -24,6 +26,8 @@ struct Config {
   RegionTypeSettings regions;
   NbvSettings planner;
   ExplorerSettings explorer;
+  FrontierSettings frontier;
+  VolumetricSettings volumetric;
   SimSettings sim;
   EvalSettings evaluation;
   LocalizerSettings registration;

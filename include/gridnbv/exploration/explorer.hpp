@@ -6,12 +6,14 @@
 #include "gridnbv/config/config.hpp"
 #include "gridnbv/exploration/explorer_settings.hpp"
 #include "gridnbv/exploration/robot.hpp"
+#include "gridnbv/planning/volumetric.hpp"
 #include "gridnbv/registration/localizer.hpp"
 
 namespace gridnbv {
 
-// The exploration strategy of Sec. IV (Fig. 5) as a state machine.
-enum class Mode { kMakeFirstScan, kFastRoomScan, kExploreRoom, kExploreFloor, kFindNewRoom, kFinished };
+// The exploration strategy of Sec. IV (Fig. 5) as a state machine; kFrontier and kVolumetric are
+// the baseline planners' single mode (issue 8).
+enum class Mode { kMakeFirstScan, kFastRoomScan, kExploreRoom, kExploreFloor, kFindNewRoom, kFinished, kFrontier, kVolumetric };
 const char* to_string(Mode m);
 
 
@@ -61,6 +63,8 @@ struct MissionResult {
   std::vector<Pose2> truth;           // every scan's true pose (simulation only; else empty)
   LocalizerStats localization;        // registration statistics (pose_source registration)
   int map_rebuilds = 0;
+  int decisions = 0;        // next-view decisions taken (each a rating of the candidates)
+  double planning_s = 0.0;  // compute spent deciding (rating, frontier search, door search), not driving or mapping
 };
 
 // After every depth image: the grid, the new image (world frame, by the pose estimate), the
@@ -93,6 +97,10 @@ class Explorer {
   bool find_new_room(const std::function<void(const StepView&)>& cb);
   void explain_leftovers();
   void rebuild_grid();
+  void run_strand(const std::function<void(const StepView&)>& cb);
+  void run_frontier(const std::function<void(const StepView&)>& cb);
+  void run_volumetric(const std::function<void(const StepView&)>& cb);
+  bool stalled();  // the shared stop rule: the last finish_stall_views images added little
 
   Robot& robot_;
   Config c_;
@@ -104,6 +112,8 @@ class Explorer {
   std::vector<Vec2> unseen_marks_;                  // re-applied when the grid is rebuilt
   PointCloud last_world_;
   std::unique_ptr<ScanLocalizer> localizer_;
+  std::unique_ptr<VolumetricMap> volume_;           // planner volumetric only
+  std::vector<PointCloud> sensor_misses_;           // its no-returns, sensor frame (for rebuilds)
   MissionResult r_;
   int step_ = 0;
   double since_scan_m_ = 0.0;

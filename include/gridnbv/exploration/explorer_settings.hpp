@@ -4,6 +4,8 @@
 namespace gridnbv {
 
 struct ExplorerSettings {
+  std::string planner = "strand";     // strand (the paper's, Sec. III-IV), or the baselines
+                                      // frontier (explore_lite) and volumetric (nbvplanner), issue 8
   int fast_room_scan_images = 4;      // n images 360/n apart (Sec. IV)
   double intermediate_scan_m = 8.0;   // a longer drive is cut by a scan on the way (relocalisation)
   int max_steps = 400;                // every mission ends

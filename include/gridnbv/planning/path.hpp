@@ -38,6 +38,10 @@ class PathField {
 // cell the line touches, corners included).
 bool line_is_free(const NavGrid& grid, const Eigen::Vector2i& a, const Eigen::Vector2i& b);
 
+// True if every cell within radius_m of the cell is explored: a goal there cannot turn out to
+// touch a wall not yet seen (baseline goals are sampled anywhere on the known floor).
+bool footprint_known(const NavGrid& grid, int ix, int iy, double radius_m);
+
 struct PathResult {
   bool reachable = false;
   std::string reason;             // why not, when not reachable
