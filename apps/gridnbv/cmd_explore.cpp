@@ -16,6 +16,7 @@
 #include "gridnbv/io/gif.hpp"
 #include "gridnbv/planning/plan_export.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
+#include "gridnbv/sim/start_poses.hpp"
 
 namespace gridnbv::cli {
 
@@ -72,14 +73,17 @@ void register_explore(CLI::App& app) {
     c.sim.seed = *seed;
     if (!planner->empty()) c.explorer.planner = *planner;
     const World w = load_world_for_cli(*world, c);
-    if (start->empty() && !w.start) throw Error(*world, "the world has no start pose: give --start x,y,yaw_deg");
-    const Pose2 start_pose = start->empty() ? *w.start : parse_pose(*start, "--start");
+    const RayCaster rc(w.mesh);
+    // Without a start in the world (meshes, SDF): the inside spot farthest from any surface.
+    const auto default_start = start->empty() ? interior_start(w, rc) : std::nullopt;
+    if (start->empty() && !default_start)
+      throw Error(*world, "the world has no start pose and no enclosed floor to start on: give --start x,y,yaw_deg");
+    const Pose2 start_pose = start->empty() ? *default_start : parse_pose(*start, "--start");
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(*no_images ? fs::path(*out) : fs::path(*out) / "steps", ec);
     if (ec) throw Error(*out, "cannot create folder: " + ec.message());
 
-    const RayCaster rc(w.mesh);
     const RosiScanner sc(c.scanner);
     SimulatedRobot robot(w, rc, sc, start_pose, c.sim);
     if (robot.collides({start_pose.x, start_pose.y}))

@@ -39,5 +39,6 @@ void register_plan(CLI::App& app);
 void register_explore(CLI::App& app);
 void register_evaluate(CLI::App& app);
 void register_register(CLI::App& app);
+void register_benchmark(CLI::App& app);
 
 }  // namespace gridnbv::cli

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   gridnbv::cli::register_explore(app);
   gridnbv::cli::register_evaluate(app);
   gridnbv::cli::register_register(app);
+  gridnbv::cli::register_benchmark(app);
   gridnbv::cli::register_world(app);
   gridnbv::cli::register_scan(app);
   gridnbv::cli::register_config(app);
