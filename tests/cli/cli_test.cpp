@@ -186,3 +186,54 @@ TEST(Cli, ConfigDumpIsLoadable) {
 
 }  // namespace
 }  // namespace gridnbv
+
+namespace gridnbv {
+namespace {
+
+// Issue 8: gridnbv benchmark on a tiny suite: a row for every run, failed ones with their reason,
+// absent data skipped with a message, the tables and the curves written.
+TEST(Cli, BenchmarkWritesARowForEveryRun) {
+  test::TempDir tmp;
+  test::write_text(tmp.file("rooms.yaml"), R"(gridnbv_world: 1
+ceiling_height_m: 2.5
+defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
+walls:
+  - {points: [[0, 0], [8, 0], [8, 4], [0, 4]], closed: true}
+  - {points: [[4, 0], [4, 4]]}
+doors:
+  - {center: [4, 2], width_m: 0.9, height_m: 2.0}
+start: {x: 1.5, y: 1.5, yaw_deg: 0}
+)");
+  test::write_text(tmp.file("broken.yaml"), "gridnbv_world: 1\nwalls: [{points: [[0, 0]]}]\n");
+  test::write_text(tmp.file("suite.yaml"), "gridnbv_suite: 1\nname: tiny\nplanners: [frontier]\nseeds: 2\nworlds:\n  - {name: rooms, world: " +
+                                               tmp.file("rooms.yaml") + "}\n  - {name: broken, world: " + tmp.file("broken.yaml") +
+                                               "}\n  - {name: absent, world: 'data:nothing/here.png'}\n");
+  const CliRun r = run_cli("benchmark --suite " + tmp.file("suite.yaml") + " --jobs 2 --no-plots --out " + tmp.file("b"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("world absent skipped"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2/2 runs"), std::string::npos) << r.out;  // the progress line
+  std::ifstream csv(tmp.file("b/results.csv"));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(csv, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 5u);  // header, rooms s1 s2, broken s1 s2
+  EXPECT_EQ(lines[1].rfind("rooms,frontier,1,ok,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[3].rfind("broken,frontier,1,failed,", 0), 0u) << lines[3];
+  EXPECT_NE(lines[3].find("points"), std::string::npos) << lines[3];  // the world's own error
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("b/rooms.md")));
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("b/curves.csv")));
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("b/runs/rooms/frontier-s1/summary.json")));
+  std::ifstream report(tmp.file("b/report.md"));
+  const std::string rep((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(rep.find("| runs: ok / finished / all | 2 / 2 / 2 |"), std::string::npos) << rep;
+  // Bad input: one line, non-zero exit.
+  for (const std::string& args : {"benchmark --suite " + tmp.file("none.yaml") + " --out " + tmp.file("c"),
+                                  "benchmark --suite " + tmp.file("suite.yaml") + " --planners frontier,astar --out " + tmp.file("c"),
+                                  "explore --world builtin:lab --planner astar --out " + tmp.file("c")}) {
+    const CliRun b = run_cli(args);
+    EXPECT_NE(b.code, 0) << args;
+    EXPECT_LE(std::count(b.out.begin(), b.out.end(), '\n'), 2) << args << ": " << b.out;
+  }
+}
+
+}  // namespace
+}  // namespace gridnbv

@@ -235,3 +235,40 @@ TEST(Coverage, ThinOutlineWallsAreNotFloor) {
 
 }  // namespace
 }  // namespace gridnbv
+
+namespace gridnbv {
+namespace {
+
+// Issue 8: the baselines share the robot, the scanner and the stop rules, and explore the rooms.
+void baseline_explores_two_rooms(const std::string& planner, Mode mode) {
+  Config c;
+  c.explorer.planner = planner;
+  Mission m(two_rooms(), c);
+  SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  CoverageReference cov(m.world, m.rc, *m.world.start);
+  Explorer ex(robot, m.c);
+  int scans_in_mode = 0;
+  const MissionResult r = ex.run([&](const StepView& v) { scans_in_mode += v.mode == mode; });
+  EXPECT_TRUE(r.finished) << planner << ": " << r.finish_reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.modes.front().mode, "MakeFirstScan");
+  EXPECT_EQ(scans_in_mode, r.scans - 1);  // every image after the first is the planner's
+  EXPECT_GE(cov.floor_coverage(ex.grid()), 0.9) << planner;
+  EXPECT_GT(r.decisions, 0);
+  EXPECT_GT(r.planning_s, 0.0);
+  bool crossed = false;  // the second room was visited
+  for (const auto& p : r.trajectory) crossed = crossed || p.x > 4.2;
+  EXPECT_TRUE(crossed) << planner;
+}
+
+TEST(Explorer, FrontierBaselineExploresTheTwoRooms) { baseline_explores_two_rooms("frontier", Mode::kFrontier); }
+TEST(Explorer, VolumetricBaselineExploresTheTwoRooms) { baseline_explores_two_rooms("volumetric", Mode::kVolumetric); }
+
+TEST(Explorer, UnknownPlannerIsAnError) {
+  Config c;
+  c.explorer.planner = "random";
+  EXPECT_THROW(c.validate(), Error);
+}
+
+}  // namespace
+}  // namespace gridnbv
