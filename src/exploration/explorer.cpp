@@ -461,13 +461,6 @@ void Explorer::explain_leftovers() {
     r_.leftovers.push_back({std::to_string(clusters.size() - 20) + " smaller frontiers", "not listed"});
 }
 
-bool Explorer::stalled() {
-  if (stall_all_ < s_.finish_stall_views) return false;
-  r_.finished = true;
-  r_.finish_reason = "the last " + std::to_string(stall_all_) + " depth images added little";
-  return true;
-}
-
 void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
   fast_room_scan(true, cb);
   int stall = 0;  // low-gain views in a row in this region
@@ -591,7 +584,6 @@ void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
       r_.finish_reason = o.str();
       return;
     }
-    if (stalled()) return;
     PathResult path;
     {
       const Stopwatch sw(r_.planning_s);
@@ -640,7 +632,6 @@ void Explorer::run_volumetric(const std::function<void(const StepView&)>& cb) {
       r_.finish_reason = "no worthwhile view: " + d.path.reason;
       return;
     }
-    if (stalled()) return;
     std::ostringstream o;
     o.precision(4);
     o << "next view " << fmt_xy(v->position) << " heading " << rad2deg(v->heading) << " deg, " << v->gain_voxels

@@ -19,13 +19,8 @@ void FrontierSettings::validate() const {
 
 namespace {
 
-// Whether the robot knows what is on the floor of the cell: ground, an obstacle, a step, or
-// nothing (void). Cells holding only points above the robot (a door's lintel, the ceiling) are
-// unknown for driving: a 2D costmap would not have them either. Outside the grid is unknown.
-bool unknown(const NavGrid& g, int x, int y) {
-  if (!g.contains(x, y)) return true;
-  return !g.is_ground(x, y) && !g.has_low_obstacle(x, y) && !g.is_step(x, y) && !g.is_void(x, y);
-}
+// Unknown floor (floor_known in path.hpp; outside the grid too).
+bool unknown(const NavGrid& g, int x, int y) { return !floor_known(g, x, y); }
 
 }  // namespace
 

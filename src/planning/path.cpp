@@ -59,11 +59,15 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
   }
 }
 
+bool floor_known(const NavGrid& g, int ix, int iy) {
+  return g.is_ground(ix, iy) || g.has_low_obstacle(ix, iy) || g.is_step(ix, iy) || g.is_void(ix, iy);
+}
+
 bool footprint_known(const NavGrid& g, int ix, int iy, double radius_m) {
   const int r = static_cast<int>(std::ceil(radius_m / g.cell_m()));
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
-      if (dx * dx + dy * dy <= r * r && !g.is_explored(ix + dx, iy + dy)) return false;
+      if (dx * dx + dy * dy <= r * r && !floor_known(g, ix + dx, iy + dy)) return false;
   return true;
 }
 

@@ -100,7 +100,6 @@ class Explorer {
   void run_strand(const std::function<void(const StepView&)>& cb);
   void run_frontier(const std::function<void(const StepView&)>& cb);
   void run_volumetric(const std::function<void(const StepView&)>& cb);
-  bool stalled();  // the shared stop rule: the last finish_stall_views images added little
 
   Robot& robot_;
   Config c_;

@@ -38,8 +38,12 @@ class PathField {
 // cell the line touches, corners included).
 bool line_is_free(const NavGrid& grid, const Eigen::Vector2i& a, const Eigen::Vector2i& b);
 
-// True if every cell within radius_m of the cell is explored: a goal there cannot turn out to
-// touch a wall not yet seen (baseline goals are sampled anywhere on the known floor).
+// Whether what stands on the cell's floor is known: ground, a low obstacle, a step, or nothing
+// (void). A cell holding only points above the robot (a lintel, the ceiling, the top of a box
+// whose sides were not seen) is not: a 2D costmap from the same points would not know it either.
+bool floor_known(const NavGrid& grid, int ix, int iy);
+// True if floor_known holds for every cell within radius_m: a goal there cannot turn out to touch
+// an obstacle not yet seen (baseline goals are drawn anywhere on the known floor).
 bool footprint_known(const NavGrid& grid, int ix, int iy, double radius_m);
 
 struct PathResult {
