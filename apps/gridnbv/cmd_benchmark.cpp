@@ -273,8 +273,8 @@ void register_benchmark(CLI::App& app) {
         char last[256];
         std::snprintf(last, sizeof(last), "%s %s s%d %s %.0f s", j.rec.world.c_str(), j.rec.planner.c_str(), j.rec.seed,
                       j.rec.status.c_str(), el);
-        progress(last);
         it = running.erase(it);
+        progress(last);
       }
     }
     if (tty) std::fprintf(stderr, "\n");
