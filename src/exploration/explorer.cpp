@@ -41,6 +41,7 @@ void ExplorerSettings::validate() const {
     bad("pose_source must be registration, odometry or ground_truth, got '" + pose_source + "'");
   if (!(registration_scan_m > 0)) bad("registration_scan_m must be > 0");
   if (!(door_clearance_m > 0)) bad("door_clearance_m must be > 0");
+  if (!(min_view_spacing_m >= 0 && min_view_spacing_m <= 10)) bad("min_view_spacing_m must lie in [0, 10]");
 }
 
 namespace {
@@ -481,7 +482,7 @@ void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
     const auto fresh = [&](const Eigen::Vector2i& c) {
       const Vec2 p = grid_.cell_center(c.x(), c.y());
       return std::none_of(r_.trajectory.begin(), r_.trajectory.end(),
-                          [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < 0.3; });
+                          [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < s_.min_view_spacing_m; });
     };
     const auto in_region = [&](const Eigen::Vector2i& c) {
       return fresh(c) && (here < 0 || regions.at(c.x(), c.y()) == here);

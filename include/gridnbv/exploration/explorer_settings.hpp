@@ -20,6 +20,7 @@ struct ExplorerSettings {
   double registration_scan_m = 1.0;  // with registration: a longer drive is cut by a scan (the
                                      // odometry drifts between scans)
   double door_clearance_m = 0.7;      // a door is approached and left this far from its centre
+  double min_view_spacing_m = 0.3;    // no view closer than this to an earlier one (strand)
   void validate() const;              // throws Error("explorer", ...)
 };
 
