@@ -46,6 +46,18 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// Two 4 m x 4 m rooms joined by a door with a lintel: the smallest world with a FindNewRoom.
+inline constexpr const char* kTwoRoomsYaml = R"(gridnbv_world: 1
+ceiling_height_m: 2.5
+defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
+walls:
+  - {points: [[0, 0], [8, 0], [8, 4], [0, 4]], closed: true}
+  - {points: [[4, 0], [4, 4]]}
+doors:
+  - {center: [4, 2], width_m: 0.9, height_m: 2.0}
+start: {x: 1.5, y: 1.5, yaw_deg: 0}
+)";
+
 inline void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

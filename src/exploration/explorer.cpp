@@ -404,15 +404,11 @@ void Explorer::explain_leftovers() {
                                                                   : "unreachable from the robot";
     r_.leftovers.push_back({"door at " + fmt_xy(d.center) + (d.has_lintel ? "" : " (no lintel)"), reason});
   }
-  // Frontiers: explored ground next to the unknown, grouped.
+  // Frontiers (is_frontier_cell: explored ground next to unknown floor), grouped.
   const Pose2 est = estimate();
   const PathField field(grid_, {est.x, est.y});
   std::vector<std::uint8_t> seen(grid_.cells().size(), 0);
-  auto frontier = [&](int x, int y) {
-    if (!grid_.is_ground(x, y)) return false;
-    const auto unknown = [&](int cx, int cy) { return !grid_.is_explored(cx, cy) && !grid_.is_void(cx, cy); };
-    return unknown(x + 1, y) || unknown(x - 1, y) || unknown(x, y + 1) || unknown(x, y - 1);
-  };
+  auto frontier = [&](int x, int y) { return is_frontier_cell(grid_, x, y); };
   struct Cluster {
     std::size_t cells = 0;
     Vec2 sum = Vec2::Zero();
@@ -571,10 +567,12 @@ void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
     ++step_;
     const Pose2 est = estimate();
     ++r_.decisions;
+    std::optional<PathField> field;
     FrontierResult fr;
     {
       const Stopwatch sw(r_.planning_s);
-      fr = find_frontiers(grid_, PathField(grid_, {est.x, est.y}), c_.frontier, blacklist);
+      field.emplace(grid_, Vec2(est.x, est.y));
+      fr = find_frontiers(grid_, *field, c_.frontier, blacklist);
     }
     const Frontier* f = fr.best();
     if (!f) {
@@ -588,7 +586,7 @@ void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
     PathResult path;
     {
       const Stopwatch sw(r_.planning_s);
-      path = plan_path(grid_, PathField(grid_, {est.x, est.y}), f->goal);
+      path = plan_path(grid_, *field, f->goal);
     }
     if (!path.reachable) {
       event(Mode::kFrontier, "decision", "frontier goal " + fmt_xy(f->goal) + " blacklisted: " + path.reason);

@@ -194,16 +194,7 @@ namespace {
 // absent data skipped with a message, the tables and the curves written.
 TEST(Cli, BenchmarkWritesARowForEveryRun) {
   test::TempDir tmp;
-  test::write_text(tmp.file("rooms.yaml"), R"(gridnbv_world: 1
-ceiling_height_m: 2.5
-defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
-walls:
-  - {points: [[0, 0], [8, 0], [8, 4], [0, 4]], closed: true}
-  - {points: [[4, 0], [4, 4]]}
-doors:
-  - {center: [4, 2], width_m: 0.9, height_m: 2.0}
-start: {x: 1.5, y: 1.5, yaw_deg: 0}
-)");
+  test::write_text(tmp.file("rooms.yaml"), test::kTwoRoomsYaml);
   test::write_text(tmp.file("broken.yaml"), "gridnbv_world: 1\nwalls: [{points: [[0, 0]]}]\n");
   test::write_text(tmp.file("suite.yaml"), "gridnbv_suite: 1\nname: tiny\nplanners: [frontier]\nseeds: 2\nworlds:\n  - {name: rooms, world: " +
                                                tmp.file("rooms.yaml") + "}\n  - {name: broken, world: " + tmp.file("broken.yaml") +

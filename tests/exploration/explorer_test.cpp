@@ -13,20 +13,7 @@
 namespace gridnbv {
 namespace {
 
-// Two 4 m x 4 m rooms joined by a door with a lintel.
-World two_rooms() {
-  return build_world(parse_world_spec(R"(
-gridnbv_world: 1
-ceiling_height_m: 2.5
-defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
-walls:
-  - {points: [[0, 0], [8, 0], [8, 4], [0, 4]], closed: true}
-  - {points: [[4, 0], [4, 4]]}
-doors:
-  - {center: [4, 2], width_m: 0.9, height_m: 2.0}
-start: {x: 1.5, y: 1.5, yaw_deg: 0}
-)", "two_rooms.yaml"));
-}
+World two_rooms() { return build_world(parse_world_spec(test::kTwoRoomsYaml, "two_rooms.yaml")); }
 
 struct Mission {
   World world;

@@ -7,19 +7,13 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/planning/frontier.hpp"
 #include "gridnbv/planning/volumetric.hpp"
+#include "grid_fixtures.hpp"
 
 namespace gridnbv {
 namespace {
 
-void floor_area(PointCloud& c, double x0, double y0, double x1, double y1) {
-  for (double x = x0 + 0.025; x < x1; x += 0.05)
-    for (double y = y0 + 0.025; y < y1; y += 0.05) c.points.emplace_back(x, y, 0.0);
-}
-void wall(PointCloud& c, double x0, double y0, double x1, double y1) {
-  for (double x = x0 + 0.025; x < x1; x += 0.05)
-    for (double y = y0 + 0.025; y < y1; y += 0.05)
-      for (double z : {0.0, 0.5, 1.5, 2.0}) c.points.emplace_back(x, y, z);
-}
+using test::floor_area;
+using test::wall;
 
 // A corridor 2 m wide, known from x = 0 to 4 (walls on three sides), unknown beyond x = 4.
 NavGrid open_ended_corridor() {

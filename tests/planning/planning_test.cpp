@@ -8,21 +8,13 @@
 #include "gridnbv/planning/path.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
+#include "grid_fixtures.hpp"
 
 namespace gridnbv {
 namespace {
 
-// Floor points over [x0, x1) x [y0, y1), one per 5 cm cell.
-void floor_area(PointCloud& c, double x0, double y0, double x1, double y1) {
-  for (double x = x0 + 0.025; x < x1; x += 0.05)
-    for (double y = y0 + 0.025; y < y1; y += 0.05) c.points.emplace_back(x, y, 0.0);
-}
-// A wall (floor to 2 m) over a rectangle of cells.
-void wall(PointCloud& c, double x0, double y0, double x1, double y1) {
-  for (double x = x0 + 0.025; x < x1; x += 0.05)
-    for (double y = y0 + 0.025; y < y1; y += 0.05)
-      for (double z : {0.0, 0.5, 1.5, 2.0}) c.points.emplace_back(x, y, z);
-}
+using test::floor_area;
+using test::wall;
 
 Eigen::Vector2i cell(const NavGrid& g, double x, double y) { return *g.cell_of({x, y}); }
 
