@@ -174,7 +174,8 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
     thin_to_resolution(returns, s.source_resolution_m, &sample_);
   } else {
     kept = thin_to_resolution(returns, s.target_resolution_m, &points_);
-    for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m)) sample_.push_back(points_[i]);
+    if (role == Role::kBoth)  // a target only never registers itself: no sample
+      for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m)) sample_.push_back(points_[i]);
   }
   structured_ = cloud.has_line() && cloud.has_beam() && cloud.has_range();
   if (structured_ && role != Role::kTarget) {
