@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "common.hpp"
 #include "gridnbv/io/atomic_file.hpp"
 
 namespace gridnbv::cli {
@@ -75,10 +76,7 @@ std::string make_benchmark_plots(const std::filesystem::path& out) {
   const std::string py = std::ifstream("/usr/bin/python3").good() ? "/usr/bin/python3" : "python3";
   const std::string cmd = py + " '" + script + "' '" + out.string() + "' > '" + (out / "plot.log").string() + "' 2>&1";
   if (std::system(cmd.c_str()) != 0) {
-    std::ifstream in(out / "plot.log");
-    std::string line, last;
-    while (std::getline(in, line))
-      if (!line.empty()) last = line;
+    const std::string last = last_line_of((out / "plot.log").string());
     std::fprintf(stderr, "benchmark: plots skipped: %s (make deps installs python3-matplotlib)\n", last.c_str());
     return "Plots skipped: " + last + " (make deps installs python3-matplotlib).\n";
   }

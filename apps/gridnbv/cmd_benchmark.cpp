@@ -54,15 +54,6 @@ std::string pose_arg(const Pose2& p) {
   return b;
 }
 
-// The last non-empty line of a log (the error a failed run printed).
-std::string last_line(const fs::path& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last.empty() ? "no output" : last;
-}
-
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& env) {
   std::vector<char*> argv, envp;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -182,7 +173,9 @@ void register_benchmark(CLI::App& app) {
             done.push_back(j.rec);
             continue;
           }
-          j.rec.start = starts[static_cast<std::size_t>(seed - 1)];
+          // The pose as the run gets it on its command line (1 mm, 0.1 deg), so results.csv
+          // reproduces the run exactly.
+          j.rec.start = parse_pose(pose_arg(starts[static_cast<std::size_t>(seed - 1)]), "--start");
           j.dir = wdir / (planner + "-s" + std::to_string(seed));
           fs::remove_all(j.dir, ec);
           fs::create_directories(j.dir, ec);
@@ -263,8 +256,8 @@ void register_benchmark(CLI::App& app) {
           }
         } else {
           j.rec.status = "failed";
-          j.rec.reason = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + ": " + last_line(j.dir / "log.txt")
-                                              : last_line(j.dir / "log.txt");
+          j.rec.reason = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + ": " + last_line_of((j.dir / "log.txt").string())
+                                              : last_line_of((j.dir / "log.txt").string());
         }
         busy_s += el;
         ++finished_runs;

@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <fstream>
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
@@ -43,6 +44,14 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
     }
   }
   return v;
+}
+
+std::string last_line_of(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.empty() ? "no output" : last;
 }
 
 Pose2 parse_pose(const std::string& text, const std::string& option) {

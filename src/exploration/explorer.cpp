@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <numbers>
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/core/random.hpp"
+#include "gridnbv/grid/cell_groups.hpp"
 #include "gridnbv/planning/frontier.hpp"
 
 namespace gridnbv {
@@ -407,39 +407,30 @@ void Explorer::explain_leftovers() {
   // Frontiers (is_frontier_cell: explored ground next to unknown floor), grouped.
   const Pose2 est = estimate();
   const PathField field(grid_, {est.x, est.y});
-  std::vector<std::uint8_t> seen(grid_.cells().size(), 0);
-  auto frontier = [&](int x, int y) { return is_frontier_cell(grid_, x, y); };
+  // (The grid's border row stays out: its neighbours are off the grid.)
+  auto frontier = [&](int x, int y) {
+    return x >= 1 && y >= 1 && x + 1 < grid_.width() && y + 1 < grid_.height() && is_frontier_cell(grid_, x, y);
+  };
   struct Cluster {
     std::size_t cells = 0;
     Vec2 sum = Vec2::Zero();
     bool reachable = false, step = false;
   };
   std::vector<Cluster> clusters;
-  for (int y = 1; y + 1 < grid_.height(); ++y)
-    for (int x = 1; x + 1 < grid_.width(); ++x) {
-      if (seen[grid_.index(x, y)] || !frontier(x, y)) continue;
-      Cluster c;
-      std::deque<Eigen::Vector2i> q{{x, y}};
-      seen[grid_.index(x, y)] = 1;
-      while (!q.empty()) {
-        const auto p = q.front();
-        q.pop_front();
-        ++c.cells;
-        c.sum += grid_.cell_center(p.x(), p.y());
-        for (int dy = -2; dy <= 2; ++dy)
-          for (int dx = -2; dx <= 2; ++dx) {
-            c.reachable = c.reachable || field.reachable(p.x() + dx, p.y() + dy);
-            c.step = c.step || grid_.is_step(p.x() + dx, p.y() + dy);
-            const int nx = p.x() + dx, ny = p.y() + dy;
-            if (std::abs(dx) > 1 || std::abs(dy) > 1 || !grid_.contains(nx, ny) || nx < 1 || ny < 1 ||
-                nx + 1 >= grid_.width() || ny + 1 >= grid_.height() || seen[grid_.index(nx, ny)] || !frontier(nx, ny))
-              continue;
-            seen[grid_.index(nx, ny)] = 1;
-            q.push_back({nx, ny});
-          }
-      }
-      if (c.cells >= 20) clusters.push_back(c);
+  for (const CellGroup& g : cell_groups(grid_, frontier)) {
+    if (g.size() < 20) continue;
+    Cluster c;
+    c.cells = g.size();
+    for (const auto& p : g) {
+      c.sum += grid_.cell_center(p.x(), p.y());
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          c.reachable = c.reachable || field.reachable(p.x() + dx, p.y() + dy);
+          c.step = c.step || grid_.is_step(p.x() + dx, p.y() + dy);
+        }
     }
+    clusters.push_back(c);
+  }
   std::sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) { return a.cells > b.cells; });
   const double cell2 = grid_.cell_m() * grid_.cell_m();
   for (std::size_t i = 0; i < clusters.size() && i < 20; ++i) {

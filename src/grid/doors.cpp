@@ -1,5 +1,7 @@
 #include "gridnbv/grid/doors.hpp"
 
+#include "gridnbv/grid/cell_groups.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -21,35 +23,7 @@ void DoorSettings::validate() const {
 
 namespace {
 
-using Cells = std::vector<Eigen::Vector2i>;
-
-// 8-connected groups of the cells for which `pick` holds.
-template <class Pick>
-std::vector<Cells> groups(const NavGrid& g, Pick pick) {
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(g.width()) * g.height(), 0);
-  std::vector<Cells> out;
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) {
-      if (seen[g.index(x, y)] || !pick(x, y)) continue;
-      Cells c;
-      std::deque<Eigen::Vector2i> q{{x, y}};
-      seen[g.index(x, y)] = 1;
-      while (!q.empty()) {
-        const Eigen::Vector2i p = q.front();
-        q.pop_front();
-        c.push_back(p);
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = p.x() + dx, ny = p.y() + dy;
-            if (!g.contains(nx, ny) || seen[g.index(nx, ny)] || !pick(nx, ny)) continue;
-            seen[g.index(nx, ny)] = 1;
-            q.push_back({nx, ny});
-          }
-      }
-      out.push_back(std::move(c));
-    }
-  return out;
-}
+using Cells = CellGroup;
 
 struct Shape {
   Vec2 center, along, normal;
@@ -151,7 +125,7 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
         if (floor_lintel(x + dx, y + dy)) return true;
     return false;
   };
-  for (const Cells& c : groups(g, lintel)) {
+  for (const Cells& c : cell_groups(g, lintel)) {
     bool borders_wall = false;
     for (const auto& p : c)
       for (int dy = -1; dy <= 1 && !borders_wall; ++dy)
@@ -192,7 +166,7 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
           for (int j = k0; j < k; ++j) cand[g.index(at(line, j).x(), at(line, j).y())] = 1;
       }
   }
-  for (const Cells& c : groups(g, [&](int x, int y) { return cand[g.index(x, y)] != 0; })) {
+  for (const Cells& c : cell_groups(g, [&](int x, int y) { return cand[g.index(x, y)] != 0; })) {
     const Shape sh = shape_of(g, c);
     if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh)) continue;
     // Free space on both sides: a corridor is deeper than a wall, a pocket is closed.
