@@ -53,6 +53,7 @@ void BM_IcpGridnbvPrepared(benchmark::State& state) {
   const auto& p = pair();
   IcpSettings s;
   s.method = state.range(0) ? "point_to_plane" : "point_to_point";
+  s.association = state.range(1) ? "projective" : "nearest";
   const ScanFeatures src(p.source, s), dst(p.target, s);
   IcpResult r;
   for (auto _ : state) {
@@ -63,7 +64,7 @@ void BM_IcpGridnbvPrepared(benchmark::State& state) {
   state.counters["iterations"] = r.iterations;
   state.counters["accepted"] = r.accepted;
 }
-BENCHMARK(BM_IcpGridnbvPrepared)->Arg(1)->Arg(0)->ArgName("plane")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IcpGridnbvPrepared)->Args({1, 1})->Args({1, 0})->Args({0, 1})->ArgNames({"plane", "projective"})->Unit(benchmark::kMillisecond);
 
 #ifdef GRIDNBV_BENCH_PCL
 pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& c) {

@@ -1,7 +1,8 @@
 // localizer_drive: ScanLocalizer on a fixed drive through builtin:lab (room A ring, its door, the
 // corridor out and back), an image a metre, odometry 5 % and 2 deg per m: the ATE of odometry and of
 // the localiser, and the registration edges more than 2 cm or 0.2 deg off the truth. Options as
-// key value pairs (weak, refs, minsig, tres, sres, huber, overlap, nrad); an odd count lists every pose.
+// key value pairs (weak, refs, minsig, tres, sres, huber, overlap, nrad, nearest, verbose); an odd
+// count lists every pose.
 // Run: build/bin/localizer_drive
 #include <cstdio>
 #include <random>
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   const RayCaster rc(w.mesh);
   const RosiScanner sc;
   LocalizerSettings ls;
+  bool verbose = false;  // every image's registrations
   for (int a = 1; a + 1 < argc; a += 2) {
     std::string k = argv[a]; double v = atof(argv[a + 1]);
     if (k == "weak") ls.icp.weak_constraint = v;
@@ -26,6 +28,8 @@ int main(int argc, char** argv) {
     if (k == "huber") ls.graph.huber_loss = v;
     if (k == "overlap") ls.min_reference_overlap = v;
     if (k == "nrad") ls.icp.normal_radius_m = v;
+    if (k == "nearest") ls.icp.association = v != 0 ? "nearest" : "projective";
+    if (k == "verbose") verbose = v != 0;
 
   }
   ScanLocalizer loc(ls, sc.settings().T_base_sensor());
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (i > 0) odo = compose(odo, incs[i]);
     auto r = loc.add(sc.scan(rc, sc.sensor_pose(truth[i]), 100 + i).cloud, odo);
+    if (verbose) printf("%zu: %s\n", i, r.detail.c_str());
     loc.odometry_reset(r.pose);
     odo = r.pose;
   }

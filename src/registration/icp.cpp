@@ -15,6 +15,7 @@ namespace gridnbv {
 void IcpSettings::validate() const {
   auto bad = [](const std::string& k, const std::string& w) { throw Error("config", "registration." + k + ": " + w); };
   if (method != "point_to_plane" && method != "point_to_point") bad("method", "must be point_to_plane or point_to_point");
+  if (association != "projective" && association != "nearest") bad("association", "must be projective or nearest");
   if (!(target_resolution_m >= 0.005 && target_resolution_m <= 2)) bad("target_resolution_m", "must lie in [0.005, 2]");
   if (!(source_resolution_m >= 0.005 && source_resolution_m <= 2)) bad("source_resolution_m", "must lie in [0.005, 2]");
   if (!(silhouette_jump_m > 0)) bad("silhouette_jump_m", "must be > 0");
@@ -49,29 +50,60 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
 std::uint64_t cube_key(const Vec3f& p, float inv_res) {
   constexpr std::int64_t kHalf = 1 << 20;
   auto c = [&](float v) {
-    const auto k = static_cast<std::int64_t>(std::floor(v * inv_res)) + kHalf;
-    return static_cast<std::uint64_t>(std::clamp<std::int64_t>(k, 0, 2 * kHalf - 1));
+    const float u = v * inv_res;
+    std::int64_t k;
+    if (std::abs(u) < 1000.0f)  // floor() by truncating a positive float (to 1e-4 of a cube; cheap)
+      k = static_cast<std::int64_t>(u + 1024.0f) - 1024;
+    else
+      k = static_cast<std::int64_t>(std::floor(static_cast<double>(u)));
+    return static_cast<std::uint64_t>(std::clamp<std::int64_t>(k + kHalf, 0, 2 * kHalf - 1));
   };
   return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
+}
+
+// The unit eigenvector of the smallest eigenvalue of a covariance C if it describes a plane (that
+// eigenvalue below 0.2 of the middle one: not a line, not a blob), else zero. Without the trigonometry
+// of a closed-form eigen solver (a fifth of the cost of preparing a target): the columns of adj(C) are
+// C^-1 scaled, so the longest is the smallest eigenvector already improved by one inverse
+// iteration; a second one leaves an error of (l0 / l1)^3.
+Vec3f plane_normal(const Eigen::Matrix3f& C) {
+  const Vec3f r0 = C.row(0).transpose(), r1 = C.row(1).transpose(), r2 = C.row(2).transpose();
+  Eigen::Matrix3f adj;
+  adj.col(0) = r1.cross(r2);
+  adj.col(1) = r2.cross(r0);
+  adj.col(2) = r0.cross(r1);
+  int best = 0;
+  for (int c = 1; c < 3; ++c)
+    if (adj.col(c).squaredNorm() > adj.col(best).squaredNorm()) best = c;
+  Vec3f n = adj * adj.col(best);  // adj(C) is symmetric: the second inverse iteration
+  const float nn = n.squaredNorm();
+  if (!(nn > 0) || !std::isfinite(nn)) return Vec3f::Zero();
+  n /= std::sqrt(nn);
+  const float l0 = n.dot(C * n);
+  // The other two eigenvalues are those of C within the plane, spanned by u and v = n x u (both of
+  // length |u|, so every form below is scaled by |u|^2): the plane test l0 <= 0.2 * l1 without roots.
+  const Vec3f u = (std::abs(n.x()) < 0.9f ? Vec3f::UnitX() : Vec3f::UnitY()).cross(n), v = n.cross(u);
+  const float uu = u.squaredNorm();
+  const float a = u.dot(C * u), b = u.dot(C * v), d = v.dot(C * v);
+  const float m = 0.5f * (a + d) - 5.0f * l0 * uu;  // l1 >= 5 l0  <=>  m >= sqrt(((a - d) / 2)^2 + b^2)
+  if (!(m > 0) || m * m < 0.25f * (a - d) * (a - d) + b * b) return Vec3f::Zero();
+  return n;
 }
 
 // The plane through `nb` (at least 5 points): unit normal, or zero when they do not span a plane.
 Vec3f fit_normal(const Vec3f* nb, int n) {
   if (n < 5) return Vec3f::Zero();
-  Vec3f mean = Vec3f::Zero();
-  for (int i = 0; i < n; ++i) mean += nb[i];
-  mean /= static_cast<float>(n);
+  // One pass, about the first point (floats keep the spread of a few centimetres that way); the
+  // scale of C does not matter to the normal or the plane test.
+  Vec3f sum = Vec3f::Zero();
   Eigen::Matrix3f C = Eigen::Matrix3f::Zero();
-  for (int i = 0; i < n; ++i) {
-    const Vec3f d = nb[i] - mean;
+  for (int i = 1; i < n; ++i) {
+    const Vec3f d = nb[i] - nb[0];
+    sum += d;
     C += d * d.transpose();
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es;
-  es.computeDirect(C);
-  const Vec3f ev = es.eigenvalues();  // ascending
-  // A plane: the smallest spread well below the middle one (not a line, not a blob).
-  if (!(ev(1) > 0) || ev(0) > 0.2f * ev(1)) return Vec3f::Zero();
-  return es.eigenvectors().col(0).normalized();
+  C -= sum * sum.transpose() / static_cast<float>(n);
+  return plane_normal(C);
 }
 }  // namespace
 
@@ -81,34 +113,65 @@ struct ScanFeatures::Tree {
   explicit Tree(const std::vector<Vec3f>* p) : adaptor{p->data(), p->size()}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(12)) {}
 };
 
-std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, double res, std::vector<Vec3f>* centroids) {
+std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, double res, std::vector<Vec3f>* centroids,
+                                            std::vector<std::uint32_t>* cube_of) {
   if (!(res > 0)) throw Error("thinning", "resolution must be > 0");
+  if (cube_of) cube_of->resize(pts.size());
   const float inv = static_cast<float>(1.0 / res);
-  // An open-addressing table of cubes, reused per thread: a depth image has 64,800 points, and on
-  // some VMs faulting in a fresh table's pages costs more than the thinning (as in RosiScanner).
-  std::size_t cap = 64;
-  int bits = 6;
-  while (cap < 2 * pts.size()) cap *= 2, ++bits;
+  // An open-addressing table of cubes, reused per thread, sized for the cubes (a quarter of the
+  // points to start; doubled when half full): a depth image has 64,800 points but a few
+  // thousand cubes, and a table that stays in cache is what makes this fast.
   constexpr std::uint64_t kEmpty = ~0ull;
   thread_local std::vector<std::uint64_t> keys;
   thread_local std::vector<std::uint32_t> slot_of;  // table slot -> cube number
-  keys.assign(cap, kEmpty);
-  slot_of.resize(cap);
+  std::vector<std::uint64_t> cube_keys;             // cube number -> key (for growing the table)
+  int bits = 6;
+  while ((std::size_t{1} << bits) < pts.size() / 4) ++bits;
+  auto slot = [&](std::uint64_t k) {
+    const std::size_t mask = keys.size() - 1;
+    std::size_t h = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> (64 - bits));  // the top bits mix all of k
+    while (keys[h] != kEmpty && keys[h] != k) h = (h + 1) & mask;
+    return h;
+  };
+  keys.assign(std::size_t{1} << bits, kEmpty);
+  slot_of.resize(keys.size());
   std::vector<std::size_t> first;
   std::vector<Eigen::Vector4f> sums;  // x, y, z, count
+  std::uint64_t last_key = kEmpty;
+  std::uint32_t last_cube = 0;
+  Eigen::Vector4f run = Eigen::Vector4f::Zero();  // the current run of points in one cube
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Vec3f& p = pts[i];
     const std::uint64_t k = cube_key(p, inv);
-    std::size_t h = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> (64 - bits));  // the top bits mix all of k
-    while (keys[h] != kEmpty && keys[h] != k) h = (h + 1) & (cap - 1);
-    if (keys[h] == kEmpty) {
-      keys[h] = k;
-      slot_of[h] = static_cast<std::uint32_t>(first.size());
-      first.push_back(i);
-      if (centroids) sums.emplace_back(0.0f, 0.0f, 0.0f, 0.0f);
+    if (k != last_key) {  // neighbours in a depth image mostly share a cube: no lookup then
+      if (centroids && last_key != kEmpty) sums[last_cube] += run;
+      run.setZero();
+      std::size_t h = slot(k);
+      if (keys[h] == kEmpty) {
+        if (2 * (first.size() + 1) > keys.size()) {  // half full: double the table, reinsert
+          ++bits;
+          keys.assign(std::size_t{1} << bits, kEmpty);
+          slot_of.resize(keys.size());
+          for (std::uint32_t c = 0; c < cube_keys.size(); ++c) {
+            const std::size_t hc = slot(cube_keys[c]);
+            keys[hc] = cube_keys[c];
+            slot_of[hc] = c;
+          }
+          h = slot(k);
+        }
+        keys[h] = k;
+        slot_of[h] = static_cast<std::uint32_t>(first.size());
+        first.push_back(i);
+        cube_keys.push_back(k);
+        if (centroids) sums.emplace_back(0.0f, 0.0f, 0.0f, 0.0f);
+      }
+      last_key = k;
+      last_cube = slot_of[h];
     }
-    if (centroids) sums[slot_of[h]] += Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+    run += Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+    if (cube_of) (*cube_of)[i] = last_cube;
   }
+  if (centroids && last_key != kEmpty) sums[last_cube] += run;
   if (centroids) {
     centroids->resize(first.size());
     for (std::size_t c = 0; c < first.size(); ++c) (*centroids)[c] = sums[c].head<3>() / sums[c].w();
@@ -170,10 +233,11 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
   // The target points are the centroids of their cubes: the range noise averaged, and no bias
   // from choosing which noisy point stands for a cube.
   std::vector<std::size_t> kept;
+  std::vector<std::uint32_t> cube_of;
   if (role == Role::kSource) {  // a source needs the sample only: one thinning, to its resolution
     thin_to_resolution(returns, s.source_resolution_m, &sample_);
   } else {
-    kept = thin_to_resolution(returns, s.target_resolution_m, &points_);
+    kept = thin_to_resolution(returns, s.target_resolution_m, &points_, &cube_of);
     if (role == Role::kBoth)  // a target only never registers itself: no sample
       for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m)) sample_.push_back(points_[i]);
   }
@@ -184,6 +248,7 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
     for (std::size_t i : thin_to_resolution(sil, s.source_resolution_m)) silhouettes_.push_back(sil[i]);
   }
   if (role == Role::kSource) return;
+  if (structured_) recover_projection(cloud, raw_of, cube_of);
   tree_ = std::make_unique<Tree>(&points_);
   normals_.assign(points_.size(), Vec3f::Zero());
   const float r2 = static_cast<float>(s.normal_radius_m * s.normal_radius_m);
@@ -199,19 +264,25 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
     at.assign(static_cast<std::size_t>(lines) * beams, -1);
     for (std::size_t i = 0; i < cloud.size(); ++i)
       if (cloud.is_return(i)) at[static_cast<std::size_t>(cloud.line[i]) * beams + cloud.beam[i]] = static_cast<std::int32_t>(i);
+    // A window two beams apart where the wider one spans no plane: a door jamb's 15 cm face seen
+    // from a few metres, whose normal is the only fix along a corridor. (Adjacent beams, one
+    // apart, give normals too noisy: 2 mm instead of 1.3 mm on bench_icp's pair.)
     for (std::size_t k = 0; k < kept.size(); ++k) {
       const std::uint32_t i = raw_of[kept[k]];
       const int l = cloud.line[i], b = cloud.beam[i];
       const Vec3f& p = cloud.points[i];
-      int n = 0;
-      for (int dl = -3; dl <= 3; dl += 3)
-        for (int db = -3; db <= 3; db += 3) {
-          const int ll = l + dl, bb = b + db;
-          if (ll < 0 || bb < 0 || ll >= lines || bb >= beams) continue;
-          const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
-          if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) nb[n++] = cloud.points[static_cast<std::size_t>(j)];
-        }
-      Vec3f nv = fit_normal(nb, n);
+      Vec3f nv = Vec3f::Zero();
+      for (int step = 3; step >= 2 && nv.squaredNorm() < 0.5f; --step) {
+        int n = 0;
+        for (int dl = -step; dl <= step; dl += step)
+          for (int db = -step; db <= step; db += step) {
+            const int ll = l + dl, bb = b + db;
+            if (ll < 0 || bb < 0 || ll >= lines || bb >= beams) continue;
+            const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
+            if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) nb[n++] = cloud.points[static_cast<std::size_t>(j)];
+          }
+        nv = fit_normal(nb, n);
+      }
       if (nv.dot(p) > 0) nv = -nv;  // towards the sensor at the origin
       normals_[k] = nv;
     }
@@ -229,6 +300,86 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
       normals_[i] = nv;
     }
   }
+}
+
+namespace {
+constexpr float kPi = static_cast<float>(M_PI);
+// (phi, alpha) of a direction under the RoSi model, phi in [0, pi): see ScanFeatures::Projection.
+inline void rosi_angles(const Vec3f& q, float& phi, float& alpha) {
+  phi = std::atan2(q.z(), q.y());
+  alpha = std::atan2(std::sqrt(q.y() * q.y() + q.z() * q.z()), q.x());
+  if (phi < 0) phi += kPi, alpha = -alpha;
+}
+}  // namespace
+
+void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector<std::uint32_t>& raw_of,
+                                      const std::vector<std::uint32_t>& cube_of) {
+  int lines = 0, beams = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
+  if (lines < 2 || beams < 2 || raw_of.size() < 100) return;
+  // Least squares of phi on line and alpha on beam over a sample of the returns (off the axis,
+  // where phi is undefined), then every sampled return must project back onto its own pixel.
+  const std::size_t stride = std::max<std::size_t>(1, raw_of.size() / 2000);
+  Eigen::Matrix2d Ap = Eigen::Matrix2d::Zero(), Aa = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d bp = Eigen::Vector2d::Zero(), ba = Eigen::Vector2d::Zero();
+  for (std::size_t j = 0; j < raw_of.size(); j += stride) {
+    const std::uint32_t i = raw_of[j];
+    float phi, alpha;
+    rosi_angles(cloud.points[i], phi, alpha);
+    if (std::abs(alpha) < 0.02f) continue;
+    const Eigen::Vector2d xl(1.0, cloud.line[i]), xb(1.0, cloud.beam[i]);
+    Ap += xl * xl.transpose(), bp += xl * phi;
+    Aa += xb * xb.transpose(), ba += xb * alpha;
+  }
+  if (std::abs(Ap.determinant()) < 1e-9 || std::abs(Aa.determinant()) < 1e-9) return;
+  const Eigen::Vector2d cp = Ap.ldlt().solve(bp), ca = Aa.ldlt().solve(ba);
+  Projection m{true, lines, beams, static_cast<float>(cp(0)), static_cast<float>(cp(1)), static_cast<float>(ca(0)), static_cast<float>(ca(1))};
+  if (!(m.phi_step > 0) || !(std::abs(m.alpha_step) > 0)) return;
+  proj_ = m;
+  std::size_t checked = 0, wrong = 0;
+  for (std::size_t j = 0; j < raw_of.size(); j += stride) {
+    const std::uint32_t i = raw_of[j];
+    const int px = pixel_of(cloud.points[i]);
+    const int want = static_cast<int>(cloud.line[i]) * beams + cloud.beam[i];
+    float phi, alpha;
+    rosi_angles(cloud.points[i], phi, alpha);
+    ++checked;
+    // On the axis every line meets: only the beam must match there.
+    if (px != want && !(std::abs(alpha) < 0.02f && px >= 0 && px % beams == want % beams)) ++wrong;
+  }
+  if (checked == 0 || wrong * 200 > checked) {  // more than 0.5 % off: not this geometry
+    proj_ = {};
+    return;
+  }
+  pixel_point_.assign(static_cast<std::size_t>(lines) * beams, -1);
+  for (std::size_t j = 0; j < raw_of.size(); ++j)
+    pixel_point_[static_cast<std::size_t>(cloud.line[raw_of[j]]) * beams + cloud.beam[raw_of[j]]] = static_cast<std::int32_t>(cube_of[j]);
+}
+
+int ScanFeatures::pixel_of(const Vec3f& q) const {
+  float phi, alpha;
+  rosi_angles(q, phi, alpha);
+  int l = static_cast<int>(std::lround((phi - proj_.phi0) / proj_.phi_step));
+  if (l >= proj_.lines) l -= proj_.lines, alpha = -alpha;  // phi near pi: line 0, turned over
+  if (l < 0 || l >= proj_.lines) return -1;
+  const int b = static_cast<int>(std::lround((alpha - proj_.alpha0) / proj_.alpha_step));
+  if (b < 0 || b >= proj_.beams) return -1;
+  return l * proj_.beams + b;
+}
+
+int ScanFeatures::projected(const Vec3f& q, float max_dist, float* dist2) const {
+  // One pixel: the nearest of it and its neighbours costs 1.4 to 1.6 times as much on bench_icp and
+  // was no better on the lab missions (docs/registration.md).
+  if (!proj_.valid) return -1;
+  const int px = pixel_of(q);
+  if (px < 0) return -1;
+  const std::int32_t k = pixel_point_[static_cast<std::size_t>(px)];
+  if (k < 0) return -1;
+  const float d2 = (points_[static_cast<std::size_t>(k)] - q).squaredNorm();
+  if (d2 > max_dist * max_dist) return -1;
+  if (dist2) *dist2 = d2;
+  return k;
 }
 
 ScanFeatures::~ScanFeatures() = default;
@@ -273,12 +424,13 @@ struct Pass {
 };
 
 // One association pass over `pts` at threshold `thr`.
-void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p) {
+void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p,
+               bool projective = false) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   for (const Vec3f& s : pts) {
     const Vec3f q = Tf * s;
     float d2 = 0.0f;
-    const int j = target.nearest(q, thr, &d2);
+    const int j = projective ? target.projected(q, thr, &d2) : target.nearest(q, thr, &d2);
     if (j < 0) continue;
     ++p.matched;
     const Vec3f& t = target.points()[static_cast<std::size_t>(j)];
@@ -331,17 +483,29 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     return r;
   }
   const bool plane = s.method == "point_to_plane";
+  const bool projective = s.association == "projective" && target.projective();
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
   const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
-  std::vector<Vec3f> detail = source.silhouettes();
-  detail.insert(detail.end(), source.sample().begin(), source.sample().end());
   double thr = s.max_correspondence_m;
   bool use_sil_now = use_sil;
   Iso3 T = T_init;
+  // The sample's share of the last pass at the final threshold: when the iterations converge
+  // there, it is the final figures' pass (the update after it is below the convergence limits).
+  Pass last_sample;
+  bool have_last = false;
   for (int it = 0; it < s.max_iterations; ++it) {
     const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
     Pass p;
-    associate(silhouettes_only ? source.silhouettes() : detail, target, T, static_cast<float>(thr), !plane, p);
+    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p);
+    have_last = false;
+    if (!silhouettes_only) {  // detail: the silhouettes and the sample
+      Pass ps;
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective);
+      p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
+      p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
+      have_last = thr <= s.min_correspondence_m * 1.0001;
+      if (have_last) last_sample = std::move(ps);
+    }
     r.iterations = it + 1;
     if (p.inliers < 6 && silhouettes_only) {  // the silhouettes found nothing: go on with detail
       use_sil_now = false;
@@ -382,7 +546,10 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   r.T_target_source = T;
   // The final figures at the final threshold over the whole sample.
   Pass fin;
-  associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin);
+  if (r.converged && have_last)
+    fin = std::move(last_sample);
+  else
+    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective);
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
   r.rms_m = fin.inliers ? std::sqrt(fin.sq / static_cast<double>(fin.inliers)) : 0.0;

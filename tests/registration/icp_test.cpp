@@ -14,18 +14,49 @@ namespace gridnbv {
 namespace {
 
 TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
-  for (auto [dist, yaw] : {std::pair{0.3, 10.0}, std::pair{0.5, -5.0}, std::pair{0.1, 20.0}}) {
-    const bench::IcpPair p = bench::make_lab_pair(dist, yaw);
-    const IcpSettings s;
-    const ScanFeatures src(p.source, s), dst(p.target, s);
-    const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
-    ASSERT_TRUE(r.accepted) << r.failure;
-    const auto [t, a] = bench::pose_error(r.T_target_source, p.T_target_source);
-    EXPECT_LT(t, 0.005) << dist << " m, " << yaw << " deg";
-    EXPECT_LT(a, 0.1) << dist << " m, " << yaw << " deg";
-    EXPECT_GT(r.overlap, 0.5);
-    EXPECT_GT(r.information.trace(), 0.0);
+  for (const char* association : {"projective", "nearest"})
+    for (auto [dist, yaw] : {std::pair{0.3, 10.0}, std::pair{0.5, -5.0}, std::pair{0.1, 20.0}}) {
+      const bench::IcpPair p = bench::make_lab_pair(dist, yaw);
+      IcpSettings s;
+      s.association = association;
+      const ScanFeatures src(p.source, s), dst(p.target, s);
+      ASSERT_TRUE(dst.projective());  // a simulated RoSi image: its geometry is recovered
+      const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
+      ASSERT_TRUE(r.accepted) << association << ": " << r.failure;
+      const auto [t, a] = bench::pose_error(r.T_target_source, p.T_target_source);
+      EXPECT_LT(t, 0.005) << association << ", " << dist << " m, " << yaw << " deg";
+      EXPECT_LT(a, 0.1) << association << ", " << dist << " m, " << yaw << " deg";
+      EXPECT_GT(r.overlap, 0.5);
+      EXPECT_GT(r.information.trace(), 0.0);
+    }
+}
+
+TEST(Icp, ProjectiveLookupFindsThePixelsPoint) {
+  const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
+  const IcpSettings s;
+  const ScanFeatures f(p.target, s, ScanFeatures::Role::kTarget);
+  ASSERT_TRUE(f.projective());
+  // Every return projects onto its own pixel, whose thinned point lies within a cube's diagonal.
+  std::size_t found = 0, returns = 0;
+  for (std::size_t i = 0; i < p.target.size(); i += 7) {
+    if (!p.target.is_return(i)) continue;
+    ++returns;
+    float d2 = 0;
+    const int k = f.projected(p.target.points[i], 1.0f, &d2);
+    if (k < 0) continue;
+    ++found;
+    EXPECT_LE(std::sqrt(d2), 0.18f);
+    EXPECT_NEAR((f.points()[static_cast<std::size_t>(k)] - p.target.points[i]).norm(), std::sqrt(d2), 1e-5);
   }
+  EXPECT_EQ(found, returns);
+  EXPECT_EQ(f.projected(Vec3f(-3.0f, 0.0f, 0.0f), 1.0f), -1);  // behind the scanner: no pixel
+  // An image whose line numbers do not follow the RoSi geometry: the k-d tree is used instead.
+  PointCloud shuffled = p.target;
+  for (auto& l : shuffled.line) l = static_cast<std::uint16_t>((l * 7) % 180);
+  const ScanFeatures g(shuffled, s, ScanFeatures::Role::kTarget);
+  EXPECT_FALSE(g.projective());
+  const ScanFeatures src(p.source, s, ScanFeatures::Role::kSource);
+  EXPECT_TRUE(register_scans(src, g, Iso3::Identity(), s).accepted);
 }
 
 TEST(Icp, SilhouettesOfAConstructedDepthImage) {
@@ -55,6 +86,25 @@ TEST(Icp, SilhouettesOfAConstructedDepthImage) {
   PointCloud bare;
   bare.points = c.points;
   EXPECT_TRUE(find_silhouettes(bare, 0.3).empty());
+}
+
+TEST(Icp, ThinningGrowsItsTableAndMapsEveryPoint) {
+  // 20,000 points in 10,000 distinct cubes (two per cube, far apart in the input): the table
+  // starts at a quarter of the points and must grow twice.
+  std::vector<Vec3f> pts;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < 10000; ++i) pts.emplace_back(0.1f * (i % 100) + 0.01f + 0.05f * pass, 0.1f * (i / 100) + 0.05f, -0.05f);
+  std::vector<Vec3f> centroids;
+  std::vector<std::uint32_t> cube_of;
+  const auto kept = thin_to_resolution(pts, 0.1, &centroids, &cube_of);
+  ASSERT_EQ(kept.size(), 10000u);
+  ASSERT_EQ(cube_of.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_LT(cube_of[i], kept.size());
+    EXPECT_EQ(cube_of[i], cube_of[i % 10000]);  // both points of a cube
+    EXPECT_LT((centroids[cube_of[i]] - pts[i]).norm(), 0.03f);
+  }
+  EXPECT_NEAR(centroids[0].x(), 0.035f, 1e-5);  // the mean of 0.01 and 0.06
 }
 
 TEST(Icp, ThinningGivesOnePointPerCube) {
@@ -179,6 +229,9 @@ TEST(Icp, BadSettingsAreErrors) {
   EXPECT_THROW(s.validate(), Error);
   s = {};
   s.min_correspondence_m = 2.0;
+  EXPECT_THROW(s.validate(), Error);
+  s = {};
+  s.association = "telepathic";
   EXPECT_THROW(s.validate(), Error);
   const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
   const ScanFeatures src(p.source, {}, ScanFeatures::Role::kSource);

@@ -13,6 +13,11 @@ namespace gridnbv {
 // SVD (point_to_point) or by linearised point-to-plane least squares (point_to_plane, the default).
 struct IcpSettings {
   std::string method = "point_to_plane";  // or point_to_point (the paper's SVD)
+  // Correspondences after the silhouette iterations: "projective" (beyond the paper) looks a source
+  // point up in the target depth image's own line/beam grid, O(1); "nearest" searches the k-d tree.
+  // Projective needs a target with image structure (its line/beam geometry is recovered from the
+  // image and checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
+  std::string association = "projective";
   double target_resolution_m = 0.1;       // the target (reference) image thinned to this (centroids)
   double source_resolution_m = 0.15;      // the source image's sample thinned to this
   double silhouette_jump_m = 0.3;         // a range jump to a neighbour beyond this (+ 5% of the
@@ -54,8 +59,12 @@ class ScanFeatures {
   const std::vector<Vec3f>& silhouettes() const { return silhouettes_; }
   bool has_structure() const { return structured_; }
   bool is_target() const { return role_ != Role::kSource; }  // line/beam/range known: silhouettes found
+  bool projective() const { return proj_.valid; }  // a target whose line/beam geometry was recovered
   // The nearest target point to q: index, or -1 if none within max_dist_m.
   int nearest(const Vec3f& q, float max_dist_m, float* dist2 = nullptr) const;
+  // The target point of the depth image pixel q (target frame) falls on, if within max_dist_m:
+  // index, or -1. Needs projective().
+  int projected(const Vec3f& q, float max_dist_m, float* dist2 = nullptr) const;
 
  private:
   struct Tree;
@@ -63,6 +72,16 @@ class ScanFeatures {
   bool structured_ = false;
   Role role_ = Role::kBoth;
   std::unique_ptr<Tree> tree_;
+  // A RoSi image's geometry (Sec. I): line l is the scan plane turned by phi0 + l * phi_step about
+  // the optical axis, beam b at alpha0 + b * alpha_step in it; each pixel's thinned point.
+  struct Projection {
+    bool valid = false;
+    int lines = 0, beams = 0;
+    float phi0 = 0, phi_step = 0, alpha0 = 0, alpha_step = 0;
+  } proj_;
+  std::vector<std::int32_t> pixel_point_;
+  void recover_projection(const PointCloud& cloud, const std::vector<std::uint32_t>& raw_of, const std::vector<std::uint32_t>& cube_of);
+  int pixel_of(const Vec3f& q) const;  // line * beams + beam, or -1 outside the image
 };
 
 // Silhouettes of a depth image (indices into `cloud`): returns whose range differs from a
@@ -72,9 +91,11 @@ class ScanFeatures {
 std::vector<std::size_t> find_silhouettes(const PointCloud& cloud, double jump_m);
 
 // Constant point resolution (Sec. I): one point per occupied cube of `resolution_m`, the first of
-// the input in it (indices, in input order); `centroids`, if given, receives each cube's centroid.
+// the input in it (indices, in input order); `centroids`, if given, receives each cube's centroid,
+// `cube_of` each input point's cube (an index into the result).
 std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& points, double resolution_m,
-                                            std::vector<Vec3f>* centroids = nullptr);
+                                            std::vector<Vec3f>* centroids = nullptr,
+                                            std::vector<std::uint32_t>* cube_of = nullptr);
 
 struct IcpResult {
   Iso3 T_target_source = Iso3::Identity();
