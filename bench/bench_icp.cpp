@@ -31,10 +31,10 @@ void report(benchmark::State& state, const Iso3& T_est) {
   state.counters["r_err_deg"] = r;
 }
 
-// Both images prepared (thinning, silhouettes, normals, k-d tree) and registered.
-void BM_IcpGridnbv(benchmark::State& state) {
+// Both images prepared (thinning, silhouettes, normals, k-d tree) and registered, with the
+// defaults (k-d tree correspondences) and with projective ones.
+void run_pair(benchmark::State& state, const IcpSettings& s) {
   const auto& p = pair();
-  IcpSettings s;
   IcpResult r;
   for (auto _ : state) {
     const ScanFeatures src(p.source, s, ScanFeatures::Role::kSource), dst(p.target, s, ScanFeatures::Role::kTarget);
@@ -45,7 +45,14 @@ void BM_IcpGridnbv(benchmark::State& state) {
   state.counters["iterations"] = r.iterations;
   state.counters["accepted"] = r.accepted;
 }
+void BM_IcpGridnbv(benchmark::State& state) { run_pair(state, IcpSettings{}); }
 BENCHMARK(BM_IcpGridnbv)->Unit(benchmark::kMillisecond);
+void BM_IcpGridnbvProjective(benchmark::State& state) {
+  IcpSettings s;
+  s.association = "projective";
+  run_pair(state, s);
+}
+BENCHMARK(BM_IcpGridnbvProjective)->Unit(benchmark::kMillisecond);
 
 // The registration alone, both images prepared beforehand (in a mission each image is prepared
 // once, when it is taken, and then serves as source and as target).

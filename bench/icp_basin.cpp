@@ -1,5 +1,5 @@
 // icp_basin: the convergence basin of gridnbv ICP on the bench_icp pair (docs/registration.md).
-// Run: build/bin/icp_basin
+// Run: build/bin/icp_basin [projective]   (projective correspondences instead of the k-d tree's)
 #include <cmath>
 #include <cstdio>
 #include "gridnbv/registration/icp.hpp"
@@ -7,9 +7,16 @@
 using namespace gridnbv;
 // The lab pair (0.3 m, 10 deg) started from the truth perturbed by an offset of d metres in one of
 // 8 directions and yaw y degrees (alternating sign): success = accepted with < 1 cm and < 0.1 deg.
-int main() {
+int main(int argc, char** argv) {
   auto p = bench::make_lab_pair(0.3, 10.0);
   IcpSettings s;
+  if (argc > 1) s.association = argv[1];
+  try {
+    s.validate();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "icp_basin: %s\n", e.what());
+    return 2;
+  }
   ScanFeatures src(p.source, s), dst(p.target, s);
   printf("| offset \\ yaw | 0 deg | 5 deg | 10 deg | 20 deg | 30 deg |\n|---|---|---|---|---|---|\n");
   for (double d : {0.0, 0.1, 0.25, 0.5, 1.0, 1.5}) {

@@ -170,7 +170,7 @@ template <class V>
 void fields(LocalizerSettings& s, V& v) {
   auto& i = s.icp;
   v("method", i.method, "ICP variant: point_to_plane (default) or point_to_point (the paper's SVD)");
-  v("association", i.association, "correspondences after the silhouette iterations: projective (the target image's line/beam grid, O(1)) or nearest (k-d tree)");
+  v("association", i.association, "correspondences after the silhouette iterations: nearest (k-d tree) or projective (the target image's line/beam grid, O(1), faster)");
   v("target_resolution_m", i.target_resolution_m, "a reference image is thinned to this constant resolution (Sec. I)");
   v("source_resolution_m", i.source_resolution_m, "the registered image's sample is thinned to this");
   v("silhouette_jump_m", i.silhouette_jump_m, "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");

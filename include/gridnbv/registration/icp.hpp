@@ -13,11 +13,13 @@ namespace gridnbv {
 // SVD (point_to_point) or by linearised point-to-plane least squares (point_to_plane, the default).
 struct IcpSettings {
   std::string method = "point_to_plane";  // or point_to_point (the paper's SVD)
-  // Correspondences after the silhouette iterations: "projective" (beyond the paper) looks a source
-  // point up in the target depth image's own line/beam grid, O(1); "nearest" searches the k-d tree.
-  // Projective needs a target with image structure (its line/beam geometry is recovered from the
-  // image and checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
-  std::string association = "projective";
+  // Correspondences after the silhouette iterations: "nearest" searches the k-d tree; "projective"
+  // (beyond the paper) looks a source point up in the target depth image's own line/beam grid,
+  // O(1): 3.7 times faster on bench_icp's pair and as accurate there, but it registered the lab
+  // missions with 5 % odometry worse (docs/registration.md), so it is not the default. It needs a
+  // target with image structure (its line/beam geometry is recovered from the image and checked);
+  // recorded clouds without it, and the silhouettes, always use the k-d tree.
+  std::string association = "nearest";
   double target_resolution_m = 0.1;       // the target (reference) image thinned to this (centroids)
   double source_resolution_m = 0.15;      // the source image's sample thinned to this
   double silhouette_jump_m = 0.3;         // a range jump to a neighbour beyond this (+ 5% of the
