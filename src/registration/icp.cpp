@@ -318,8 +318,8 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector
   for (std::size_t i = 0; i < cloud.size(); ++i)
     lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
   if (lines < 2 || beams < 2 || raw_of.size() < 100) return;
-  // Least squares of phi on line and alpha on beam over a sample of the returns (off the axis,
-  // where phi is undefined), then every sampled return must project back onto its own pixel.
+  // Least squares of phi on line and alpha on beam over a sample of the returns, then every sampled
+  // return must project back onto its own pixel.
   const std::size_t stride = std::max<std::size_t>(1, raw_of.size() / 2000);
   Eigen::Matrix2d Ap = Eigen::Matrix2d::Zero(), Aa = Eigen::Matrix2d::Zero();
   Eigen::Vector2d bp = Eigen::Vector2d::Zero(), ba = Eigen::Vector2d::Zero();
@@ -327,7 +327,8 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector
     const std::uint32_t i = raw_of[j];
     float phi, alpha;
     rosi_angles(cloud.points[i], phi, alpha);
-    if (std::abs(alpha) < 0.02f) continue;
+    // Off the axis (phi undefined there) and off the wrap of phi at 0 = pi (line 0's far half reads pi).
+    if (std::abs(alpha) < 0.02f || phi < 0.05f || phi > kPi - 0.05f) continue;
     const Eigen::Vector2d xl(1.0, cloud.line[i]), xb(1.0, cloud.beam[i]);
     Ap += xl * xl.transpose(), bp += xl * phi;
     Aa += xb * xb.transpose(), ba += xb * alpha;
@@ -335,7 +336,7 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector
   if (std::abs(Ap.determinant()) < 1e-9 || std::abs(Aa.determinant()) < 1e-9) return;
   const Eigen::Vector2d cp = Ap.ldlt().solve(bp), ca = Aa.ldlt().solve(ba);
   Projection m{true, lines, beams, static_cast<float>(cp(0)), static_cast<float>(cp(1)), static_cast<float>(ca(0)), static_cast<float>(ca(1))};
-  if (!(m.phi_step > 0) || !(std::abs(m.alpha_step) > 0)) return;
+  if (!(m.phi_step > 1e-5f) || !(std::abs(m.alpha_step) > 1e-5f)) return;
   proj_ = m;
   std::size_t checked = 0, wrong = 0;
   for (std::size_t j = 0; j < raw_of.size(); j += stride) {
@@ -360,10 +361,14 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector
 int ScanFeatures::pixel_of(const Vec3f& q) const {
   float phi, alpha;
   rosi_angles(q, phi, alpha);
-  int l = static_cast<int>(std::lround((phi - proj_.phi0) / proj_.phi_step));
+  const float fl = (phi - proj_.phi0) / proj_.phi_step;
+  if (!(fl > -1.0f && fl < proj_.lines + 1.0f)) return -1;
+  int l = static_cast<int>(std::lround(fl));
   if (l >= proj_.lines) l -= proj_.lines, alpha = -alpha;  // phi near pi: line 0, turned over
   if (l < 0 || l >= proj_.lines) return -1;
-  const int b = static_cast<int>(std::lround((alpha - proj_.alpha0) / proj_.alpha_step));
+  const float fb = (alpha - proj_.alpha0) / proj_.alpha_step;
+  if (!(fb > -1.0f && fb < proj_.beams + 1.0f)) return -1;
+  const int b = static_cast<int>(std::lround(fb));
   if (b < 0 || b >= proj_.beams) return -1;
   return l * proj_.beams + b;
 }
