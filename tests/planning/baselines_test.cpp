@@ -14,18 +14,10 @@ namespace {
 
 using test::floor_area;
 using test::wall;
+using test::west_known;
 
 // A corridor 2 m wide, known from x = 0 to 4 (walls on three sides), unknown beyond x = 4.
-NavGrid open_ended_corridor() {
-  PointCloud c;
-  floor_area(c, 0, 0, 4, 2);
-  wall(c, -0.2, -0.2, 6, 0);
-  wall(c, -0.2, 2, 6, 2.2);
-  wall(c, -0.2, 0, 0, 2);
-  NavGrid g;
-  g.insert(c);
-  return g;
-}
+NavGrid open_ended_corridor() { return west_known(2.0); }
 
 TEST(Frontier, OneFrontierAtTheOpenEndWithExploreLiteCost) {
   const NavGrid g = open_ended_corridor();

@@ -15,6 +15,7 @@ namespace {
 
 using test::floor_area;
 using test::wall;
+using test::west_known;
 
 Eigen::Vector2i cell(const NavGrid& g, double x, double y) { return *g.cell_of({x, y}); }
 
@@ -37,16 +38,7 @@ TEST(Planning, PiecewiseLinearWeightAtAndBetweenBreakpoints) {
 }
 
 // A 6 m x 4 m room known in its west part, unknown in its east part (x > 4).
-NavGrid half_known_room() {
-  PointCloud c;
-  floor_area(c, 0, 0, 4, 4);
-  wall(c, -0.2, -0.2, 6, 0);
-  wall(c, -0.2, 4, 6, 4.2);
-  wall(c, -0.2, 0, 0, 4);
-  NavGrid g;
-  g.insert(c);
-  return g;
-}
+NavGrid half_known_room() { return west_known(4.0); }
 
 TEST(Planning, BestViewFacesTheUnknownFromWhereBothKindsAreSeen) {
   const NavGrid g = half_known_room();
