@@ -15,8 +15,9 @@ struct IcpSettings {
   std::string method = "point_to_plane";  // or point_to_point (the paper's SVD)
   // Correspondences after the silhouette iterations: "nearest" searches the k-d tree; "projective"
   // (beyond the paper) looks a source point up in the target depth image's own line/beam grid,
-  // O(1): 3.7 times faster on bench_icp's pair and as accurate there, but it registered the lab
-  // missions with 5 % odometry worse (docs/registration.md), so it is not the default. It needs a
+  // O(1): 3.7 times faster on bench_icp's pair and as accurate there, but it did worse on the lab
+  // missions with 5 % odometry (better with 0.5 %; docs/registration.md), so it is not the default,
+  // the k-d tree being the more forgiving of large initial errors. It needs a
   // target with image structure (its line/beam geometry is recovered from the image and checked);
   // recorded clouds without it, and the silhouettes, always use the k-d tree.
   std::string association = "nearest";
@@ -81,7 +82,7 @@ class ScanFeatures {
     int lines = 0, beams = 0;
     float phi0 = 0, phi_step = 0, alpha0 = 0, alpha_step = 0;
   } proj_;
-  std::vector<std::int32_t> pixel_point_;
+  std::vector<std::int32_t> pixel_point_;  // per pixel (260 KB for a 64,800-beam image), -1: none
   void recover_projection(const PointCloud& cloud, const std::vector<std::uint32_t>& raw_of, const std::vector<std::uint32_t>& cube_of);
   int pixel_of(const Vec3f& q) const;  // line * beams + beam, or -1 outside the image
 };
