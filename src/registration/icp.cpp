@@ -248,7 +248,12 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
     for (std::size_t i : thin_to_resolution(sil, s.source_resolution_m)) silhouettes_.push_back(sil[i]);
   }
   if (role == Role::kSource) return;
-  if (structured_) recover_projection(cloud, raw_of, cube_of);
+  int lines = 0, beams = 0;  // the image's size (structured clouds)
+  if (structured_) {
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
+    recover_projection(cloud, lines, beams, raw_of, cube_of);
+  }
   tree_ = std::make_unique<Tree>(&points_);
   normals_.assign(points_.size(), Vec3f::Zero());
   const float r2 = static_cast<float>(s.normal_radius_m * s.normal_radius_m);
@@ -257,9 +262,6 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
   if (structured_) {
     // Normals from the depth image's own neighbours: a 3 x 3 window of lines and beams around
     // each kept point, three apart, those within normal_radius_m (no search needed).
-    int lines = 0, beams = 0;
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-      lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
     thread_local std::vector<std::int32_t> at;
     at.assign(static_cast<std::size_t>(lines) * beams, -1);
     for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -312,11 +314,8 @@ inline void rosi_angles(const Vec3f& q, float& phi, float& alpha) {
 }
 }  // namespace
 
-void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector<std::uint32_t>& raw_of,
+void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int beams, const std::vector<std::uint32_t>& raw_of,
                                       const std::vector<std::uint32_t>& cube_of) {
-  int lines = 0, beams = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
   if (lines < 2 || beams < 2 || raw_of.size() < 100) return;
   // Least squares of phi on line and alpha on beam over a sample of the returns, then every sampled
   // return must project back onto its own pixel.
@@ -343,11 +342,12 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, const std::vector
     const std::uint32_t i = raw_of[j];
     const int px = pixel_of(cloud.points[i]);
     const int want = static_cast<int>(cloud.line[i]) * beams + cloud.beam[i];
+    ++checked;
+    if (px == want) continue;
+    // On the axis every line meets: only the beam must match there.
     float phi, alpha;
     rosi_angles(cloud.points[i], phi, alpha);
-    ++checked;
-    // On the axis every line meets: only the beam must match there.
-    if (px != want && !(std::abs(alpha) < 0.02f && px >= 0 && px % beams == want % beams)) ++wrong;
+    if (!(std::abs(alpha) < 0.02f && px >= 0 && px % beams == want % beams)) ++wrong;
   }
   if (checked == 0 || wrong * 200 > checked) {  // more than 0.5 % off: not this geometry
     proj_ = {};

@@ -83,7 +83,8 @@ class ScanFeatures {
     float phi0 = 0, phi_step = 0, alpha0 = 0, alpha_step = 0;
   } proj_;
   std::vector<std::int32_t> pixel_point_;  // per pixel (260 KB for a 64,800-beam image), -1: none
-  void recover_projection(const PointCloud& cloud, const std::vector<std::uint32_t>& raw_of, const std::vector<std::uint32_t>& cube_of);
+  void recover_projection(const PointCloud& cloud, int lines, int beams, const std::vector<std::uint32_t>& raw_of,
+                          const std::vector<std::uint32_t>& cube_of);
   int pixel_of(const Vec3f& q) const;  // line * beams + beam, or -1 outside the image
 };
 
