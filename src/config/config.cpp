@@ -188,10 +188,13 @@ void fields(LocalizerSettings& s, V& v) {
   v("max_correction_m", i.max_correction_m, "further from the odometry guess: refused (diverged)");
   v("max_correction_deg", i.max_correction_deg, "see max_correction_m");
   v("weak_constraint", i.weak_constraint, "a translation direction with less than this share of the strongest's information (a corridor) keeps the odometry guess");
+  v("back_face_margin", i.back_face_margin, "a match onto a plane whose back faces the source's sensor by more than asin(this) is refused (the other face of a thin wall)");
+  v("back_face_below_m", i.back_face_below_m, "... once the correspondence threshold is down to this");
   v("max_references", s.max_references, "earlier images each new image is registered against, by overlap (Sec. IV)");
   v("min_reference_overlap", s.min_reference_overlap, "share of the new image's footprint an earlier image must share");
   v("footprint_cell_m", s.footprint_cell_m, "cell size the footprints' overlap is counted on");
   v("max_image_reach_m", s.max_image_reach_m, "images further apart than twice this are not compared");
+  v("yaw_retry_deg", s.yaw_retry_deg, "when every registration of an image failed: retry from guesses turned by multiples of this, within the odometry gate; 0: never");
   v("odom_sigma_share", s.odom_sigma_share, "odometry edges: translation sigma per metre driven");
   v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m, "odometry edges: heading sigma per metre driven");
   v("odom_yaw_sigma_share", s.odom_yaw_sigma_share, "odometry edges: heading sigma per radian turned");

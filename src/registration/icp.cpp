@@ -31,6 +31,8 @@ void IcpSettings::validate() const {
   if (!(max_rms_m > 0)) bad("max_rms_m", "must be > 0");
   if (!(max_correction_m > 0) || !(max_correction_deg > 0)) bad("max_correction_m", "must be > 0");
   if (!(weak_constraint >= 0 && weak_constraint < 1)) bad("weak_constraint", "must lie in [0, 1)");
+  if (!(back_face_margin >= 0 && back_face_margin <= 1)) bad("back_face_margin", "must lie in [0, 1]");
+  if (!(back_face_below_m > 0)) bad("back_face_below_m", "must be > 0");
 }
 
 // ---- k-d tree over the thinned points (nanoflann dataset adaptor) ----
@@ -430,16 +432,22 @@ struct Pass {
 
 // One association pass over `pts` at threshold `thr`.
 void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p,
-               bool projective = false) {
+               bool projective = false, float back_face = 2.0f) {
   const Eigen::Isometry3f Tf = T.cast<float>();
+  const Vec3f origin = Tf.translation();  // the source's sensor in the target frame
   for (const Vec3f& s : pts) {
     const Vec3f q = Tf * s;
     float d2 = 0.0f;
     const int j = projective ? target.projected(q, thr, &d2) : target.nearest(q, thr, &d2);
     if (j < 0) continue;
-    ++p.matched;
     const Vec3f& t = target.points()[static_cast<std::size_t>(j)];
     const Vec3f& n = target.normals()[static_cast<std::size_t>(j)];
+    // Both sensors see a surface from its front: a target plane whose back faces the source's
+    // sensor is the other face of a thin wall, never this point (IcpSettings::back_face_margin).
+    // Normals face their own sensor; no plane, no test.
+    const Vec3f to_origin = origin - q;
+    if (n.dot(to_origin) < -back_face * to_origin.norm()) continue;
+    ++p.matched;
     if (n.squaredNorm() > 0.5f) {
       const double r = n.dot(q - t);
       Vec6 J;
@@ -501,11 +509,12 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   for (int it = 0; it < s.max_iterations; ++it) {
     const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
     Pass p;
-    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p);
+    const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : 2.0f;  // 2: no test
+    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf);
     have_last = false;
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective);
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective, bf);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
       have_last = thr <= s.min_correspondence_m * 1.0001;
@@ -554,7 +563,8 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   if (r.converged && have_last)
     fin = std::move(last_sample);
   else
-    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective);
+    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective,
+              static_cast<float>(s.back_face_margin));
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
   r.rms_m = fin.inliers ? std::sqrt(fin.sq / static_cast<double>(fin.inliers)) : 0.0;
@@ -593,8 +603,8 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     std::snprintf(why, sizeof(why), "residual too large (rms %.3f m > %.3f m)", r.rms_m, s.max_rms_m);
   else if (corr_m > s.max_correction_m || corr_deg > s.max_correction_deg)
     std::snprintf(why, sizeof(why), "diverged (%.2f m, %.1f deg from the initial guess)", corr_m, corr_deg);
-  else if (r.weak_directions >= 3)
-    std::snprintf(why, sizeof(why), "degenerate: no translation is constrained");
+  else if (r.weak_directions >= 2)  // the floor alone, or one wall: the heading rests on little more
+    std::snprintf(why, sizeof(why), "degenerate: %d of 3 translations unconstrained", r.weak_directions);
   r.failure = why;
   r.accepted = r.failure.empty();
   return r;

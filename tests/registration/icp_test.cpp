@@ -22,7 +22,7 @@ TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
       const ScanFeatures src(p.source, s), dst(p.target, s);
       ASSERT_TRUE(dst.projective());  // a simulated RoSi image: its geometry is recovered
       const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
-      ASSERT_TRUE(r.accepted) << association << ": " << r.failure;
+      ASSERT_TRUE(r.accepted) << association << ", " << dist << " m, " << yaw << " deg: " << r.failure;
       const auto [t, a] = bench::pose_error(r.T_target_source, p.T_target_source);
       EXPECT_LT(t, 0.005) << association << ", " << dist << " m, " << yaw << " deg";
       EXPECT_LT(a, 0.1) << association << ", " << dist << " m, " << yaw << " deg";
@@ -153,6 +153,29 @@ TEST(Icp, FeaturelessCorridorKeepsTheGuessAlongIt) {
   EXPECT_LT(r.information(0, 0), 1e-4 * r.information(1, 1)) << r.information;
 }
 
+TEST(Icp, TheTwoFacesOfAThinWallAreNotMatched) {
+  // Two corridor images facing each other 8 m apart: the eastern one sees room C's west wall
+  // through door C, the western one room B's east wall through door B, the two faces of one
+  // 15 cm wall (x = 12.925 and 13.075). Matched, they pulled the pair 14.8 cm apart along the
+  // corridor, with a constraint (0.32) that looked sound.
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  const Iso3 Ta = sc.sensor_pose({9.26, 1.02, 0.0}), Tb = sc.sensor_pose({17.32, 1.29, deg2rad(179.0)});
+  const IcpSettings s;
+  const ScanFeatures fa(sc.scan(rc, Ta, 7).cloud, s), fb(sc.scan(rc, Tb, 8).cloud, s);
+  const Iso3 truth = Ta.inverse() * Tb;
+  const IcpResult r = register_scans(fb, fa, truth, s);
+  ASSERT_TRUE(r.accepted) << r.failure;
+  EXPECT_LT((Ta * r.T_target_source).translation().x() - Tb.translation().x(), 0.01);
+  EXPECT_GT((Ta * r.T_target_source).translation().x() - Tb.translation().x(), -0.01);
+  EXPECT_GE(r.weak_directions, 1);  // nothing else fixes the pair along the corridor
+  IcpSettings off = s;
+  off.back_face_margin = 1.0;  // a view at most 90 deg behind a plane: no test
+  const IcpResult wrong = register_scans(fb, fa, truth, off);
+  EXPECT_LT((Ta * wrong.T_target_source).translation().x() - Tb.translation().x(), -0.1);
+}
+
 TEST(Icp, RealPairWithReferenceTransform) {
   GRIDNBV_REQUIRE_DATA(src_path, "scans/small-gicp-pair/source.ply");
   GRIDNBV_REQUIRE_DATA(dst_path, "scans/small-gicp-pair/target.ply");
@@ -223,6 +246,37 @@ TEST(Localizer, RingOfSimulatedImagesIsClosed) {
   EXPECT_GT(worst_odo, deg2rad(8));
 }
 
+TEST(Localizer, AHeadingBeyondTheBasinIsFoundFromTurnedGuesses) {
+  // The lab's start ring, then an image a metre on after a half turn that odometry gets 28 deg
+  // wrong (within its 3-sigma gate for such a turn, beyond ICP's rotational basin).
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  for (const double retry_deg : {0.0, 10.0}) {
+    LocalizerSettings ls;
+    ls.yaw_retry_deg = retry_deg;
+    ScanLocalizer loc(ls, sc.settings().T_base_sensor());
+    const Pose2 s0 = *w.start;
+    for (int k = 0; k < 4; ++k) {
+      const Pose2 p{s0.x, s0.y, wrap_angle(s0.yaw + deg2rad(90.0 * k))};
+      loc.add(sc.scan(rc, sc.sensor_pose(p), 20 + k).cloud, p);
+    }
+    const Pose2 truth{s0.x + 1.0, s0.y, wrap_angle(s0.yaw + deg2rad(90.0))};
+    const Pose2 odo{truth.x, truth.y, wrap_angle(truth.yaw + deg2rad(28.0))};
+    const LocalizeResult r = loc.add(sc.scan(rc, sc.sensor_pose(truth), 30).cloud, odo);
+    const double err_deg = rad2deg(std::abs(wrap_angle(r.pose.yaw - truth.yaw)));
+    if (retry_deg == 0.0) {
+      EXPECT_EQ(r.registrations, 0) << r.detail;  // beyond the basin: odometry only
+      EXPECT_GT(err_deg, 20.0);
+    } else {
+      EXPECT_GE(r.registrations, 1) << r.detail;
+      EXPECT_LT(err_deg, 0.3) << r.detail;
+      EXPECT_LT(std::hypot(r.pose.x - truth.x, r.pose.y - truth.y), 0.02) << r.detail;
+      EXPECT_NE(r.detail.find("guess turned"), std::string::npos);
+    }
+  }
+}
+
 TEST(Icp, BadSettingsAreErrors) {
   IcpSettings s;
   s.method = "magic";
@@ -232,6 +286,12 @@ TEST(Icp, BadSettingsAreErrors) {
   EXPECT_THROW(s.validate(), Error);
   s = {};
   s.association = "telepathic";
+  EXPECT_THROW(s.validate(), Error);
+  s = {};
+  s.back_face_margin = -0.1;
+  EXPECT_THROW(s.validate(), Error);
+  s = {};
+  s.back_face_below_m = 0.0;
   EXPECT_THROW(s.validate(), Error);
   const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
   const ScanFeatures src(p.source, {}, ScanFeatures::Role::kSource);

@@ -43,6 +43,14 @@ struct IcpSettings {
   // corridor) keeps the initial guess; the result reports it (weak_directions) and its
   // information carries nothing there, so a pose graph takes that direction from odometry.
   double weak_constraint = 0.008;
+  // Both images see a surface from its front: a correspondence onto a target plane whose back
+  // faces the source's sensor (the view more than asin(margin) behind the plane) is the other face
+  // of a thin wall and is refused. Without the test a room seen through two doors pulled two
+  // images one wall's thickness (15 cm) apart, confidently. It applies once the correspondence
+  // threshold is down to back_face_below_m: before that, a guess some degrees off turns grazing
+  // views behind their planes (a 20 deg start failed to converge when applied throughout).
+  double back_face_margin = 0.1;
+  double back_face_below_m = 0.5;
   void validate() const;                  // throws Error("registration", ...)
 };
 
