@@ -94,6 +94,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     footprints_.push_back({footprint(f, odom), odom});
     drift_m_.push_back(0.0);
     drift_rad_.push_back(0.0);
+    unregistered_.push_back(false);  // the map frame
     features_.push_back(std::move(f));
     odometry_.push_back(odom);
     out.pose = odom;
@@ -200,8 +201,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       }
       cands.push_back({j, meas, world,
                        planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m,
-                       r.weak_directions == 0, 3.0 * drift_m_[static_cast<std::size_t>(j)],
-                       3.0 * drift_rad_[static_cast<std::size_t>(j)]});
+                       r.weak_directions == 0, unregistered_[static_cast<std::size_t>(j)] ? 3.0 * drift_m_[static_cast<std::size_t>(j)] : 0.0,
+                       unregistered_[static_cast<std::size_t>(j)] ? 3.0 * drift_rad_[static_cast<std::size_t>(j)] : 0.0});
     }
   };
   try_references(0.0);
@@ -211,7 +212,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       if (cands.empty()) try_references(sign * k * step);
   // The registrations must agree with each other: the largest group within 5 cm and 1 deg of
   // one another's pose for the new image is kept (with one candidate, it stands alone). A
-  // reference whose own pose rests on odometry (no registration fixed it) may be off by its drift:
+  // reference whose pose rests on odometry alone (none of its registrations was accepted) may be off
+  // by its drift (weakly registered ones are not: their neighbours hold them relative to the map):
   // it agrees within that too, and has no vote while well-registered references are there. Its
   // edge then corrects it (an image whose registrations all failed, left where odometry put it,
   // was refused by every later image and drew its walls a few cm off into the map for good).
@@ -241,6 +243,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       continue;
     }
     graph_.add_edge({c.j, k, c.meas, c.info, true});
+    unregistered_[static_cast<std::size_t>(c.j)] = false;  // this edge ties it to the map now
     fixed = fixed || c.full;
     ++out.registrations, ++stats_.accepted;
     stats_.rms_sum_m += c.rms;
@@ -264,6 +267,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   stats_.graph_s += out.graph_s;
   footprints_.push_back({fp, predicted});
   drift_m_.push_back(fixed ? 0.0 : sig_m);
+  unregistered_.push_back(out.registrations == 0);
   drift_rad_.push_back(fixed ? 0.0 : (out.registrations > 0 ? deg2rad(s_.min_sigma_deg) : sig_rad));
   features_.push_back(std::move(f));
   odometry_.push_back(odom);

@@ -75,6 +75,8 @@ class ScanLocalizer {
   std::vector<Footprint> footprints_;
   // Per image: odometry sigma accumulated since a registration last fixed the whole pose.
   std::vector<double> drift_m_, drift_rad_;
+  // Per image: no registration of it was accepted (its pose is odometry's) until a later one's was.
+  std::vector<bool> unregistered_;
   LocalizerStats stats_;
 };
 
