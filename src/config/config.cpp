@@ -194,7 +194,7 @@ void fields(LocalizerSettings& s, V& v) {
   v("min_reference_overlap", s.min_reference_overlap, "share of the new image's footprint an earlier image must share");
   v("footprint_cell_m", s.footprint_cell_m, "cell size the footprints' overlap is counted on");
   v("max_image_reach_m", s.max_image_reach_m, "images further apart than twice this are not compared");
-  v("yaw_retry_deg", s.yaw_retry_deg, "when every registration of an image failed: retry from guesses turned by multiples of this, within the odometry gate; 0: never");
+  v("yaw_retry_deg", s.yaw_retry_deg, "when every registration of an image failed: retry from guesses turned by multiples of this, within the odometry gate (two registrations must agree on the result); 0: never");
   v("odom_sigma_share", s.odom_sigma_share, "odometry edges: translation sigma per metre driven");
   v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m, "odometry edges: heading sigma per metre driven");
   v("odom_yaw_sigma_share", s.odom_yaw_sigma_share, "odometry edges: heading sigma per radian turned");
@@ -218,7 +218,7 @@ void sections(Config& c, V& v) {
   v.section("frontier", "baseline planner: frontier exploration as in explore_lite", [&](auto& f) { fields(c.frontier, f); });
   v.section("volumetric", "baseline planner: volumetric next best view as in nbvplanner", [&](auto& f) { fields(c.volumetric, f); });
   v.section("sim", "the simulated robot", [&](auto& f) { fields(c.sim, f); });
-  v.section("registration", "ICP and the pose graph: the default pose source (Sec. I)", [&](auto& f) { fields(c.registration, f); });
+  v.section("registration", "ICP and the pose graph: explorer.pose_source registration (Sec. I)", [&](auto& f) { fields(c.registration, f); });
   v.section("evaluation", "the model against ground truth (Sec. V-A)", [&](auto& f) { fields(c.evaluation, f); });
 }
 

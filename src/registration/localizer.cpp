@@ -207,9 +207,10 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   };
   try_references(0.0);
   const double step = deg2rad(s_.yaw_retry_deg);
-  for (int k = 1; cands.empty() && !ranked.empty() && step > 0 && k * step <= gate_rad; ++k)
+  bool retried = false;
+  for (int k = 1; cands.empty() && ranked.size() >= 2 && step > 0 && k * step <= gate_rad; ++k)
     for (double sign : {1.0, -1.0})
-      if (cands.empty()) try_references(sign * k * step);
+      if (cands.empty()) try_references(sign * k * step), retried = true;
   // The registrations must agree with each other: the largest group within 5 cm and 1 deg of
   // one another's pose for the new image is kept (with one candidate, it stands alone). A
   // reference whose pose rests on odometry alone (none of its registrations was accepted) may be off
@@ -234,6 +235,14 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     for (const auto& b : cands) n += votes(b) && agree(cands[a], b);
     const double off = std::hypot(cands[a].world.x - predicted.x, cands[a].world.y - predicted.y);
     if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
+  }
+  // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
+  // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
+  if (retried && best_n < 2 && !cands.empty()) {
+    out.failed += static_cast<int>(cands.size()), stats_.failed += static_cast<int>(cands.size());
+    out.failure = "a turned guess confirmed by one registration only";
+    out.detail += "; from a turned guess one registration alone: refused";
+    cands.clear();
   }
   for (const auto& c : cands) {
     if (!agree(cands[best], c)) {

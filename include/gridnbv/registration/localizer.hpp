@@ -25,7 +25,8 @@ struct LocalizerSettings {
   double min_sigma_deg = 0.1;
   double rebuild_change_m = 0.02;      // a graph update moving a past image more: rebuild the map
   double yaw_retry_deg = 10.0;         // every registration failed: retry from guesses turned by
-                                       // multiples of this, within the odometry gate; 0: never
+                                       // multiples of this, within the odometry gate; two
+                                       // registrations must agree on the result; 0: never
   PoseGraphSettings graph;
   void validate() const;               // throws Error("registration", ...)
 };
