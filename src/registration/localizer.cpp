@@ -165,7 +165,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
                                          T_w_r.inverse() * T_w_s_pred, s_.icp);
       {
         const Iso3 corr = (T_w_r.inverse() * T_w_s_pred).inverse() * r.T_target_source;
-        char line[256];
+        char line[384];  // the longest detail, a turned guess and a failure, is about 230
         std::snprintf(line, sizeof(line),
                       "%simage %d (overlap %.0f%%%s): %s, %d it, rms %.4f m, match %.0f%%, "
                       "constraint %.3f (%d weak), correction %.3f m %.2f deg",
@@ -199,10 +199,10 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
         out.detail += " (outside the odometry gate: refused)";
         continue;
       }
-      cands.push_back({j, meas, world,
-                       planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m,
-                       r.weak_directions == 0, unregistered_[static_cast<std::size_t>(j)] ? 3.0 * drift_m_[static_cast<std::size_t>(j)] : 0.0,
-                       unregistered_[static_cast<std::size_t>(j)] ? 3.0 * drift_rad_[static_cast<std::size_t>(j)] : 0.0});
+      const auto ju = static_cast<std::size_t>(j);
+      const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see the agreement below
+      cands.push_back({j, meas, world, planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)),
+                       r.rms_m, r.weak_directions == 0, loose * drift_m_[ju], loose * drift_rad_[ju]});
     }
   };
   try_references(0.0);
