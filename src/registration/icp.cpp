@@ -446,7 +446,8 @@ void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const 
     // sensor is the other face of a thin wall, never this point (IcpSettings::back_face_margin).
     // Normals face their own sensor; no plane, no test.
     const Vec3f to_origin = origin - q;
-    if (n.dot(to_origin) < -back_face * to_origin.norm()) continue;
+    const float facing = n.dot(to_origin);  // < -margin * |to_origin|, without the square root
+    if (facing < 0.0f && facing * facing > back_face * back_face * to_origin.squaredNorm()) continue;
     ++p.matched;
     if (n.squaredNorm() > 0.5f) {
       const double r = n.dot(q - t);
