@@ -431,8 +431,10 @@ struct Pass {
 };
 
 // One association pass over `pts` at threshold `thr`.
+constexpr float kNoBackFaceTest = 2.0f;  // a margin no view exceeds
+
 void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p,
-               bool projective = false, float back_face = 2.0f) {
+               bool projective, float back_face) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   const Vec3f origin = Tf.translation();  // the source's sensor in the target frame
   for (const Vec3f& s : pts) {
@@ -510,7 +512,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   for (int it = 0; it < s.max_iterations; ++it) {
     const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
     Pass p;
-    const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : 2.0f;  // 2: no test
+    const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : kNoBackFaceTest;
     associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf);
     have_last = false;
     if (!silhouettes_only) {  // detail: the silhouettes and the sample

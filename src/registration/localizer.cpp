@@ -150,6 +150,11 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     double tol_m, tol_rad;  // 3 sigma of the reference's own drift (0: a well-registered reference)
   };
   std::vector<Candidate> cands;
+  auto refuse = [&](const std::string& why, const std::string& note) {
+    ++out.failed, ++stats_.failed;
+    out.failure = why;
+    out.detail += note;
+  };
   // From the odometry guess, and when every registration failed from there, from guesses turned
   // by yaw_retry_deg steps within the gate: a long drive's heading drift (2 deg per metre) or a
   // large turn leaves the guess beyond ICP's rotational basin (about 20 deg), and an image left on
@@ -177,16 +182,13 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
         out.detail += line;
       }
       if (!r.accepted) {
-        ++out.failed, ++stats_.failed;
-        out.failure = r.failure;
+        refuse(r.failure, "");
         continue;
       }
       // From a turned guess only a registration fixing the whole pose counts: a corridor's view
       // through a door slid into a wrong heading from there and drove the robot into a wall.
       if (yaw_offset != 0.0 && r.weak_directions > 0) {
-        ++out.failed, ++stats_.failed;
-        out.failure = "weak after a turned guess";
-        out.detail += " (weak from a turned guess: refused)";
+        refuse("weak after a turned guess", " (weak from a turned guess: refused)");
         continue;
       }
       // The base-to-base motion the registration measured.
@@ -194,9 +196,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       const Pose2 world = compose(graph_.node(j), meas);
       if (std::hypot(world.x - predicted.x, world.y - predicted.y) > gate_m ||
           std::abs(wrap_angle(world.yaw - predicted.yaw)) > gate_rad) {
-        ++out.failed, ++stats_.failed;
-        out.failure = "outside the odometry gate";
-        out.detail += " (outside the odometry gate: refused)";
+        refuse("outside the odometry gate", " (outside the odometry gate: refused)");
         continue;
       }
       const auto ju = static_cast<std::size_t>(j);
@@ -239,16 +239,13 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
   // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
   if (retried && best_n < 2 && !cands.empty()) {
-    out.failed += static_cast<int>(cands.size()), stats_.failed += static_cast<int>(cands.size());
-    out.failure = "a turned guess confirmed by one registration only";
-    out.detail += "; from a turned guess one registration alone: refused";
+    for (std::size_t n = 0; n < cands.size(); ++n)
+      refuse("a turned guess confirmed by one registration only", n == 0 ? "; from a turned guess one registration alone: refused" : "");
     cands.clear();
   }
   for (const auto& c : cands) {
     if (!agree(cands[best], c)) {
-      ++out.failed, ++stats_.failed;
-      out.failure = "disagrees with the other registrations";
-      out.detail += "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused";
+      refuse("disagrees with the other registrations", "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
       continue;
     }
     graph_.add_edge({c.j, k, c.meas, c.info, true});
