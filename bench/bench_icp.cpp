@@ -53,6 +53,12 @@ void BM_IcpGridnbvProjective(benchmark::State& state) {
   run_pair(state, s);
 }
 BENCHMARK(BM_IcpGridnbvProjective)->Unit(benchmark::kMillisecond);
+void BM_IcpGridnbvRefineProjective(benchmark::State& state) {
+  IcpSettings s;
+  s.association = "refine_projective";
+  run_pair(state, s);
+}
+BENCHMARK(BM_IcpGridnbvRefineProjective)->Unit(benchmark::kMillisecond);
 
 // The registration alone, both images prepared beforehand (in a mission each image is prepared
 // once, when it is taken, and then serves as source and as target).

@@ -170,7 +170,7 @@ template <class V>
 void fields(LocalizerSettings& s, V& v) {
   auto& i = s.icp;
   v("method", i.method, "ICP variant: point_to_plane (default) or point_to_point (the paper's SVD)");
-  v("association", i.association, "correspondences after the silhouette iterations: nearest (k-d tree) or projective (the target image's line/beam grid, O(1), faster)");
+  v("association", i.association, "correspondences after the silhouette iterations: nearest (k-d tree), projective (the target image's line/beam grid, O(1), faster) or refine_projective (nearest until the threshold reaches min_correspondence_m, projective there)");
   v("target_resolution_m", i.target_resolution_m, "a reference image is thinned to this constant resolution (Sec. I)");
   v("source_resolution_m", i.source_resolution_m, "the registered image's sample is thinned to this");
   v("silhouette_jump_m", i.silhouette_jump_m, "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");
@@ -180,6 +180,7 @@ void fields(LocalizerSettings& s, V& v) {
   v("min_correspondence_m", i.min_correspondence_m, "... down to this");
   v("shrink", i.shrink, "the threshold's factor per iteration");
   v("normal_radius_m", i.normal_radius_m, "neighbours a normal is fitted to (point_to_plane)");
+  v("normal_planarity", i.normal_planarity, "a window has a normal when its smallest covariance eigenvalue is at most this share of the middle one (stricter: fewer tilted normals across corners)");
   v("converged_translation_m", i.converged_translation_m, "an update below this and converged_rotation_deg: converged");
   v("converged_rotation_deg", i.converged_rotation_deg, "see converged_translation_m");
   v("min_inliers", i.min_inliers, "fewer matched points: the registration is refused");

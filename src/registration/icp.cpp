@@ -15,7 +15,8 @@ namespace gridnbv {
 void IcpSettings::validate() const {
   auto bad = [](const std::string& k, const std::string& w) { throw Error("config", "registration." + k + ": " + w); };
   if (method != "point_to_plane" && method != "point_to_point") bad("method", "must be point_to_plane or point_to_point");
-  if (association != "projective" && association != "nearest") bad("association", "must be projective or nearest");
+  if (association != "projective" && association != "nearest" && association != "refine_projective")
+    bad("association", "must be nearest, projective or refine_projective");
   if (!(target_resolution_m >= 0.005 && target_resolution_m <= 2)) bad("target_resolution_m", "must lie in [0.005, 2]");
   if (!(source_resolution_m >= 0.005 && source_resolution_m <= 2)) bad("source_resolution_m", "must lie in [0.005, 2]");
   if (!(silhouette_jump_m > 0)) bad("silhouette_jump_m", "must be > 0");
@@ -25,6 +26,7 @@ void IcpSettings::validate() const {
     bad("min_correspondence_m", "must be > 0 and <= max_correspondence_m");
   if (!(shrink > 0 && shrink <= 1)) bad("shrink", "must lie in (0, 1]");
   if (!(normal_radius_m > 0)) bad("normal_radius_m", "must be > 0");
+  if (!(normal_planarity > 0 && normal_planarity <= 1)) bad("normal_planarity", "must lie in (0, 1]");
   if (!(converged_translation_m > 0) || !(converged_rotation_deg > 0)) bad("converged_translation_m", "convergence thresholds must be > 0");
   if (min_inliers < 3) bad("min_inliers", "must be >= 3");
   if (!(min_overlap >= 0 && min_overlap <= 1)) bad("min_overlap", "must lie in [0, 1]");
@@ -64,11 +66,11 @@ std::uint64_t cube_key(const Vec3f& p, float inv_res) {
 }
 
 // The unit eigenvector of the smallest eigenvalue of a covariance C if it describes a plane (that
-// eigenvalue below 0.2 of the middle one: not a line, not a blob), else zero. Without the trigonometry
+// eigenvalue at most `planarity` of the middle one: not a line, not a blob), else zero. Without the trigonometry
 // of a closed-form eigen solver (a fifth of the cost of preparing a target): the columns of adj(C) are
 // C^-1 scaled, so the longest is the smallest eigenvector already improved by one inverse
 // iteration; a second one leaves an error of (l0 / l1)^3.
-Vec3f plane_normal(const Eigen::Matrix3f& C) {
+Vec3f plane_normal(const Eigen::Matrix3f& C, float inv_planarity) {
   const Vec3f r0 = C.row(0).transpose(), r1 = C.row(1).transpose(), r2 = C.row(2).transpose();
   Eigen::Matrix3f adj;
   adj.col(0) = r1.cross(r2);
@@ -83,29 +85,34 @@ Vec3f plane_normal(const Eigen::Matrix3f& C) {
   n /= std::sqrt(nn);
   const float l0 = n.dot(C * n);
   // The other two eigenvalues are those of C within the plane, spanned by u and v = n x u (both of
-  // length |u|, so every form below is scaled by |u|^2): the plane test l0 <= 0.2 * l1 without roots.
+  // length |u|, so every form below is scaled by |u|^2): the plane test l0 <= planarity * l1 without roots.
   const Vec3f u = (std::abs(n.x()) < 0.9f ? Vec3f::UnitX() : Vec3f::UnitY()).cross(n), v = n.cross(u);
   const float uu = u.squaredNorm();
   const float a = u.dot(C * u), b = u.dot(C * v), d = v.dot(C * v);
-  const float m = 0.5f * (a + d) - 5.0f * l0 * uu;  // l1 >= 5 l0  <=>  m >= sqrt(((a - d) / 2)^2 + b^2)
+  const float m = 0.5f * (a + d) - inv_planarity * l0 * uu;  // l1 >= l0 / p  <=>  m >= sqrt(((a - d) / 2)^2 + b^2)
   if (!(m > 0) || m * m < 0.25f * (a - d) * (a - d) + b * b) return Vec3f::Zero();
   return n;
 }
 
 // The plane through `nb` (at least 5 points): unit normal, or zero when they do not span a plane.
-Vec3f fit_normal(const Vec3f* nb, int n) {
+Vec3f fit_normal(const Vec3f* nb, int n, float inv_planarity) {
   if (n < 5) return Vec3f::Zero();
   // One pass, about the first point (floats keep the spread of a few centimetres that way); the
   // scale of C does not matter to the normal or the plane test.
-  Vec3f sum = Vec3f::Zero();
-  Eigen::Matrix3f C = Eigen::Matrix3f::Zero();
+  // Scalar sums: Eigen's 3 x 3 outer product went through the stack, narrow stores read back
+  // wide, and the stalled store forwarding was 60 % of this function.
+  float sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   for (int i = 1; i < n; ++i) {
-    const Vec3f d = nb[i] - nb[0];
-    sum += d;
-    C += d * d.transpose();
+    const float dx = nb[i].x() - nb[0].x(), dy = nb[i].y() - nb[0].y(), dz = nb[i].z() - nb[0].z();
+    sx += dx, sy += dy, sz += dz;
+    xx += dx * dx, xy += dx * dy, xz += dx * dz, yy += dy * dy, yz += dy * dz, zz += dz * dz;
   }
-  C -= sum * sum.transpose() / static_cast<float>(n);
-  return plane_normal(C);
+  const float nf = static_cast<float>(n);
+  Eigen::Matrix3f C;
+  C << xx - sx * sx / nf, xy - sx * sy / nf, xz - sx * sz / nf,  //
+      xy - sy * sx / nf, yy - sy * sy / nf, yz - sy * sz / nf,   //
+      xz - sz * sx / nf, yz - sz * sy / nf, zz - sz * sz / nf;
+  return plane_normal(C, inv_planarity);
 }
 }  // namespace
 
@@ -141,13 +148,18 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
   std::vector<Eigen::Vector4f> sums;  // x, y, z, count
   std::uint64_t last_key = kEmpty;
   std::uint32_t last_cube = 0;
-  Eigen::Vector4f run = Eigen::Vector4f::Zero();  // the current run of points in one cube
+  // The current run of points in one cube, in scalars: an Eigen::Vector4f built per point went
+  // through the stack and stalled store forwarding (a third of this function).
+  float rx = 0, ry = 0, rz = 0, rn = 0;
+  auto flush = [&] {
+    if (centroids && last_key != kEmpty) sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
+    rx = ry = rz = rn = 0;
+  };
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Vec3f& p = pts[i];
     const std::uint64_t k = cube_key(p, inv);
     if (k != last_key) {  // neighbours in a depth image mostly share a cube: no lookup then
-      if (centroids && last_key != kEmpty) sums[last_cube] += run;
-      run.setZero();
+      flush();
       std::size_t h = slot(k);
       if (keys[h] == kEmpty) {
         if (2 * (first.size() + 1) > keys.size()) {  // half full: double the table, reinsert
@@ -170,10 +182,10 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
       last_key = k;
       last_cube = slot_of[h];
     }
-    run += Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+    rx += p.x(), ry += p.y(), rz += p.z(), rn += 1.0f;
     if (cube_of) (*cube_of)[i] = last_cube;
   }
-  if (centroids && last_key != kEmpty) sums[last_cube] += run;
+  flush();
   if (centroids) {
     centroids->resize(first.size());
     for (std::size_t c = 0; c < first.size(); ++c) (*centroids)[c] = sums[c].head<3>() / sums[c].w();
@@ -259,6 +271,7 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
   tree_ = std::make_unique<Tree>(&points_);
   normals_.assign(points_.size(), Vec3f::Zero());
   const float r2 = static_cast<float>(s.normal_radius_m * s.normal_radius_m);
+  const auto inv_planarity = static_cast<float>(1.0 / s.normal_planarity);
   constexpr int kMax = 16;
   Vec3f nb[kMax];
   if (structured_) {
@@ -285,7 +298,7 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
             const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
             if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) nb[n++] = cloud.points[static_cast<std::size_t>(j)];
           }
-        nv = fit_normal(nb, n);
+        nv = fit_normal(nb, n, inv_planarity);
       }
       if (nv.dot(p) > 0) nv = -nv;  // towards the sensor at the origin
       normals_[k] = nv;
@@ -299,7 +312,7 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
       int n = 0;
       for (std::size_t k = 0; k < found; ++k)
         if (d2[k] <= r2) nb[n++] = points_[idx[k]];
-      Vec3f nv = fit_normal(nb, n);
+      Vec3f nv = fit_normal(nb, n, inv_planarity);
       if (nv.dot(points_[i]) > 0) nv = -nv;
       normals_[i] = nv;
     }
@@ -500,6 +513,9 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   }
   const bool plane = s.method == "point_to_plane";
   const bool projective = s.association == "projective" && target.projective();
+  // refine_projective: the k-d tree while the threshold shrinks (forgiving of the guess), the
+  // image grid at the floor, where the pose is close and most of the searches are.
+  const bool refine_projective = s.association == "refine_projective" && target.projective();
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
   const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
   double thr = s.max_correspondence_m;
@@ -517,10 +533,11 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     have_last = false;
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective, bf);
+      const bool floor_now = thr <= s.min_correspondence_m * 1.0001;
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || (refine_projective && floor_now), bf);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
-      have_last = thr <= s.min_correspondence_m * 1.0001;
+      have_last = floor_now;
       if (have_last) last_sample = std::move(ps);
     }
     r.iterations = it + 1;
@@ -566,7 +583,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   if (r.converged && have_last)
     fin = std::move(last_sample);
   else
-    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective,
+    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || refine_projective,
               static_cast<float>(s.back_face_margin));
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());

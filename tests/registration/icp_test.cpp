@@ -14,7 +14,7 @@ namespace gridnbv {
 namespace {
 
 TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
-  for (const char* association : {"projective", "nearest"})
+  for (const char* association : {"projective", "nearest", "refine_projective"})
     for (auto [dist, yaw] : {std::pair{0.3, 10.0}, std::pair{0.5, -5.0}, std::pair{0.1, 20.0}}) {
       const bench::IcpPair p = bench::make_lab_pair(dist, yaw);
       IcpSettings s;
@@ -292,6 +292,11 @@ TEST(Icp, BadSettingsAreErrors) {
   EXPECT_THROW(s.validate(), Error);
   s = {};
   s.back_face_below_m = 0.0;
+  EXPECT_THROW(s.validate(), Error);
+  s = {};
+  s.normal_planarity = 0.0;
+  EXPECT_THROW(s.validate(), Error);
+  s.normal_planarity = std::nan("");
   EXPECT_THROW(s.validate(), Error);
   const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
   const ScanFeatures src(p.source, {}, ScanFeatures::Role::kSource);

@@ -19,7 +19,9 @@ struct IcpSettings {
   // missions with 5 % odometry (better with 0.5 %; docs/registration.md), so it is not the default,
   // the k-d tree being the more forgiving of large initial errors. It needs a
   // target with image structure (its line/beam geometry is recovered from the image and checked);
-  // recorded clouds without it, and the silhouettes, always use the k-d tree.
+  // recorded clouds without it, and the silhouettes, always use the k-d tree. "refine_projective":
+  // the k-d tree until the threshold is down to min_correspondence_m, projective from there (on
+  // the lab: 8.4 against 11 ms on bench_icp, best with 0.5 % odometry, more collisions with 5 %).
   std::string association = "nearest";
   double target_resolution_m = 0.1;       // the target (reference) image thinned to this (centroids)
   double source_resolution_m = 0.15;      // the source image's sample thinned to this
@@ -31,6 +33,11 @@ struct IcpSettings {
   double min_correspondence_m = 0.1;      // ... down to this
   double shrink = 0.7;
   double normal_radius_m = 0.5;           // neighbours a normal is fitted to
+  // A window is a plane (has a normal) when its smallest covariance eigenvalue is at most this
+  // share of the middle one. At 0.2 a window across a door jamb's corner, seen from a few metres,
+  // passed with a normal tilted halfway between the two faces, and biased the one fix a corridor
+  // image has along the corridor by a centimetre or more per image (docs/registration.md).
+  double normal_planarity = 0.05;
   double converged_translation_m = 1e-4;  // an update smaller than both ends the iterations
   double converged_rotation_deg = 5e-3;
   // Acceptance: a result failing any of these is reported, never silently accepted.
