@@ -243,6 +243,15 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       refuse("a turned guess confirmed by one registration only", n == 0 ? "; from a turned guess one registration alone: refused" : "");
     cands.clear();
   }
+  // A lone well-registered reference that a reference on odometry alone contradicts beyond that
+  // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump of
+  // the hospital plan's robot, from a reference seen at 31 % match, won over the image before it).
+  if (any_anchored && best_n == 1 &&
+      std::any_of(cands.begin(), cands.end(), [&](const Candidate& c) { return c.tol_m > 0.0 && !agree(cands[best], c); })) {
+    for (std::size_t n = 0; n < cands.size(); ++n)
+      refuse("a lone registration contradicted", n == 0 ? "; one well-registered reference against one on odometry: refused" : "");
+    cands.clear();
+  }
   for (const auto& c : cands) {
     if (!agree(cands[best], c)) {
       refuse("disagrees with the other registrations", "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
