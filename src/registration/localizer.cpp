@@ -236,22 +236,20 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     const double off = std::hypot(cands[a].world.x - predicted.x, cands[a].world.y - predicted.y);
     if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
   }
+  auto refuse_all = [&](const std::string& why, const std::string& note) {
+    for (std::size_t n = 0; n < cands.size(); ++n) refuse(why, n == 0 ? note : "");
+    cands.clear();
+  };
   // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
   // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
-  if (retried && best_n < 2 && !cands.empty()) {
-    for (std::size_t n = 0; n < cands.size(); ++n)
-      refuse("a turned guess confirmed by one registration only", n == 0 ? "; from a turned guess one registration alone: refused" : "");
-    cands.clear();
-  }
+  if (retried && best_n < 2)
+    refuse_all("a turned guess confirmed by one registration only", "; from a turned guess one registration alone: refused");
   // A lone well-registered reference that a reference on odometry alone contradicts beyond that
   // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump of
   // the hospital plan's robot, from a reference seen at 31 % match, won over the image before it).
   if (any_anchored && best_n == 1 &&
-      std::any_of(cands.begin(), cands.end(), [&](const Candidate& c) { return c.tol_m > 0.0 && !agree(cands[best], c); })) {
-    for (std::size_t n = 0; n < cands.size(); ++n)
-      refuse("a lone registration contradicted", n == 0 ? "; one well-registered reference against one on odometry: refused" : "");
-    cands.clear();
-  }
+      std::any_of(cands.begin(), cands.end(), [&](const Candidate& c) { return c.tol_m > 0.0 && !agree(cands[best], c); }))
+    refuse_all("a lone registration contradicted", "; one well-registered reference against one on odometry: refused");
   for (const auto& c : cands) {
     if (!agree(cands[best], c)) {
       refuse("disagrees with the other registrations", "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
