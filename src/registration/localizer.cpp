@@ -83,6 +83,52 @@ Pose2 planar(const Iso3& T) {
 
 }  // namespace
 
+// The registrations must agree with each other: the largest group within 5 cm and 1 deg of
+// one another's pose for the new image is kept (with one vote, it stands alone). A reference
+// whose pose rests on odometry alone (none of its registrations was accepted) may be off by its
+// drift (weakly registered ones are not: their neighbours hold them relative to the map): it
+// agrees within that too, and has no vote while well-registered references are there. Its edge
+// then corrects it (an image whose registrations all failed, left where odometry put it, was
+// refused by every later image and drew its walls a few cm off into the map for good).
+VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pose2& predicted, bool turned_guess) {
+  VoteOutcome out;
+  out.kept.assign(v.size(), false);
+  auto agree = [](const RegistrationVote& a, const RegistrationVote& b) {
+    return std::hypot(a.world.x - b.world.x, a.world.y - b.world.y) < 0.05 + a.tol_m + b.tol_m &&
+           std::abs(wrap_angle(a.world.yaw - b.world.yaw)) < deg2rad(1.0) + a.tol_rad + b.tol_rad;
+  };
+  const bool any_anchored = std::any_of(v.begin(), v.end(), [](const RegistrationVote& c) { return c.tol_m == 0.0; });
+  auto counts = [&](const RegistrationVote& c) { return !any_anchored || c.tol_m == 0.0; };
+  // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong
+  // one).
+  std::size_t best = 0, best_n = 0;
+  double best_off = 1e18;
+  for (std::size_t a = 0; a < v.size(); ++a) {
+    if (!counts(v[a])) continue;
+    std::size_t n = 0;
+    for (const auto& b : v) n += counts(b) && agree(v[a], b);
+    const double off = std::hypot(v[a].world.x - predicted.x, v[a].world.y - predicted.y);
+    if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
+  }
+  if (v.empty()) return out;
+  // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
+  // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
+  if (turned_guess && best_n < 2) {
+    out.refused_all = "from a turned guess one registration alone";
+    return out;
+  }
+  // A lone well-registered reference that a reference on odometry alone contradicts beyond that
+  // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump of
+  // the hospital plan's robot, from a reference seen at 31 % match, won over the image before it).
+  if (any_anchored && best_n == 1 &&
+      std::any_of(v.begin(), v.end(), [&](const RegistrationVote& c) { return c.tol_m > 0.0 && !agree(v[best], c); })) {
+    out.refused_all = "one well-registered reference against one on odometry";
+    return out;
+  }
+  for (std::size_t n = 0; n < v.size(); ++n) out.kept[n] = agree(v[best], v[n]);
+  return out;
+}
+
 LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   using clock = std::chrono::steady_clock;
   LocalizeResult out;
@@ -200,7 +246,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
         continue;
       }
       const auto ju = static_cast<std::size_t>(j);
-      const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see the agreement below
+      const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see vote_registrations
       cands.push_back({j, meas, world, planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)),
                        r.rms_m, r.weak_directions == 0, loose * drift_m_[ju], loose * drift_rad_[ju]});
     }
@@ -211,48 +257,17 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   for (int k = 1; cands.empty() && ranked.size() >= 2 && step > 0 && k * step <= gate_rad; ++k)
     for (double sign : {1.0, -1.0})
       if (cands.empty()) try_references(sign * k * step), retried = true;
-  // The registrations must agree with each other: the largest group within 5 cm and 1 deg of
-  // one another's pose for the new image is kept (with one candidate, it stands alone). A
-  // reference whose pose rests on odometry alone (none of its registrations was accepted) may be off
-  // by its drift (weakly registered ones are not: their neighbours hold them relative to the map):
-  // it agrees within that too, and has no vote while well-registered references are there. Its
-  // edge then corrects it (an image whose registrations all failed, left where odometry put it,
-  // was refused by every later image and drew its walls a few cm off into the map for good).
-  auto agree = [](const Candidate& a, const Candidate& b) {
-    return std::hypot(a.world.x - b.world.x, a.world.y - b.world.y) < 0.05 + a.tol_m + b.tol_m &&
-           std::abs(wrap_angle(a.world.yaw - b.world.yaw)) < deg2rad(1.0) + a.tol_rad + b.tol_rad;
-  };
-  const bool any_anchored =
-      std::any_of(cands.begin(), cands.end(), [](const Candidate& c) { return c.tol_m == 0.0; });
-  auto votes = [&](const Candidate& c) { return !any_anchored || c.tol_m == 0.0; };
-  // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong
-  // one).
-  std::size_t best = 0, best_n = 0;
-  double best_off = 1e18;
-  for (std::size_t a = 0; a < cands.size(); ++a) {
-    if (!votes(cands[a])) continue;
-    std::size_t n = 0;
-    for (const auto& b : cands) n += votes(b) && agree(cands[a], b);
-    const double off = std::hypot(cands[a].world.x - predicted.x, cands[a].world.y - predicted.y);
-    if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
-  }
-  auto refuse_all = [&](const std::string& why, const std::string& note) {
-    for (std::size_t n = 0; n < cands.size(); ++n) refuse(why, n == 0 ? note : "");
-    cands.clear();
-  };
-  // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
-  // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
-  if (retried && best_n < 2)
-    refuse_all("a turned guess confirmed by one registration only", "; from a turned guess one registration alone: refused");
-  // A lone well-registered reference that a reference on odometry alone contradicts beyond that
-  // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump of
-  // the hospital plan's robot, from a reference seen at 31 % match, won over the image before it).
-  if (any_anchored && best_n == 1 &&
-      std::any_of(cands.begin(), cands.end(), [&](const Candidate& c) { return c.tol_m > 0.0 && !agree(cands[best], c); }))
-    refuse_all("a lone registration contradicted", "; one well-registered reference against one on odometry: refused");
-  for (const auto& c : cands) {
-    if (!agree(cands[best], c)) {
-      refuse("disagrees with the other registrations", "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
+  std::vector<RegistrationVote> votes;
+  for (const auto& c : cands) votes.push_back({c.world, c.tol_m, c.tol_rad});
+  const VoteOutcome vote = vote_registrations(votes, predicted, retried);
+  if (!vote.refused_all.empty()) out.detail += "; " + vote.refused_all + ": refused";
+  for (std::size_t n = 0; n < cands.size(); ++n) {
+    const Candidate& c = cands[n];
+    if (!vote.kept[n]) {
+      if (!vote.refused_all.empty())
+        refuse(vote.refused_all, "");
+      else
+        refuse("disagrees with the other registrations", "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
       continue;
     }
     graph_.add_edge({c.j, k, c.meas, c.info, true});

@@ -48,6 +48,25 @@ struct LocalizerStats {
   double icp_s = 0.0, graph_s = 0.0;
 };
 
+// The agreement vote among a new image's accepted registrations (ScanLocalizer::add). Each
+// registration implies a pose of the new image; one against a reference whose own pose rests on
+// odometry alone carries that reference's drift as a tolerance (3 sigma), one against a
+// well-registered reference none.
+struct RegistrationVote {
+  Pose2 world;                    // the new image's pose this registration implies
+  double tol_m = 0.0, tol_rad = 0.0;  // 0: a well-registered reference
+};
+struct VoteOutcome {
+  std::vector<bool> kept;         // per vote: in the winning group
+  std::string refused_all;        // why every vote was refused (then `kept` is all false), or empty
+};
+// The largest group within 5 cm and 1 deg (plus both tolerances) of one another is kept; votes
+// with a tolerance count only while no well-registered one is there; ties go to the group
+// nearest `predicted`. Every vote is refused when the winner came from a turned guess
+// (`turned_guess`) with fewer than two votes, or is a lone well-registered one that a
+// registration against an odometry-only reference contradicts beyond that reference's drift.
+VoteOutcome vote_registrations(const std::vector<RegistrationVote>& votes, const Pose2& predicted, bool turned_guess);
+
 class ScanLocalizer {
  public:
   ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sensor);
