@@ -406,13 +406,17 @@ ScanFeatures::~ScanFeatures() = default;
 ScanFeatures::ScanFeatures(ScanFeatures&& o) noexcept = default;
 ScanFeatures& ScanFeatures::operator=(ScanFeatures&& o) noexcept = default;
 
-int ScanFeatures::nearest(const Vec3f& q, float max_dist, float* dist2) const {
+int ScanFeatures::nearest(const Vec3f& q, float max_dist, float* dist2, int hint) const {
   if (points_.empty() || !tree_) return -1;
   std::uint32_t i = 0;
   float d2 = 0.0f;
   nanoflann::KNNResultSet<float, std::uint32_t> rs(1);
   rs.init(&i, &d2);
   d2 = max_dist * max_dist;  // the search prunes beyond the threshold (outliers cost little)
+  // ... and beyond the hint (a little over its distance, so the hint itself is found again
+  // whatever the rounding: the answer is the search's own).
+  if (hint >= 0 && static_cast<std::size_t>(hint) < points_.size())
+    d2 = std::min(d2, (points_[static_cast<std::size_t>(hint)] - q).squaredNorm() * 1.0001f + 1e-12f);
   tree_->index.findNeighbors(rs, q.data(), nanoflann::SearchParams(10));
   if (rs.size() == 0 || d2 > max_dist * max_dist) return -1;
   if (dist2) *dist2 = d2;
@@ -446,14 +450,22 @@ struct Pass {
 // One association pass over `pts` at threshold `thr`.
 constexpr float kNoBackFaceTest = 2.0f;  // a margin no view exceeds
 
+// `match` (one per point, -1 at first) holds each point's match of the last k-d pass: its hint.
 void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p,
-               bool projective, float back_face) {
+               bool projective, float back_face, std::vector<int>& match) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   const Vec3f origin = Tf.translation();  // the source's sensor in the target frame
-  for (const Vec3f& s : pts) {
-    const Vec3f q = Tf * s;
+  match.resize(pts.size(), -1);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec3f q = Tf * pts[i];
     float d2 = 0.0f;
-    const int j = projective ? target.projected(q, thr, &d2) : target.nearest(q, thr, &d2);
+    int j;
+    if (projective) {
+      j = target.projected(q, thr, &d2);
+    } else {
+      j = target.nearest(q, thr, &d2, match[i]);
+      if (j >= 0) match[i] = j;
+    }
     if (j < 0) continue;
     const Vec3f& t = target.points()[static_cast<std::size_t>(j)];
     const Vec3f& n = target.normals()[static_cast<std::size_t>(j)];
@@ -525,16 +537,18 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   // there, it is the final figures' pass (the update after it is below the convergence limits).
   Pass last_sample;
   bool have_last = false;
+  std::vector<int> sil_match, sample_match;  // the last k-d matches: the next searches' hints
   for (int it = 0; it < s.max_iterations; ++it) {
     const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
     Pass p;
     const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : kNoBackFaceTest;
-    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf);
+    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf, sil_match);
     have_last = false;
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
       const bool floor_now = thr <= s.min_correspondence_m * 1.0001;
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || (refine_projective && floor_now), bf);
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || (refine_projective && floor_now), bf,
+                sample_match);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
       have_last = floor_now;
@@ -584,7 +598,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     fin = std::move(last_sample);
   else
     associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || refine_projective,
-              static_cast<float>(s.back_face_margin));
+              static_cast<float>(s.back_face_margin), sample_match);
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
   r.rms_m = fin.inliers ? std::sqrt(fin.sq / static_cast<double>(fin.inliers)) : 0.0;

@@ -78,8 +78,10 @@ class ScanFeatures {
   bool has_structure() const { return structured_; }
   bool is_target() const { return role_ != Role::kSource; }  // line/beam/range known: silhouettes found
   bool projective() const { return proj_.valid; }  // a target whose line/beam geometry was recovered
-  // The nearest target point to q: index, or -1 if none within max_dist_m.
-  int nearest(const Vec3f& q, float max_dist_m, float* dist2 = nullptr) const;
+  // The nearest target point to q: index, or -1 if none within max_dist_m. A `hint` (a target
+  // point near q, such as q's match in the previous iteration) bounds the search by its distance:
+  // the same answer, found faster.
+  int nearest(const Vec3f& q, float max_dist_m, float* dist2 = nullptr, int hint = -1) const;
   // The target point of the depth image pixel q (target frame) falls on, if within max_dist_m:
   // index, or -1. Needs projective().
   int projected(const Vec3f& q, float max_dist_m, float* dist2 = nullptr) const;
