@@ -93,6 +93,7 @@ Pose2 planar(const Iso3& T) {
 VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pose2& predicted, bool turned_guess) {
   VoteOutcome out;
   out.kept.assign(v.size(), false);
+  if (v.empty()) return out;
   auto agree = [](const RegistrationVote& a, const RegistrationVote& b) {
     return std::hypot(a.world.x - b.world.x, a.world.y - b.world.y) < 0.05 + a.tol_m + b.tol_m &&
            std::abs(wrap_angle(a.world.yaw - b.world.yaw)) < deg2rad(1.0) + a.tol_rad + b.tol_rad;
@@ -110,7 +111,6 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
     const double off = std::hypot(v[a].world.x - predicted.x, v[a].world.y - predicted.y);
     if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
   }
-  if (v.empty()) return out;
   // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
   // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
   if (turned_guess && best_n < 2) {
