@@ -1,7 +1,8 @@
 // icp_basin: the convergence basin of gridnbv ICP on the bench_icp pair (docs/registration.md).
-// Run: build/bin/icp_basin [projective]   (projective correspondences instead of the k-d tree's)
+// Run: build/bin/icp_basin [nearest|projective|refine_projective [normal_planarity]]
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include "gridnbv/registration/icp.hpp"
 #include "icp_pair.hpp"
 using namespace gridnbv;
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   auto p = bench::make_lab_pair(0.3, 10.0);
   IcpSettings s;
   if (argc > 1) s.association = argv[1];
+  if (argc > 2) s.normal_planarity = std::atof(argv[2]);
   try {
     s.validate();
   } catch (const std::exception& e) {
