@@ -189,11 +189,11 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   bool fixed = false;  // a registration without weak directions was accepted
   struct Candidate {
     int j;
-    Pose2 meas, world;
+    Pose2 meas;
+    RegistrationVote vote;  // the new image's pose it implies, and the reference's drift
     Eigen::Matrix3d info;
     double rms;
     bool full;              // no weak direction
-    double tol_m, tol_rad;  // 3 sigma of the reference's own drift (0: a well-registered reference)
   };
   std::vector<Candidate> cands;
   auto refuse = [&](const std::string& why, const std::string& note) {
@@ -247,8 +247,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       }
       const auto ju = static_cast<std::size_t>(j);
       const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see vote_registrations
-      cands.push_back({j, meas, world, planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)),
-                       r.rms_m, r.weak_directions == 0, loose * drift_m_[ju], loose * drift_rad_[ju]});
+      cands.push_back({j, meas, {world, loose * drift_m_[ju], loose * drift_rad_[ju]},
+                       planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m, r.weak_directions == 0});
     }
   };
   try_references(0.0);
@@ -258,7 +258,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     for (double sign : {1.0, -1.0})
       if (cands.empty()) try_references(sign * k * step), retried = true;
   std::vector<RegistrationVote> votes;
-  for (const auto& c : cands) votes.push_back({c.world, c.tol_m, c.tol_rad});
+  for (const auto& c : cands) votes.push_back(c.vote);
   const VoteOutcome vote = vote_registrations(votes, predicted, retried);
   if (!vote.refused_all.empty()) out.detail += "; " + vote.refused_all + ": refused";
   for (std::size_t n = 0; n < cands.size(); ++n) {
