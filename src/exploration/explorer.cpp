@@ -463,7 +463,11 @@ void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
     const auto doors = find_doors(grid_, c_.doors);
     const RegionMap regions = segment_regions(grid_, doors);
     int here = -1;
-    if (const auto cell = grid_.cell_of({est.x, est.y})) here = regions.at(cell->x(), cell->y());
+    // Stopped at the edge of a doorway, the robot stands on the door's barrier: its region is
+    // then the side it is on (without a region, the views of every region would be open to it,
+    // and a room would be explored as a part of the corridor, its door never taken as one).
+    if (const auto cell = grid_.cell_of({est.x, est.y}))
+      here = region_near(regions, cell->x(), cell->y(), static_cast<int>(std::ceil(0.5 / grid_.cell_m())));
     // No view twice from the same spot: a view whose unknown cells stay unknown (hidden in 3D)
     // would otherwise be taken again and again.
     const auto fresh = [&](const Eigen::Vector2i& c) {

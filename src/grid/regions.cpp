@@ -93,4 +93,16 @@ RegionMap segment_regions(const NavGrid& g, const std::vector<GridDoor>& doors, 
   return m;
 }
 
+int region_near(const RegionMap& m, int ix, int iy, int max_cells) {
+  auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < m.width && y < m.height; };
+  if (inside(ix, iy) && m.at(ix, iy) >= 0) return m.at(ix, iy);
+  int best = -1, best_d2 = max_cells * max_cells + 1;
+  for (int y = iy - max_cells; y <= iy + max_cells; ++y)
+    for (int x = ix - max_cells; x <= ix + max_cells; ++x) {
+      const int d2 = (x - ix) * (x - ix) + (y - iy) * (y - iy);
+      if (d2 < best_d2 && inside(x, y) && m.at(x, y) >= 0) best = m.at(x, y), best_d2 = d2;
+    }
+  return best;
+}
+
 }  // namespace gridnbv

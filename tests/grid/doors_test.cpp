@@ -122,6 +122,14 @@ TEST(Doors, BuiltinLabEveryDoorWithin10cmAndNoFalseDoor) {
   EXPECT_NE(b, c);
   EXPECT_NE(b, corr);
   EXPECT_EQ(m.regions[corr].doors.size(), 3u);
+
+  // A robot stopped at the corridor's edge of door B's opening stands on the door's barrier
+  // (no region), but belongs to the corridor; one just inside room B to room B.
+  const auto edge = g.cell_of({10.0, 1.84}), inside = g.cell_of({10.0, 2.2});
+  EXPECT_LT(m.at(edge->x(), edge->y()), 0);
+  EXPECT_EQ(region_near(m, edge->x(), edge->y(), 10), corr);
+  EXPECT_EQ(region_near(m, inside->x(), inside->y(), 10), b);
+  EXPECT_EQ(region_near(m, 0, 0, 0), -1);  // the grid's corner, unexplored, and no search
 }
 
 TEST(Doors, ClinicDoorsOfScannedRoomsAndNoFalseDoor) {

@@ -45,4 +45,9 @@ struct RegionMap {
 // Regions smaller than min_area_m2 are left unlabelled (specks behind furniture).
 RegionMap segment_regions(const NavGrid& grid, const std::vector<GridDoor>& doors, double min_area_m2 = 0.5);
 
+// The region of cell (ix, iy), or else of the nearest labelled cell within max_cells (a robot
+// that stopped at the edge of a doorway stands on the door's barrier, unlabelled, but belongs to
+// the side it is on); -1 if none. Ties go to the lowest y, then x.
+int region_near(const RegionMap& m, int ix, int iy, int max_cells);
+
 }  // namespace gridnbv
