@@ -114,6 +114,8 @@ void fields(ExplorerSettings& s, V& v) {
   v("min_quality", s.min_quality, "views rated lower are not worth the drive");
   v("pose_source", s.pose_source, "poses of the depth images: registration (ICP + pose graph), odometry, or ground_truth (simulation)");
   v("registration_scan_m", s.registration_scan_m, "with registration, a longer drive is cut by a scan (odometry drifts in between)");
+  v("look_back_drift_m", s.look_back_drift_m,
+    "with registration, an image whose position rests on odometry by more than this (drift sigma) is followed by one turned around on the spot; 0: never");
   v("door_clearance_m", s.door_clearance_m, "a door is approached and left this far from its centre");
   v("min_view_spacing_m", s.min_view_spacing_m, "strand: no next view closer than this to an earlier one");
 }

@@ -40,6 +40,7 @@ void ExplorerSettings::validate() const {
   if (pose_source != "ground_truth" && pose_source != "odometry" && pose_source != "registration")
     bad("pose_source must be registration, odometry or ground_truth, got '" + pose_source + "'");
   if (!(registration_scan_m > 0)) bad("registration_scan_m must be > 0");
+  if (!(look_back_drift_m >= 0)) bad("look_back_drift_m must be >= 0");
   if (!(door_clearance_m > 0)) bad("door_clearance_m must be > 0");
   if (!(min_view_spacing_m >= 0 && min_view_spacing_m <= 10)) bad("min_view_spacing_m must lie in [0, 10]");
 }
@@ -227,11 +228,26 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     << (1.0 - static_cast<double>(img.cloud.count_returns()) / std::max<std::size_t>(1, img.cloud.size())) * 100 << "% no-returns";
   const double gain_m2 = static_cast<double>(newly) * grid_.cell_m() * grid_.cell_m();
   o << ", +" << gain_m2 << " m2 explored";
-  stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;
+  if (!looking_back_) stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;  // a view back is for the pose
   event(mode, "scan", o.str());
   last_no_return_.push_back(img.no_return_share());
   last_world_ = std::move(world);
   if (cb) cb({step_, mode, grid_, last_world_, d, r_, est});
+  // Beyond the paper: RoSi sees the half-space ahead, and in a corridor that holds little along
+  // it (a door jamb's face); the view back holds the doors and the end wall passed, seen before.
+  // The turn on the spot keeps the two positions one (the odometry edge between them is tight).
+  if (localizer_ && s_.look_back_drift_m > 0 && loc.drift_m > s_.look_back_drift_m && !looking_back_ &&
+      mode != Mode::kFastRoomScan) {
+    looking_back_ = true;
+    std::ostringstream why;
+    why.precision(3);
+    why << "position rests on odometry (drift " << loc.drift_m << " m): one image turned around";
+    event(mode, "localization", why.str());
+    robot_.turn_to(wrap_angle(est.yaw + std::numbers::pi));
+    const double back = scan(mode, nullptr, cb);
+    looking_back_ = false;
+    return gain_m2 + back;
+  }
   return gain_m2;
 }
 

@@ -295,6 +295,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   stats_.graph_s += out.graph_s;
   footprints_.push_back({fp, predicted});
   drift_m_.push_back(fixed ? 0.0 : sig_m);
+  out.drift_m = drift_m_.back();
   unregistered_.push_back(out.registrations == 0);
   drift_rad_.push_back(fixed ? 0.0 : (out.registrations > 0 ? deg2rad(s_.min_sigma_deg) : sig_rad));
   features_.push_back(std::move(f));

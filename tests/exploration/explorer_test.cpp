@@ -45,6 +45,55 @@ TEST(Explorer, RegistrationKeepsThePosesOnNoisyOdometry) {
   EXPECT_GT(r.localization.accepted, r.scans - 1);  // about one registration or more per image
 }
 
+// A view back (ExplorerSettings::look_back_drift_m): the image after each "localization" event is
+// taken where the one before it was, turned around, and the poses along a bare corridor end up
+// nearer the truth than without; with the setting at 0 there is none.
+TEST(Explorer, LookBackImageIsTakenOnTheSpotTurnedAround) {
+  std::vector<double> ate;  // with views back, without
+  for (const double drift : {1e-6, 0.0}) {
+    Config c;
+    c.explorer.pose_source = "registration";
+    c.explorer.look_back_drift_m = drift;  // 1e-6: after every image a registration did not fix whole
+    c.sim.odom_distance_sigma = 0.05;
+    c.sim.odom_yaw_drift_deg_per_m = 2.0;
+    // A bare corridor longer than twice the scanner's range: ahead, in its middle, only walls.
+    Mission m(build_world(parse_world_spec(R"(gridnbv_world: 1
+ceiling_height_m: 2.5
+defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
+walls:
+  - {points: [[0, 0], [18, 0], [18, 2], [0, 2]], closed: true}
+start: {x: 1.5, y: 1.0, yaw_deg: 0}
+)",
+                                           "corridor.yaml")),
+              c);
+    SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+    Explorer ex(robot, m.c);
+    const MissionResult r = ex.run();
+    EXPECT_TRUE(r.finished) << r.finish_reason;
+    EXPECT_EQ(r.collisions, 0);
+    int scans = 0, looks = 0;
+    for (std::size_t e = 0; e < r.events.size(); ++e) {
+      if (r.events[e].type == "scan") ++scans;
+      if (r.events[e].type != "localization") continue;
+      ++looks;
+      ASSERT_GE(scans, 1);
+      ASSERT_LT(static_cast<std::size_t>(scans), r.truth.size());
+      const Pose2 a = r.truth[static_cast<std::size_t>(scans) - 1], b = r.truth[static_cast<std::size_t>(scans)];
+      EXPECT_LT(std::hypot(b.x - a.x, b.y - a.y), 1e-6) << r.events[e].detail;
+      EXPECT_NEAR(std::abs(wrap_angle(b.yaw - a.yaw)), M_PI, deg2rad(15.0)) << r.events[e].detail;
+    }
+    double se = 0.0;
+    for (std::size_t i = 0; i < r.truth.size(); ++i)
+      se += std::pow(std::hypot(r.final_poses[i].x - r.truth[i].x, r.final_poses[i].y - r.truth[i].y), 2);
+    ate.push_back(std::sqrt(se / static_cast<double>(r.truth.size())));
+    if (drift > 0)
+      EXPECT_GE(looks, 1);
+    else
+      EXPECT_EQ(looks, 0);
+  }
+  EXPECT_LT(ate[0], ate[1]);  // here 2.5 cm against 7.2 cm
+}
+
 TEST(Explorer, TwoRoomsEndToEnd) {
   Mission m(two_rooms());
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);

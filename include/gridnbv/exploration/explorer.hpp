@@ -116,6 +116,7 @@ class Explorer {
   MissionResult r_;
   int step_ = 0;
   double since_scan_m_ = 0.0;
+  bool looking_back_ = false;  // taking the image turned around (ExplorerSettings::look_back_drift_m)
   int stall_all_ = 0;  // depth images in a row, of any kind and anywhere, adding less than min_gain_m2
   RegionType region_ = RegionType::kRoom;
   std::vector<Vec2> crossed_doors_;

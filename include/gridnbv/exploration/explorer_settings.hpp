@@ -19,6 +19,11 @@ struct ExplorerSettings {
                                              // large odometry errors, docs/registration.md)
   double registration_scan_m = 1.0;  // with registration: a longer drive is cut by a scan (the
                                      // odometry drifts between scans)
+  double look_back_drift_m = 0.04;   // with registration: an image whose position rests on
+                                     // odometry by more than this (the localiser's drift sigma:
+                                     // a corridor's view ahead fixes little along it) is followed
+                                     // by one turned around on the spot, which sees the doors and
+                                     // the end wall passed; 0: never
   double door_clearance_m = 0.7;      // a door is approached and left this far from its centre
   double min_view_spacing_m = 0.3;    // no view closer than this to an earlier one (strand)
   void validate() const;              // throws Error("explorer", ...)

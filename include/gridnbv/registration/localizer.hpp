@@ -37,6 +37,8 @@ struct LocalizeResult {
   int failed = 0;
   std::string failure;          // the last failed registration's reason
   bool rebuild = false;         // earlier poses moved by more than rebuild_change_m
+  double drift_m = 0.0;         // odometry sigma in the new pose since a registration last
+                                // fixed a whole position (0: this one's did)
   double max_change_m = 0.0;    // largest move of an earlier pose in this update
   double icp_s = 0.0, graph_s = 0.0;
   std::string detail;           // one line per registration tried: reference, outcome, figures
