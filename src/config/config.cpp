@@ -1,5 +1,6 @@
 #include "gridnbv/config/config.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -198,9 +199,10 @@ void fields(LocalizerSettings& s, V& v) {
   v("footprint_cell_m", s.footprint_cell_m, "cell size the footprints' overlap is counted on");
   v("max_image_reach_m", s.max_image_reach_m, "images further apart than twice this are not compared");
   v("yaw_retry_deg", s.yaw_retry_deg, "when every registration of an image failed: retry from guesses turned by multiples of this, within the odometry gate (two registrations must agree on the result); 0: never");
-  v("odom_sigma_share", s.odom_sigma_share, "odometry edges: translation sigma per metre driven");
-  v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m, "odometry edges: heading sigma per metre driven");
-  v("odom_yaw_sigma_share", s.odom_yaw_sigma_share, "odometry edges: heading sigma per radian turned");
+  v("odom_sigma_share", s.odom_sigma_share,
+    "odometry model (edges and the registration gate): translation sigma per metre driven; unless set, sim.odom_distance_sigma");
+  v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m, "odometry model: heading sigma per metre driven; unless set, sim.odom_yaw_drift_deg_per_m");
+  v("odom_yaw_sigma_share", s.odom_yaw_sigma_share, "odometry model: heading sigma per radian turned; unless set, sim.odom_yaw_sigma_per_rad");
   v("min_sigma_m", s.min_sigma_m, "registration edges are never more certain than this");
   v("min_sigma_deg", s.min_sigma_deg, "see min_sigma_m");
   v("rebuild_change_m", s.rebuild_change_m, "a graph update moving an earlier image more rebuilds the map");
@@ -360,6 +362,12 @@ void Config::validate() const {
   if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");
 }
 
+void follow_odometry(LocalizerSettings& l, const SimSettings& s) {
+  l.odom_sigma_share = std::max(s.odom_distance_sigma, 1e-3);
+  l.odom_yaw_sigma_deg_per_m = std::max(s.odom_yaw_drift_deg_per_m, 1e-2);
+  l.odom_yaw_sigma_share = std::max(s.odom_yaw_sigma_per_rad, 1e-3);
+}
+
 Config parse_config(const std::string& text, const std::string& source, Config base) {
   Loader l{yamlu::Reader{source}, yamlu::load_string(text, source)};
   if (l.root.IsNull()) return base;
@@ -372,6 +380,17 @@ Config parse_config(const std::string& text, const std::string& source, Config b
     if (!known.count(key)) l.r.fail(key, "unknown section (see gridnbv config --dump)");
   }
   sections(base, l);
+  {
+    // The odometry model follows the simulated robot's errors where the file leaves it out (a
+    // file that sets the sim's odometry to 5 % gets a 5 % model).
+    LocalizerSettings followed = base.registration;
+    follow_odometry(followed, base.sim);
+    const YAML::Node reg = l.root["registration"];
+    auto given = [&](const char* k) { return reg && reg.IsMap() && reg[k]; };
+    if (!given("odom_sigma_share")) base.registration.odom_sigma_share = followed.odom_sigma_share;
+    if (!given("odom_yaw_sigma_deg_per_m")) base.registration.odom_yaw_sigma_deg_per_m = followed.odom_yaw_sigma_deg_per_m;
+    if (!given("odom_yaw_sigma_share")) base.registration.odom_yaw_sigma_share = followed.odom_yaw_sigma_share;
+  }
   try {
     base.validate();
   } catch (const Error& e) {

@@ -32,6 +32,20 @@ TEST(Config, PartialFilesKeepDefaults) {
   EXPECT_EQ(parse_config("", "empty.yaml").scanner.lines, 180);
 }
 
+// The localiser's odometry model is the simulated robot's unless a file sets it.
+TEST(Config, OdometryModelFollowsTheSimulatedRobot) {
+  const Config d;
+  EXPECT_DOUBLE_EQ(d.registration.odom_sigma_share, d.sim.odom_distance_sigma);
+  EXPECT_DOUBLE_EQ(d.registration.odom_yaw_sigma_deg_per_m, d.sim.odom_yaw_drift_deg_per_m);
+  EXPECT_DOUBLE_EQ(d.registration.odom_yaw_sigma_share, d.sim.odom_yaw_sigma_per_rad);
+  const Config c = parse_config("sim: {odom_distance_sigma: 0.05, odom_yaw_drift_deg_per_m: 2, odom_yaw_sigma_per_rad: 0}\n"
+                                "registration: {odom_yaw_sigma_deg_per_m: 3}\n",
+                                "c.yaml");
+  EXPECT_DOUBLE_EQ(c.registration.odom_sigma_share, 0.05);      // followed
+  EXPECT_DOUBLE_EQ(c.registration.odom_yaw_sigma_deg_per_m, 3);  // set by the file
+  EXPECT_DOUBLE_EQ(c.registration.odom_yaw_sigma_share, 1e-3);   // followed, at its floor (sim: perfect turns)
+}
+
 TEST(Config, UnknownKeysAndBadValuesAreErrors) {
   auto fails_with = [](const std::string& text, const std::string& needle) {
     try {

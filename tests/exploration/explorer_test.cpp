@@ -30,6 +30,7 @@ TEST(Explorer, RegistrationKeepsThePosesOnNoisyOdometry) {
   c.explorer.pose_source = "registration";
   c.sim.odom_distance_sigma = 0.05;
   c.sim.odom_yaw_drift_deg_per_m = 2.0;
+  follow_odometry(c.registration, c.sim);  // the localiser's model is the robot's
   Mission m(two_rooms(), c);
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
   Explorer ex(robot, m.c);
@@ -56,6 +57,7 @@ TEST(Explorer, LookBackImageIsTakenOnTheSpotTurnedAround) {
     c.explorer.look_back_drift_m = drift;  // 1e-6: after every image a registration did not fix whole
     c.sim.odom_distance_sigma = 0.05;
     c.sim.odom_yaw_drift_deg_per_m = 2.0;
+    follow_odometry(c.registration, c.sim);
     // A bare corridor longer than twice the scanner's range: ahead, in its middle, only walls.
     Mission m(build_world(parse_world_spec(R"(gridnbv_world: 1
 ceiling_height_m: 2.5

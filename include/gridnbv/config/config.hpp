@@ -15,6 +15,16 @@
 
 namespace gridnbv {
 
+// The localiser's odometry model (registration.odom_*) set to the simulated robot's odometry
+// errors (sim.odom_*), each at least a tenth of a per cent (0.01 deg per metre): the pose graph
+// and the registration gate then expect the odometry the robot has. A robot's model is its own.
+void follow_odometry(LocalizerSettings& registration, const SimSettings& sim);
+inline LocalizerSettings localizer_for(const SimSettings& sim) {
+  LocalizerSettings l;
+  follow_odometry(l, sim);
+  return l;
+}
+
 // Every parameter of gridnbv in one tree (docs/config.md). A YAML config file sets any subset;
 // unknown keys and impossible values are errors naming the file and the key.
 struct Config {
@@ -30,7 +40,7 @@ struct Config {
   VolumetricSettings volumetric;
   SimSettings sim;
   EvalSettings evaluation;
-  LocalizerSettings registration;
+  LocalizerSettings registration = localizer_for(sim);  // odometry model: the sim's, unless a file sets it
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.

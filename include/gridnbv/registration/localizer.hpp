@@ -18,7 +18,8 @@ struct LocalizerSettings {
   double min_reference_overlap = 0.2;  // share of the new image's footprint a reference must share
   double footprint_cell_m = 0.5;       // the grid an image's footprint (overlap) is counted on
   double max_image_reach_m = 8.0;      // images further apart than twice this share nothing
-  double odom_sigma_share = 0.05;      // odometry model for the odometry edges: per metre driven ...
+  double odom_sigma_share = 0.05;      // the robot's odometry model (edges, gate; a Config's follows
+                                       // the simulated robot's, follow_odometry): per metre driven ...
   double odom_yaw_sigma_deg_per_m = 2.0;
   double odom_yaw_sigma_share = 0.05;  // ... and per radian turned
   double min_sigma_m = 0.01;           // registration edges are never trusted beyond these
