@@ -243,7 +243,13 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     why.precision(3);
     why << "position rests on odometry (drift " << loc.drift_m << " m): one image turned around";
     event(mode, "localization", why.str());
-    robot_.turn_to(wrap_angle(est.yaw + std::numbers::pi));
+    const MoveResult turned = robot_.turn_to(wrap_angle(est.yaw + std::numbers::pi));
+    if (!turned.ok) {  // a robot that cannot turn here goes on without the view back
+      if (turned.collision) ++r_.collisions;
+      event(mode, turned.collision ? "collision" : "localization", "no view back: " + turned.reason);
+      looking_back_ = false;
+      return gain_m2;
+    }
     const double back = scan(mode, nullptr, cb);
     looking_back_ = false;
     return gain_m2 + back;
