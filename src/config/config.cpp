@@ -383,8 +383,7 @@ Config parse_config(const std::string& text, const std::string& source, Config b
   {
     // The odometry model follows the simulated robot's errors where the file leaves it out (a
     // file that sets the sim's odometry to 5 % gets a 5 % model).
-    LocalizerSettings followed = base.registration;
-    follow_odometry(followed, base.sim);
+    const LocalizerSettings followed = localizer_for(base.sim);
     const YAML::Node reg = l.root["registration"];
     auto given = [&](const char* k) { return reg && reg.IsMap() && reg[k]; };
     if (!given("odom_sigma_share")) base.registration.odom_sigma_share = followed.odom_sigma_share;

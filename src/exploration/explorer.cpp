@@ -238,7 +238,6 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
   // The turn on the spot keeps the two positions one (the odometry edge between them is tight).
   if (localizer_ && s_.look_back_drift_m > 0 && loc.drift_m > s_.look_back_drift_m && !looking_back_ &&
       mode != Mode::kFastRoomScan) {
-    looking_back_ = true;
     std::ostringstream why;
     why.precision(3);
     why << "position rests on odometry (drift " << loc.drift_m << " m): one image turned around";
@@ -247,9 +246,9 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     if (!turned.ok) {  // a robot that cannot turn here goes on without the view back
       if (turned.collision) ++r_.collisions;
       event(mode, turned.collision ? "collision" : "localization", "no view back: " + turned.reason);
-      looking_back_ = false;
       return gain_m2;
     }
+    looking_back_ = true;  // the image back neither looks back again nor counts as a stalled view
     const double back = scan(mode, nullptr, cb);
     looking_back_ = false;
     return gain_m2 + back;
