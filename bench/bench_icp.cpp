@@ -32,7 +32,8 @@ void report(benchmark::State& state, const Iso3& T_est) {
 }
 
 // Both images prepared (thinning, silhouettes, normals, k-d tree) and registered, with the
-// defaults (k-d tree correspondences) and with projective ones.
+// defaults (k-d tree correspondences, projective ones at the final threshold), with projective
+// ones throughout and with the k-d tree throughout.
 void run_pair(benchmark::State& state, const IcpSettings& s) {
   const auto& p = pair();
   IcpResult r;
@@ -53,12 +54,12 @@ void BM_IcpGridnbvProjective(benchmark::State& state) {
   run_pair(state, s);
 }
 BENCHMARK(BM_IcpGridnbvProjective)->Unit(benchmark::kMillisecond);
-void BM_IcpGridnbvRefineProjective(benchmark::State& state) {
+void BM_IcpGridnbvNearest(benchmark::State& state) {  // the k-d tree throughout
   IcpSettings s;
-  s.association = "refine_projective";
+  s.association = "nearest";
   run_pair(state, s);
 }
-BENCHMARK(BM_IcpGridnbvRefineProjective)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IcpGridnbvNearest)->Unit(benchmark::kMillisecond);
 
 // The registration alone, both images prepared beforehand (in a mission each image is prepared
 // once, when it is taken, and then serves as source and as target).
@@ -66,7 +67,8 @@ void BM_IcpGridnbvPrepared(benchmark::State& state) {
   const auto& p = pair();
   IcpSettings s;
   s.method = state.range(0) ? "point_to_plane" : "point_to_point";
-  s.association = state.range(1) ? "projective" : "nearest";
+  static const char* const kAssociation[] = {"nearest", "projective", "refine_projective"};
+  s.association = kAssociation[state.range(1)];
   const ScanFeatures src(p.source, s), dst(p.target, s);
   IcpResult r;
   for (auto _ : state) {
@@ -77,7 +79,14 @@ void BM_IcpGridnbvPrepared(benchmark::State& state) {
   state.counters["iterations"] = r.iterations;
   state.counters["accepted"] = r.accepted;
 }
-BENCHMARK(BM_IcpGridnbvPrepared)->Args({1, 1})->Args({1, 0})->Args({0, 1})->ArgNames({"plane", "projective"})->Unit(benchmark::kMillisecond);
+// assoc: 0 nearest, 1 projective, 2 refine_projective (the default).
+BENCHMARK(BM_IcpGridnbvPrepared)
+    ->Args({1, 2})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->ArgNames({"plane", "assoc"})
+    ->Unit(benchmark::kMillisecond);
 
 #ifdef GRIDNBV_BENCH_PCL
 pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& c) {

@@ -447,6 +447,9 @@ struct Pass {
   std::vector<std::pair<Vec3, Vec3>> pairs;  // point-to-point: the pairs for the SVD
 };
 
+// refine_projective turns to the image grid after an update at the threshold's floor below both.
+constexpr double kRefineSwitchM = 0.005, kRefineSwitchDeg = 0.1;
+
 // One association pass over `pts` at threshold `thr`.
 constexpr float kNoBackFaceTest = 2.0f;  // a margin no view exceeds
 
@@ -525,9 +528,12 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   }
   const bool plane = s.method == "point_to_plane";
   const bool projective = s.association == "projective" && target.projective();
-  // refine_projective: the k-d tree while the threshold shrinks (forgiving of the guess), the
-  // image grid at the floor, where the pose is close and most of the searches are.
+  // refine_projective: the k-d tree while the threshold shrinks and until an update at its floor
+  // is small (forgiving of the guess), then the image grid, where the pose is close and most of
+  // the searches are. Switching at the floor alone left a start 10 deg off stuck 0.44 deg from
+  // the truth with a third of the sample matched (the grid's rotational basin is narrower).
   const bool refine_projective = s.association == "refine_projective" && target.projective();
+  bool refined = false;  // refine_projective: on the grid now
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
   const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
   double thr = s.max_correspondence_m;
@@ -547,8 +553,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
       const bool floor_now = thr <= s.min_correspondence_m * 1.0001;
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || (refine_projective && floor_now), bf,
-                sample_match);
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || refined, bf, sample_match);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
       have_last = floor_now;
@@ -589,6 +594,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
       r.converged = true;
       break;
     }
+    if (refine_projective && !silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg)) refined = true;
     thr = std::max(s.min_correspondence_m, thr * s.shrink);
   }
   r.T_target_source = T;
@@ -597,7 +603,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   if (r.converged && have_last)
     fin = std::move(last_sample);
   else
-    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || refine_projective,
+    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || refined,
               static_cast<float>(s.back_face_margin), sample_match);
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());

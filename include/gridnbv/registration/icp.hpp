@@ -15,14 +15,14 @@ struct IcpSettings {
   std::string method = "point_to_plane";  // or point_to_point (the paper's SVD)
   // Correspondences after the silhouette iterations: "nearest" searches the k-d tree; "projective"
   // (beyond the paper) looks a source point up in the target depth image's own line/beam grid,
-  // O(1): 3.7 times faster on bench_icp's pair and as accurate there, but it did worse on the lab
-  // missions with 5 % odometry (better with 0.5 %; docs/registration.md), so it is not the default,
-  // the k-d tree being the more forgiving of large initial errors. It needs a
-  // target with image structure (its line/beam geometry is recovered from the image and checked);
-  // recorded clouds without it, and the silhouettes, always use the k-d tree. "refine_projective":
-  // the k-d tree until the threshold is down to min_correspondence_m, projective from there (on
-  // the lab: 8.4 against 11 ms on bench_icp, best with 0.5 % odometry, more collisions with 5 %).
-  std::string association = "nearest";
+  // O(1); "refine_projective" (the default): the k-d tree while the threshold shrinks and until
+  // an update at min_correspondence_m is small (forgiving of the guess), projective from there,
+  // where the pose is close and most searches are (a pixel lookup also refuses points hidden from
+  // the target's sensor). On the lab missions it beat the k-d tree with 5 % and with 0.5 %
+  // odometry (docs/registration.md); on bench_icp's pair it is 5 % faster. Projective lookups
+  // need a target with image structure (its line/beam geometry is recovered from the image and
+  // checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
+  std::string association = "refine_projective";
   double target_resolution_m = 0.1;       // the target (reference) image thinned to this (centroids)
   double source_resolution_m = 0.15;      // the source image's sample thinned to this
   double silhouette_jump_m = 0.3;         // a range jump to a neighbour beyond this (+ 5% of the
