@@ -5,6 +5,9 @@ name: all
 planners: [strand, frontier, volumetric]
 seeds: 5
 timeout_s: 1800
+# The planners compared without localisation error (the results in docs/benchmark.md): poses from
+# the simulator. Drop this line to compare them on registration, the explorer's default.
+config: {explorer: {pose_source: ground_truth}}
 worlds:
   - {name: lab, world: "builtin:lab"}
   - {name: clinic, world: "builtin:clinic"}

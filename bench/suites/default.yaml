@@ -8,6 +8,9 @@ name: default
 planners: [strand, frontier, volumetric]
 seeds: 5
 timeout_s: 900
+# The planners compared without localisation error (the results in docs/benchmark.md): poses from
+# the simulator. Drop this line to compare them on registration, the explorer's default.
+config: {explorer: {pose_source: ground_truth}}
 worlds:
   - {name: lab, world: "builtin:lab"}
   - {name: clinic, world: "builtin:clinic"}

@@ -193,20 +193,30 @@ TEST(Explorer, ACollisionEndsTheMissionAsFailed) {
   EXPECT_EQ(r.finish_reason, "collision: bumped");
 }
 
-// A real robot knows no ground truth: ground-truth poses are refused, odometry works.
+// A real robot knows no ground truth: ground-truth poses are refused; registration (the
+// default) and odometry work.
 class RealishRobot : public SimulatedRobot {
  public:
   using SimulatedRobot::SimulatedRobot;
   std::optional<Pose2> ground_truth() const override { return std::nullopt; }
 };
 
-TEST(Explorer, PoseSourceOdometryRunsWithoutGroundTruth) {
+TEST(Explorer, ARobotWithoutGroundTruthRunsOnRegistrationOrOdometry) {
   Mission m(two_rooms());
-  RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-  EXPECT_THROW(Explorer(robot, m.c), Error);
+  ASSERT_EQ(m.c.explorer.pose_source, "registration");  // the default
   Config c = m.c;
-  c.explorer.pose_source = "odometry";
   c.explorer.max_steps = 6;
+  {
+    RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+    const MissionResult r = Explorer(robot, c).run();
+    EXPECT_GT(r.scans, 4);
+    EXPECT_GT(r.localization.accepted, 0);
+    EXPECT_TRUE(r.truth.empty());
+  }
+  RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
+  c.explorer.pose_source = "ground_truth";
+  EXPECT_THROW(Explorer(robot, c), Error);
+  c.explorer.pose_source = "odometry";
   const MissionResult r = Explorer(robot, c).run();
   EXPECT_GT(r.scans, 4);
   c.explorer.pose_source = "gps";

@@ -14,9 +14,10 @@ struct ExplorerSettings {
   int finish_stall_views = 12;        // depth images in a row adding less than min_gain_m2, in any
                                       // region: with no new room left, the mission is done
   double min_quality = 5.0;           // views rated lower are not worth the drive
-  std::string pose_source = "ground_truth";  // ground_truth (simulation only), odometry, or
-                                             // registration (ICP + pose graph; not yet robust to
-                                             // large odometry errors, docs/registration.md)
+  std::string pose_source = "registration";  // registration (ICP + pose graph, Sec. I; the only
+                                             // one a real robot has), odometry, or ground_truth
+                                             // (simulation only: exploration without localisation
+                                             // error, docs/registration.md)
   double registration_scan_m = 1.0;  // with registration: a longer drive is cut by a scan (the
                                      // odometry drifts between scans)
   double look_back_drift_m = 0.04;   // with registration: an image whose position rests on
