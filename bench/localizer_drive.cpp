@@ -1,7 +1,8 @@
 // localizer_drive: ScanLocalizer on a fixed drive through builtin:lab (room A ring, its door, the
 // corridor out and back), an image a metre, odometry 5 % and 2 deg per m: the ATE of odometry and of
 // the localiser, and the registration edges more than 2 cm or 0.2 deg off the truth. Options as
-// key value pairs (weak, refs, minsig, tres, sres, huber, overlap, nrad, nearest, verbose); an odd
+// key value pairs (weak, refs, minsig, tres, sres, huber, overlap, nrad, assoc: 0 nearest,
+// 1 projective, 2 refine_projective (the default), verbose); an odd
 // count lists every pose.
 // Run: build/bin/localizer_drive
 #include <cstdio>
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     if (k == "huber") ls.graph.huber_loss = v;
     if (k == "overlap") ls.min_reference_overlap = v;
     if (k == "nrad") ls.icp.normal_radius_m = v;
-    if (k == "nearest") ls.icp.association = v != 0 ? "nearest" : "projective";
+    if (k == "assoc") ls.icp.association = v == 0 ? "nearest" : v == 1 ? "projective" : "refine_projective";
     if (k == "verbose") verbose = v != 0;
 
   }
