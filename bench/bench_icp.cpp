@@ -32,8 +32,8 @@ void report(benchmark::State& state, const Iso3& T_est) {
 }
 
 // Both images prepared (thinning, silhouettes, normals, k-d tree) and registered, with the
-// defaults (k-d tree correspondences, projective ones at the final threshold), with projective
-// ones throughout and with the k-d tree throughout.
+// defaults (k-d tree correspondences, projective ones once an update at the final threshold is
+// small), with projective ones throughout and with the k-d tree throughout.
 void run_pair(benchmark::State& state, const IcpSettings& s) {
   const auto& p = pair();
   IcpResult r;

@@ -173,7 +173,7 @@ template <class V>
 void fields(LocalizerSettings& s, V& v) {
   auto& i = s.icp;
   v("method", i.method, "ICP variant: point_to_plane (default) or point_to_point (the paper's SVD)");
-  v("association", i.association, "correspondences after the silhouette iterations: refine_projective (default: the k-d tree until the threshold reaches min_correspondence_m, the target image's line/beam grid there), nearest (k-d tree throughout) or projective (the grid throughout, O(1), fastest)");
+  v("association", i.association, "correspondences after the silhouette iterations: refine_projective (default: the k-d tree until an update at min_correspondence_m is small, then the target image's line/beam grid), nearest (k-d tree throughout) or projective (the grid throughout, O(1), fastest)");
   v("target_resolution_m", i.target_resolution_m, "a reference image is thinned to this constant resolution (Sec. I)");
   v("source_resolution_m", i.source_resolution_m, "the registered image's sample is thinned to this");
   v("silhouette_jump_m", i.silhouette_jump_m, "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");
