@@ -1,5 +1,5 @@
 // icp_basin: the convergence basin of gridnbv ICP on the bench_icp pair (docs/registration.md).
-// Run: build/bin/icp_basin [nearest|projective|refine_projective [normal_planarity]]
+// Run: build/bin/icp_basin [nearest|projective|refine_projective [normal_planarity [coarse_sample_stride]]]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   IcpSettings s;
   if (argc > 1) s.association = argv[1];
   if (argc > 2) s.normal_planarity = std::atof(argv[2]);
+  if (argc > 3) s.coarse_sample_stride = std::atoi(argv[3]);
   try {
     s.validate();
   } catch (const std::exception& e) {

@@ -178,6 +178,7 @@ void fields(LocalizerSettings& s, V& v) {
   v("source_resolution_m", i.source_resolution_m, "the registered image's sample is thinned to this");
   v("silhouette_jump_m", i.silhouette_jump_m, "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");
   v("silhouette_iterations", i.silhouette_iterations, "the first iterations register the silhouettes only (Sec. I)");
+  v("coarse_sample_stride", i.coarse_sample_stride, "every n-th sample point until an update at min_correspondence_m is small, then all");
   v("max_iterations", i.max_iterations, "ICP iterations at most");
   v("max_correspondence_m", i.max_correspondence_m, "outlier threshold of the first iteration; it shrinks each iteration");
   v("min_correspondence_m", i.min_correspondence_m, "... down to this");

@@ -21,6 +21,7 @@ void IcpSettings::validate() const {
   if (!(source_resolution_m >= 0.005 && source_resolution_m <= 2)) bad("source_resolution_m", "must lie in [0.005, 2]");
   if (!(silhouette_jump_m > 0)) bad("silhouette_jump_m", "must be > 0");
   if (silhouette_iterations < 0) bad("silhouette_iterations", "must be >= 0");
+  if (coarse_sample_stride < 1 || coarse_sample_stride > 100) bad("coarse_sample_stride", "must lie in [1, 100]");
   if (max_iterations < 1 || max_iterations > 1000) bad("max_iterations", "must lie in [1, 1000]");
   if (!(min_correspondence_m > 0 && min_correspondence_m <= max_correspondence_m))
     bad("min_correspondence_m", "must be > 0 and <= max_correspondence_m");
@@ -119,73 +120,85 @@ Vec3f fit_normal(const Vec3f* nb, int n, float inv_planarity) {
 struct ScanFeatures::Tree {
   PointsAdaptor adaptor;
   KdTree index;
-  explicit Tree(const std::vector<Vec3f>* p) : adaptor{p->data(), p->size()}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(12)) {}
+  explicit Tree(const std::vector<Vec3f>* p) : adaptor{p->data(), p->size()}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(32)) {}
 };
+
+namespace {
+// An open-addressing table of cube keys -> cube numbers (see thin_to_resolution).
+struct CubeTable {
+  static constexpr std::uint64_t kEmpty = ~0ull;
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> cube;  // slot -> cube number
+  int bits = 0;
+  void reset(int b) {
+    bits = b;
+    keys.assign(std::size_t{1} << bits, kEmpty);
+    cube.resize(keys.size());
+  }
+  std::size_t slot(std::uint64_t k) const {
+    const std::size_t mask = keys.size() - 1;
+    std::size_t h = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> (64 - bits));  // the top bits mix all of k
+    while (keys[h] != kEmpty && keys[h] != k) h = (h + 1) & mask;
+    return h;
+  }
+  // Doubled and refilled from the cube keys so far (out of the hot loop).
+  [[gnu::noinline]] void grow(const std::vector<std::uint64_t>& cube_keys) {
+    reset(bits + 1);
+    for (std::uint32_t c = 0; c < cube_keys.size(); ++c) {
+      const std::size_t h = slot(cube_keys[c]);
+      keys[h] = cube_keys[c];
+      cube[h] = c;
+    }
+  }
+};
+}  // namespace
 
 std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, double res, std::vector<Vec3f>* centroids,
                                             std::vector<std::uint32_t>* cube_of) {
   if (!(res > 0)) throw Error("thinning", "resolution must be > 0");
   if (cube_of) cube_of->resize(pts.size());
   const float inv = static_cast<float>(1.0 / res);
-  // An open-addressing table of cubes, reused per thread, sized for the cubes (a quarter of the
-  // points to start; doubled when half full): a depth image has 64,800 points but a few
-  // thousand cubes, and a table that stays in cache is what makes this fast.
-  constexpr std::uint64_t kEmpty = ~0ull;
-  thread_local std::vector<std::uint64_t> keys;
-  thread_local std::vector<std::uint32_t> slot_of;  // table slot -> cube number
-  std::vector<std::uint64_t> cube_keys;             // cube number -> key (for growing the table)
+  // The table is reused per thread and sized for the cubes (a quarter of the points to start;
+  // doubled when half full): a depth image has 64,800 points but a few thousand cubes, and a
+  // table that stays in cache is what makes this fast.
+  thread_local CubeTable table;
   int bits = 6;
   while ((std::size_t{1} << bits) < pts.size() / 4) ++bits;
-  auto slot = [&](std::uint64_t k) {
-    const std::size_t mask = keys.size() - 1;
-    std::size_t h = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> (64 - bits));  // the top bits mix all of k
-    while (keys[h] != kEmpty && keys[h] != k) h = (h + 1) & mask;
-    return h;
-  };
-  keys.assign(std::size_t{1} << bits, kEmpty);
-  slot_of.resize(keys.size());
+  table.reset(bits);
   std::vector<std::size_t> first;
-  std::vector<Eigen::Vector4f> sums;  // x, y, z, count
-  std::uint64_t last_key = kEmpty;
+  std::vector<std::uint64_t> cube_keys;  // cube number -> key (for growing the table)
+  std::vector<Eigen::Vector4f> sums;     // x, y, z, count
+  std::uint32_t* const out = cube_of ? cube_of->data() : nullptr;
+  std::uint64_t last_key = CubeTable::kEmpty;
   std::uint32_t last_cube = 0;
-  // The current run of points in one cube, in scalars: an Eigen::Vector4f built per point went
-  // through the stack and stalled store forwarding (a third of this function).
+  // The current run of points in one cube, in locals that never escape (kept in registers: sums
+  // the compiler kept on the stack stalled store forwarding, a third of this function).
   float rx = 0, ry = 0, rz = 0, rn = 0;
-  auto flush = [&] {
-    if (centroids && last_key != kEmpty) sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
-    rx = ry = rz = rn = 0;
-  };
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Vec3f& p = pts[i];
     const std::uint64_t k = cube_key(p, inv);
     if (k != last_key) {  // neighbours in a depth image mostly share a cube: no lookup then
-      flush();
-      std::size_t h = slot(k);
-      if (keys[h] == kEmpty) {
-        if (2 * (first.size() + 1) > keys.size()) {  // half full: double the table, reinsert
-          ++bits;
-          keys.assign(std::size_t{1} << bits, kEmpty);
-          slot_of.resize(keys.size());
-          for (std::uint32_t c = 0; c < cube_keys.size(); ++c) {
-            const std::size_t hc = slot(cube_keys[c]);
-            keys[hc] = cube_keys[c];
-            slot_of[hc] = c;
-          }
-          h = slot(k);
+      if (centroids && last_key != CubeTable::kEmpty) sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
+      rx = ry = rz = rn = 0;
+      std::size_t h = table.slot(k);
+      if (table.keys[h] == CubeTable::kEmpty) {
+        if (2 * (first.size() + 1) > table.keys.size()) {  // half full
+          table.grow(cube_keys);
+          h = table.slot(k);
         }
-        keys[h] = k;
-        slot_of[h] = static_cast<std::uint32_t>(first.size());
+        table.keys[h] = k;
+        table.cube[h] = static_cast<std::uint32_t>(first.size());
         first.push_back(i);
         cube_keys.push_back(k);
         if (centroids) sums.emplace_back(0.0f, 0.0f, 0.0f, 0.0f);
       }
       last_key = k;
-      last_cube = slot_of[h];
+      last_cube = table.cube[h];
     }
     rx += p.x(), ry += p.y(), rz += p.z(), rn += 1.0f;
-    if (cube_of) (*cube_of)[i] = last_cube;
+    if (out) out[i] = last_cube;
   }
-  flush();
+  if (centroids && last_key != CubeTable::kEmpty) sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
   if (centroids) {
     centroids->resize(first.size());
     for (std::size_t c = 0; c < first.size(); ++c) (*centroids)[c] = sums[c].head<3>() / sums[c].w();
@@ -322,9 +335,22 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
 namespace {
 constexpr float kPi = static_cast<float>(M_PI);
 // (phi, alpha) of a direction under the RoSi model, phi in [0, pi): see ScanFeatures::Projection.
+// atan2 to 2e-6 rad (a ten-thousandth of a RoSi pixel) in a third of libm's time, which was a
+// third of a registration on bench_icp: a polynomial on [0, 1] (Abramowitz & Stegun 4.4.49's form),
+// then the octant. Plain float arithmetic: the same on every machine.
+inline float fast_atan2(float y, float x) {
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float mx = std::max(ax, ay), mn = std::min(ax, ay);
+  if (!(mx > 0)) return 0.0f;
+  const float a = mn / mx, s = a * a;
+  float r = a * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f - s * 0.01172120f)))));
+  if (ay > ax) r = 0.5f * kPi - r;
+  if (x < 0) r = kPi - r;
+  return std::signbit(y) ? -r : r;
+}
 inline void rosi_angles(const Vec3f& q, float& phi, float& alpha) {
-  phi = std::atan2(q.z(), q.y());
-  alpha = std::atan2(std::sqrt(q.y() * q.y() + q.z() * q.z()), q.x());
+  phi = fast_atan2(q.z(), q.y());
+  alpha = fast_atan2(std::sqrt(q.y() * q.y() + q.z() * q.z()), q.x());
   if (phi < 0) phi += kPi, alpha = -alpha;
 }
 }  // namespace
@@ -378,12 +404,12 @@ int ScanFeatures::pixel_of(const Vec3f& q) const {
   rosi_angles(q, phi, alpha);
   const float fl = (phi - proj_.phi0) / proj_.phi_step;
   if (!(fl > -1.0f && fl < proj_.lines + 1.0f)) return -1;
-  int l = static_cast<int>(std::lround(fl));
+  int l = static_cast<int>(fl + 1.5f) - 1;  // rounded (fl > -1: truncation is floor here)
   if (l >= proj_.lines) l -= proj_.lines, alpha = -alpha;  // phi near pi: line 0, turned over
   if (l < 0 || l >= proj_.lines) return -1;
   const float fb = (alpha - proj_.alpha0) / proj_.alpha_step;
   if (!(fb > -1.0f && fb < proj_.beams + 1.0f)) return -1;
-  const int b = static_cast<int>(std::lround(fb));
+  const int b = static_cast<int>(fb + 1.5f) - 1;
   if (b < 0 || b >= proj_.beams) return -1;
   return l * proj_.beams + b;
 }
@@ -447,19 +473,21 @@ struct Pass {
   std::vector<std::pair<Vec3, Vec3>> pairs;  // point-to-point: the pairs for the SVD
 };
 
-// refine_projective turns to the image grid after an update at the threshold's floor below both.
+// The fine phase (the whole sample; refine_projective: the image grid) begins after an update at
+// the threshold's floor below both.
 constexpr double kRefineSwitchM = 0.005, kRefineSwitchDeg = 0.1;
 
 // One association pass over `pts` at threshold `thr`.
 constexpr float kNoBackFaceTest = 2.0f;  // a margin no view exceeds
 
 // `match` (one per point, -1 at first) holds each point's match of the last k-d pass: its hint.
+// `stride`: every n-th point only (IcpSettings::coarse_sample_stride).
 void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p,
-               bool projective, float back_face, std::vector<int>& match) {
+               bool projective, float back_face, std::vector<int>& match, std::size_t stride = 1) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   const Vec3f origin = Tf.translation();  // the source's sensor in the target frame
   match.resize(pts.size(), -1);
-  for (std::size_t i = 0; i < pts.size(); ++i) {
+  for (std::size_t i = 0; i < pts.size(); i += stride) {
     const Vec3f q = Tf * pts[i];
     float d2 = 0.0f;
     int j;
@@ -534,6 +562,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   // the truth with a third of the sample matched (the grid's rotational basin is narrower).
   const bool refine_projective = s.association == "refine_projective" && target.projective();
   bool refined = false;  // refine_projective: on the grid now
+  bool fine = false;     // an update at the floor was small: the whole sample from now on
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
   const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
   double thr = s.max_correspondence_m;
@@ -546,6 +575,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   std::vector<int> sil_match, sample_match;  // the last k-d matches: the next searches' hints
   for (int it = 0; it < s.max_iterations; ++it) {
     const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
+    bool full_pass = false;  // the whole sample was associated
     Pass p;
     const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : kNoBackFaceTest;
     associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf, sil_match);
@@ -553,10 +583,12 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
       const bool floor_now = thr <= s.min_correspondence_m * 1.0001;
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || refined, bf, sample_match);
+      const std::size_t stride = fine ? 1 : static_cast<std::size_t>(s.coarse_sample_stride);
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || refined, bf, sample_match, stride);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
-      have_last = floor_now;
+      full_pass = stride == 1;
+      have_last = floor_now && full_pass;  // the final figures need the whole sample
       if (have_last) last_sample = std::move(ps);
     }
     r.iterations = it + 1;
@@ -590,11 +622,14 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     const double dt = t_step.norm();
     const double dr = Eigen::AngleAxisd(step.linear()).angle();
     const bool at_floor = thr <= s.min_correspondence_m * 1.0001;
-    if (!silhouettes_only && at_floor && dt < s.converged_translation_m && dr < deg2rad(s.converged_rotation_deg)) {
+    if (full_pass && at_floor && dt < s.converged_translation_m && dr < deg2rad(s.converged_rotation_deg)) {
       r.converged = true;
       break;
     }
-    if (refine_projective && !silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg)) refined = true;
+    if (!silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg)) {
+      fine = true;
+      refined = refine_projective;
+    }
     thr = std::max(s.min_correspondence_m, thr * s.shrink);
   }
   r.T_target_source = T;

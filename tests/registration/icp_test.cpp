@@ -31,6 +31,25 @@ TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
     }
 }
 
+TEST(Icp, ACoarserSampleWhileFarKeepsTheAccuracyAndTheFinalFigures) {
+  // The coarse phase on every 4th sample point, the fine one on all of them: the same pose as the
+  // whole sample throughout, and the overlap and inliers counted over the whole sample.
+  const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
+  IcpSettings all, coarse;
+  all.coarse_sample_stride = 1;
+  coarse.coarse_sample_stride = 4;
+  const ScanFeatures src(p.source, all), dst(p.target, all);
+  const IcpResult a = register_scans(src, dst, Iso3::Identity(), all), c = register_scans(src, dst, Iso3::Identity(), coarse);
+  ASSERT_TRUE(a.accepted) << a.failure;
+  ASSERT_TRUE(c.accepted) << c.failure;
+  const auto [t, r] = bench::pose_error(c.T_target_source, a.T_target_source);
+  EXPECT_LT(t, 0.0005);
+  EXPECT_LT(r, 0.01);
+  EXPECT_NEAR(c.overlap, a.overlap, 0.01);
+  EXPECT_NEAR(static_cast<double>(c.inliers), static_cast<double>(a.inliers), 0.01 * static_cast<double>(a.inliers));
+  EXPECT_GT(c.overlap, 0.5);
+}
+
 TEST(Icp, ProjectiveLookupFindsThePixelsPoint) {
   const bench::IcpPair p = bench::make_lab_pair(0.3, 10.0);
   const IcpSettings s;
@@ -328,6 +347,9 @@ TEST(Icp, BadSettingsAreErrors) {
   EXPECT_THROW(s.validate(), Error);
   s = {};
   s.back_face_below_m = 0.0;
+  EXPECT_THROW(s.validate(), Error);
+  s = {};
+  s.coarse_sample_stride = 0;
   EXPECT_THROW(s.validate(), Error);
   s = {};
   s.normal_planarity = 0.0;

@@ -28,6 +28,11 @@ struct IcpSettings {
   double silhouette_jump_m = 0.3;         // a range jump to a neighbour beyond this (+ 5% of the
                                           // range) makes the nearer point a silhouette
   int silhouette_iterations = 6;          // first iterations: silhouettes only
+  // Every n-th sample point until an update at min_correspondence_m is small (the coarse phase,
+  // where refine_projective searches the k-d tree), then the whole sample. The coarse phase
+  // finds the basin, the fine one the accuracy: at 4 registering bench_icp's prepared pair takes
+  // 1.3 instead of 3.4 ms, with the same error (docs/registration.md). 1: the whole sample throughout.
+  int coarse_sample_stride = 4;
   int max_iterations = 40;
   double max_correspondence_m = 1.0;      // first iteration's threshold; it shrinks each iteration
   double min_correspondence_m = 0.1;      // ... down to this
@@ -38,7 +43,9 @@ struct IcpSettings {
   // passed with a normal tilted halfway between the two faces, and biased the one fix a corridor
   // image has along the corridor by a centimetre or more per image (docs/registration.md).
   double normal_planarity = 0.05;
-  double converged_translation_m = 1e-4;  // an update smaller than both ends the iterations
+  // An update smaller than both ends the iterations. (5e-4 m and 0.01 deg save a pass on
+  // bench_icp's pair, but lost lab missions their 3 cm ATE: docs/registration.md.)
+  double converged_translation_m = 1e-4;
   double converged_rotation_deg = 5e-3;
   // Acceptance: a result failing any of these is reported, never silently accepted.
   int min_inliers = 100;
