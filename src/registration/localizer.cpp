@@ -90,7 +90,9 @@ Pose2 planar(const Iso3& T) {
 // agrees within that too, and has no vote while well-registered references are there. Its edge
 // then corrects it (an image whose registrations all failed, left where odometry put it, was
 // refused by every later image and drew its walls a few cm off into the map for good).
-VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pose2& predicted, bool turned_guess) {
+VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pose2& predicted, bool turned_guess,
+                               double sigma_m, double sigma_rad) {
+  if (!(sigma_m > 0) || !(sigma_rad > 0)) throw Error("localizer", "the prediction's uncertainty must be > 0");
   VoteOutcome out;
   out.kept.assign(v.size(), false);
   if (v.empty()) return out;
@@ -101,14 +103,16 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
   const bool any_anchored = std::any_of(v.begin(), v.end(), [](const RegistrationVote& c) { return c.tol_m == 0.0; });
   auto counts = [&](const RegistrationVote& c) { return !any_anchored || c.tol_m == 0.0; };
   // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong
-  // one).
+  // one), in heading too: of two lone registrations 3.7 and 6.4 deg from a prediction 3.6 deg
+  // off, the second won on position (6 mm against 2 cm) and left a lab image 10 deg off.
   std::size_t best = 0, best_n = 0;
   double best_off = 1e18;
   for (std::size_t a = 0; a < v.size(); ++a) {
     if (!counts(v[a])) continue;
     std::size_t n = 0;
     for (const auto& b : v) n += counts(b) && agree(v[a], b);
-    const double off = std::hypot(v[a].world.x - predicted.x, v[a].world.y - predicted.y);
+    const double off = std::hypot(std::hypot(v[a].world.x - predicted.x, v[a].world.y - predicted.y) / sigma_m,
+                                  wrap_angle(v[a].world.yaw - predicted.yaw) / sigma_rad);
     if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
   }
   // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
@@ -259,7 +263,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       if (cands.empty()) try_references(sign * k * step), retried = true;
   std::vector<RegistrationVote> votes;
   for (const auto& c : cands) votes.push_back(c.vote);
-  const VoteOutcome vote = vote_registrations(votes, predicted, retried);
+  const VoteOutcome vote = vote_registrations(votes, predicted, retried, std::max(s_.min_sigma_m, sig_m),
+                                              std::max(deg2rad(s_.min_sigma_deg), sig_rad));
   if (!vote.refused_all.empty()) out.detail += "; " + vote.refused_all + ": refused";
   for (std::size_t n = 0; n < cands.size(); ++n) {
     const Candidate& c = cands[n];

@@ -298,38 +298,43 @@ TEST(Localizer, AHeadingBeyondTheBasinIsFoundFromTurnedGuesses) {
 
 TEST(Localizer, RegistrationsVoteOnTheNewImagesPose) {
   const Pose2 pred{5.0, 1.0, 0.0};
+  const double kSm = 0.05, kSr = deg2rad(2.0);  // the prediction's uncertainty
   auto kept = [](const VoteOutcome& o) {
     std::string s;
     for (bool k : o.kept) s += k ? '1' : '0';
     return s;
   };
   // Two well-registered references agree, a third 20 cm off is outvoted.
-  VoteOutcome o = vote_registrations({{{5.01, 1.0, 0.0}}, {{5.02, 1.0, 0.0}}, {{5.2, 1.0, 0.0}}}, pred, false);
+  VoteOutcome o = vote_registrations({{{5.01, 1.0, 0.0}}, {{5.02, 1.0, 0.0}}, {{5.2, 1.0, 0.0}}}, pred, false, kSm, kSr);
   EXPECT_EQ(kept(o), "110");
   EXPECT_TRUE(o.refused_all.empty());
   // A tie between two lone ones: the one nearer the prediction.
-  EXPECT_EQ(kept(vote_registrations({{{5.3, 1.0, 0.0}}, {{5.1, 1.0, 0.0}}}, pred, false)), "01");
+  EXPECT_EQ(kept(vote_registrations({{{5.3, 1.0, 0.0}}, {{5.1, 1.0, 0.0}}}, pred, false, kSm, kSr)), "01");
+  // ... in heading too, each in units of the prediction's uncertainty: 6.4 deg off loses to
+  // 3.7 deg off though it is 14 mm nearer (seed 58 of the lab at 5 %).
+  EXPECT_EQ(kept(vote_registrations({{{5.006, 1.0, deg2rad(6.4)}}, {{5.02, 1.0, deg2rad(3.7)}}}, pred, false, kSm, kSr)), "01");
+  EXPECT_THROW(vote_registrations({}, pred, false, 0.0, kSr), Error);
   // A reference on odometry alone, 20 cm off but within its drift (3 sigma 25 cm), agrees with a
   // well-registered one and is kept (its edge then corrects it).
-  o = vote_registrations({{{5.0, 1.0, 0.0}}, {{5.2, 1.0, 0.0}, 0.25, 0.1}}, pred, false);
+  o = vote_registrations({{{5.0, 1.0, 0.0}}, {{5.2, 1.0, 0.0}, 0.25, 0.1}}, pred, false, kSm, kSr);
   EXPECT_EQ(kept(o), "11");
   // Beyond its drift it contradicts the lone well-registered one: neither can be told right, and
   // both are refused (odometry only for this image).
-  o = vote_registrations({{{5.54, 1.0, 0.0}}, {{5.0, 1.0, 0.0}, 0.1, 0.1}}, pred, false);
+  o = vote_registrations({{{5.54, 1.0, 0.0}}, {{5.0, 1.0, 0.0}, 0.1, 0.1}}, pred, false, kSm, kSr);
   EXPECT_EQ(kept(o), "00");
   EXPECT_FALSE(o.refused_all.empty());
   // Two well-registered ones agreeing outvote it.
-  EXPECT_EQ(kept(vote_registrations({{{5.54, 1.0, 0.0}}, {{5.55, 1.0, 0.0}}, {{5.0, 1.0, 0.0}, 0.1, 0.1}}, pred, false)), "110");
+  EXPECT_EQ(kept(vote_registrations({{{5.54, 1.0, 0.0}}, {{5.55, 1.0, 0.0}}, {{5.0, 1.0, 0.0}, 0.1, 0.1}}, pred, false, kSm, kSr)), "110");
   // Only odometry-only references: they vote among themselves.
-  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}, 0.01, 0.01}, {{5.5, 1.0, 0.0}, 0.01, 0.01}, {{5.51, 1.0, 0.0}, 0.01, 0.01}}, pred, false)), "011");
+  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}, 0.01, 0.01}, {{5.5, 1.0, 0.0}, 0.01, 0.01}, {{5.51, 1.0, 0.0}, 0.01, 0.01}}, pred, false, kSm, kSr)), "011");
   // From a turned guess one registration alone is not enough, two agreeing are.
-  o = vote_registrations({{{5.0, 1.0, 0.2}}}, pred, true);
+  o = vote_registrations({{{5.0, 1.0, 0.2}}}, pred, true, kSm, kSr);
   EXPECT_EQ(kept(o), "0");
   EXPECT_FALSE(o.refused_all.empty());
-  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.2}}, {{5.01, 1.0, 0.2}}}, pred, true)), "11");
+  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.2}}, {{5.01, 1.0, 0.2}}}, pred, true, kSm, kSr)), "11");
   // Headings count too: 2 deg apart do not agree.
-  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}}, {{5.0, 1.0, deg2rad(2.0)}}, {{5.0, 1.0, deg2rad(0.5)}}}, pred, false)), "101");
-  EXPECT_TRUE(vote_registrations({}, pred, true).kept.empty());
+  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}}, {{5.0, 1.0, deg2rad(2.0)}}, {{5.0, 1.0, deg2rad(0.5)}}}, pred, false, kSm, kSr)), "101");
+  EXPECT_TRUE(vote_registrations({}, pred, true, kSm, kSr).kept.empty());
 }
 
 TEST(Icp, BadSettingsAreErrors) {

@@ -65,10 +65,12 @@ struct VoteOutcome {
 };
 // The largest group within 5 cm and 1 deg (plus both tolerances) of one another is kept; votes
 // with a tolerance count only while no well-registered one is there; ties go to the group
-// nearest `predicted`. Every vote is refused when the winner came from a turned guess
+// nearest `predicted`, position and heading each in units of the prediction's uncertainty
+// (`sigma_m`, `sigma_rad`). Every vote is refused when the winner came from a turned guess
 // (`turned_guess`) with fewer than two votes, or is a lone well-registered one that a
 // registration against an odometry-only reference contradicts beyond that reference's drift.
-VoteOutcome vote_registrations(const std::vector<RegistrationVote>& votes, const Pose2& predicted, bool turned_guess);
+VoteOutcome vote_registrations(const std::vector<RegistrationVote>& votes, const Pose2& predicted, bool turned_guess,
+                               double sigma_m, double sigma_rad);
 
 class ScanLocalizer {
  public:
