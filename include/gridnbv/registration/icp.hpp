@@ -19,7 +19,7 @@ struct IcpSettings {
   // an update at min_correspondence_m is small (forgiving of the guess), projective from there,
   // where the pose is close and most searches are (a pixel lookup also refuses points hidden from
   // the target's sensor). On the lab missions it beat the k-d tree with 5 % and with 0.5 %
-  // odometry (docs/registration.md); on bench_icp's pair it is 5 % faster. Projective lookups
+  // odometry (docs/registration.md); on bench_icp's pair it is 16 % faster. Projective lookups
   // need a target with image structure (its line/beam geometry is recovered from the image and
   // checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
   std::string association = "refine_projective";
