@@ -171,8 +171,8 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
   std::uint32_t* const out = cube_of ? cube_of->data() : nullptr;
   std::uint64_t last_key = CubeTable::kEmpty;
   std::uint32_t last_cube = 0;
-  // The current run of points in one cube, in locals that never escape (kept in registers: sums
-  // the compiler kept on the stack stalled store forwarding, a third of this function).
+  // The current run of points in one cube, in scalars: an Eigen::Vector4f built per point went
+  // through the stack and stalled store forwarding (a third of this function).
   float rx = 0, ry = 0, rz = 0, rn = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Vec3f& p = pts[i];

@@ -103,8 +103,8 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
   const bool any_anchored = std::any_of(v.begin(), v.end(), [](const RegistrationVote& c) { return c.tol_m == 0.0; });
   auto counts = [&](const RegistrationVote& c) { return !any_anchored || c.tol_m == 0.0; };
   // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong
-  // one), in heading too: of two lone registrations 3.7 and 6.4 deg from a prediction 3.6 deg
-  // off, the second won on position (6 mm against 2 cm) and left a lab image 10 deg off.
+  // one), in heading too: of two lone registrations 3.7 and 6.4 deg from the prediction, the
+  // second won on position alone (6 mm against 2 cm) and left a lab image 10 deg off.
   std::size_t best = 0, best_n = 0;
   double best_off = 1e18;
   for (std::size_t a = 0; a < v.size(); ++a) {
