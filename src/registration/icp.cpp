@@ -561,8 +561,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   // the searches are. Switching at the floor alone left a start 10 deg off stuck 0.44 deg from
   // the truth with a third of the sample matched (the grid's rotational basin is narrower).
   const bool refine_projective = s.association == "refine_projective" && target.projective();
-  bool refined = false;  // refine_projective: on the grid now
-  bool fine = false;     // an update at the floor was small: the whole sample from now on
+  bool fine = false;  // an update at the floor was small: the whole sample (and refine_projective's grid) from now on
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
   const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
   double thr = s.max_correspondence_m;
@@ -575,6 +574,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   std::vector<int> sil_match, sample_match;  // the last k-d matches: the next searches' hints
   for (int it = 0; it < s.max_iterations; ++it) {
     const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
+    const bool at_floor = thr <= s.min_correspondence_m * 1.0001;
     bool full_pass = false;  // the whole sample was associated
     Pass p;
     const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : kNoBackFaceTest;
@@ -582,13 +582,13 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     have_last = false;
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
-      const bool floor_now = thr <= s.min_correspondence_m * 1.0001;
       const std::size_t stride = fine ? 1 : static_cast<std::size_t>(s.coarse_sample_stride);
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || refined, bf, sample_match, stride);
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || (refine_projective && fine), bf, sample_match,
+                stride);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
       full_pass = stride == 1;
-      have_last = floor_now && full_pass;  // the final figures need the whole sample
+      have_last = at_floor && full_pass;  // the final figures need the whole sample
       if (have_last) last_sample = std::move(ps);
     }
     r.iterations = it + 1;
@@ -621,15 +621,11 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     }
     const double dt = t_step.norm();
     const double dr = Eigen::AngleAxisd(step.linear()).angle();
-    const bool at_floor = thr <= s.min_correspondence_m * 1.0001;
     if (full_pass && at_floor && dt < s.converged_translation_m && dr < deg2rad(s.converged_rotation_deg)) {
       r.converged = true;
       break;
     }
-    if (!silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg)) {
-      fine = true;
-      refined = refine_projective;
-    }
+    if (!silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg)) fine = true;
     thr = std::max(s.min_correspondence_m, thr * s.shrink);
   }
   r.T_target_source = T;
@@ -638,7 +634,7 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   if (r.converged && have_last)
     fin = std::move(last_sample);
   else
-    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || refined,
+    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || (refine_projective && fine),
               static_cast<float>(s.back_face_margin), sample_match);
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
