@@ -16,7 +16,10 @@ PointCloud surface_samples(const TriangleMesh& m, std::size_t n, std::uint64_t s
   std::vector<double> cum;
   double total = 0;
   for (const auto& t : m.triangles) {
-    total += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).cast<double>().norm();
+    total += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]])
+                       .cross(m.vertices[t[2]] - m.vertices[t[0]])
+                       .cast<double>()
+                       .norm();
     cum.push_back(total);
   }
   std::mt19937_64 rng(seed);
@@ -25,14 +28,16 @@ PointCloud surface_samples(const TriangleMesh& m, std::size_t n, std::uint64_t s
   PointCloud c;
   c.points.reserve(n);
   while (c.size() < n) {
-    const auto k = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), u(rng) * total) - cum.begin());
+    const auto k = static_cast<std::size_t>(
+        std::lower_bound(cum.begin(), cum.end(), u(rng) * total) - cum.begin());
     const auto& t = m.triangles[std::min(k, m.triangles.size() - 1)];
     double a = u(rng), b = u(rng);
     if (a + b > 1) a = 1 - a, b = 1 - b;
     const Vec3f p0 = m.vertices[t[0]], e1 = m.vertices[t[1]] - p0, e2 = m.vertices[t[2]] - p0;
     const Vec3f nrm = e1.cross(e2).normalized();
     if (!nrm.allFinite()) continue;
-    c.points.push_back(p0 + static_cast<float>(a) * e1 + static_cast<float>(b) * e2 + noise(rng) * nrm);
+    c.points.push_back(p0 + static_cast<float>(a) * e1 + static_cast<float>(b) * e2 +
+                       noise(rng) * nrm);
   }
   return c;
 }

@@ -117,7 +117,8 @@ void BM_ClinicMemory(benchmark::State& state) {
     explored = g.count(kExplored);
     octomap::OcTree tree(0.05);
     for (std::size_t i = 0; i < clouds.size(); ++i)
-      tree.insertPointCloud(to_octomap(clouds[i]), octomap::point3d(origins[i].x(), origins[i].y(), origins[i].z()), 8.0);
+      tree.insertPointCloud(to_octomap(clouds[i]),
+                            octomap::point3d(origins[i].x(), origins[i].y(), origins[i].z()), 8.0);
     octo_bytes = tree.memoryUsage();
   }
   state.counters["images"] = static_cast<double>(clouds.size());

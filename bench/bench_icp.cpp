@@ -1,6 +1,7 @@
 // bench_icp: two builtin:lab depth images 0.3 m and 10 deg apart, registered from an identity
 // start (issue: gridnbv <= 10 ms on one core, <= 2 mm and <= 0.03 deg error), and the same pair
-// with PCL's IterativeClosestPoint (full clouds) and Open3D's point-to-plane ICP (5 cm voxel copies).
+// with PCL's IterativeClosestPoint (full clouds) and Open3D's point-to-plane ICP (5 cm voxel
+// copies).
 #include <benchmark/benchmark.h>
 
 #include "gridnbv/registration/icp.hpp"
@@ -38,7 +39,8 @@ void run_pair(benchmark::State& state, const IcpSettings& s) {
   const auto& p = pair();
   IcpResult r;
   for (auto _ : state) {
-    const ScanFeatures src(p.source, s, ScanFeatures::Role::kSource), dst(p.target, s, ScanFeatures::Role::kTarget);
+    const ScanFeatures src(p.source, s, ScanFeatures::Role::kSource),
+        dst(p.target, s, ScanFeatures::Role::kTarget);
     r = register_scans(src, dst, Iso3::Identity(), s);
     benchmark::DoNotOptimize(r.rms_m);
   }

@@ -21,7 +21,9 @@ NavGrid scanned(const std::string& world, const std::vector<Vec2>& spots) {
   NavGrid g;
   std::uint64_t seed = 1;
   for (const auto& p : spots)
-    for (int k = 0; k < 4; ++k) g.insert(sc.scan(rc, sc.sensor_pose({p.x(), p.y(), k * std::numbers::pi / 2}), seed++).world_cloud());
+    for (int k = 0; k < 4; ++k)
+      g.insert(sc.scan(rc, sc.sensor_pose({p.x(), p.y(), k * std::numbers::pi / 2}), seed++)
+                   .world_cloud());
   return g;
 }
 
@@ -43,13 +45,16 @@ void BM_PlanLab(benchmark::State& state) {
 BENCHMARK(BM_PlanLab)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // FastRoomScan spots exploring the clinic from west to east, corridor and rooms.
-const std::vector<Vec2> kClinicSpots = {{3, 1.2},  {5, 5.4},  {5, -3},  {9, 1.2},  {15, 1.2},  {15, 5.4},
-                                        {15, -3},  {21, 1.2}, {25, 5.4}, {25, -3}, {27, 1.2}, {33, 1.2},
-                                        {35, 5.4}, {35, -3},  {39, 1.2}, {45, 5.4}, {45, -3}, {44, 1.2}};
+const std::vector<Vec2> kClinicSpots = {{3, 1.2},  {5, 5.4},  {5, -3},   {9, 1.2},  {15, 1.2},
+                                        {15, 5.4}, {15, -3},  {21, 1.2}, {25, 5.4}, {25, -3},
+                                        {27, 1.2}, {33, 1.2}, {35, 5.4}, {35, -3},  {39, 1.2},
+                                        {45, 5.4}, {45, -3},  {44, 1.2}};
 
-// About half of it: the first ten spots (the west half: rooms 1 to 3 on both sides, corridor to 27 m).
+// About half of it: the first ten spots (the west half: rooms 1 to 3 on both sides, corridor to 27
+// m).
 void BM_PlanClinic(benchmark::State& state) {
-  static const NavGrid g = scanned("builtin:clinic", {kClinicSpots.begin(), kClinicSpots.begin() + 10});
+  static const NavGrid g =
+      scanned("builtin:clinic", {kClinicSpots.begin(), kClinicSpots.begin() + 10});
   run(state, g, {25.0, -3.0, 0.0}, RegionType::kFloor);
 }
 BENCHMARK(BM_PlanClinic)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -60,7 +65,15 @@ void BM_PlanArea(benchmark::State& state) {
   const NavGrid g = scanned("builtin:clinic", all);
   run(state, g, {all.back().x(), all.back().y(), 0.0}, RegionType::kFloor);
 }
-BENCHMARK(BM_PlanArea)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(12)->Arg(18)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PlanArea)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(12)
+    ->Arg(18)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

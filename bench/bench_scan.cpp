@@ -26,7 +26,8 @@ void BM_ScanLab(benchmark::State& state) {
     benchmark::DoNotOptimize(img.cloud.points.data());
   }
   state.counters["beams"] = 64800;
-  state.counters["beams_per_s"] = benchmark::Counter(64800.0 * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["beams_per_s"] =
+      benchmark::Counter(64800.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ScanLab)->Unit(benchmark::kMillisecond);
 

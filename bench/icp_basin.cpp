@@ -1,8 +1,10 @@
 // icp_basin: the convergence basin of gridnbv ICP on the bench_icp pair (docs/registration.md).
-// Run: build/bin/icp_basin [nearest|projective|refine_projective [normal_planarity [coarse_sample_stride]]]
+// Run: build/bin/icp_basin [nearest|projective|refine_projective [normal_planarity
+// [coarse_sample_stride]]]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
 #include "gridnbv/registration/icp.hpp"
 #include "icp_pair.hpp"
 using namespace gridnbv;
@@ -21,7 +23,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   ScanFeatures src(p.source, s), dst(p.target, s);
-  printf("| offset \\ yaw | 0 deg | 5 deg | 10 deg | 20 deg | 30 deg |\n|---|---|---|---|---|---|\n");
+  printf(
+      "| offset \\ yaw | 0 deg | 5 deg | 10 deg | 20 deg | 30 deg |\n|---|---|---|---|---|---|\n");
   for (double d : {0.0, 0.1, 0.25, 0.5, 1.0, 1.5}) {
     printf("| %.2f m |", d);
     for (double y : {0.0, 5.0, 10.0, 20.0, 30.0}) {

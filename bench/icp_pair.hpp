@@ -18,7 +18,8 @@ inline IcpPair make_lab_pair(double dist_m, double yaw_deg, std::uint64_t seed =
   const RayCaster rc(w.mesh);
   const RosiScanner sc;
   const Pose2 a = *w.start;
-  const Pose2 b{a.x + dist_m * std::cos(a.yaw), a.y + dist_m * std::sin(a.yaw), a.yaw + deg2rad(yaw_deg)};
+  const Pose2 b{a.x + dist_m * std::cos(a.yaw), a.y + dist_m * std::sin(a.yaw),
+                a.yaw + deg2rad(yaw_deg)};
   const Iso3 Ta = sc.sensor_pose(a), Tb = sc.sensor_pose(b);
   return {sc.scan(rc, Tb, seed).cloud, sc.scan(rc, Ta, seed + 1).cloud, Ta.inverse() * Tb};
 }

@@ -1,13 +1,14 @@
 // localizer_drive: ScanLocalizer on a fixed drive through builtin:lab (room A ring, its door, the
-// corridor out and back), an image a metre, odometry 5 % and 2 deg per m: the ATE of odometry and of
-// the localiser, and the registration edges more than 2 cm or 0.2 deg off the truth. Options as
+// corridor out and back), an image a metre, odometry 5 % and 2 deg per m: the ATE of odometry and
+// of the localiser, and the registration edges more than 2 cm or 0.2 deg off the truth. Options as
 // key value pairs (weak, refs, minsig, tres, sres, huber, overlap, nrad, assoc: 0 nearest,
 // 1 projective, 2 refine_projective (the default), verbose); an odd
 // count lists every pose.
 // Run: build/bin/localizer_drive
+#include <Eigen/Eigenvalues>
 #include <cstdio>
 #include <random>
-#include <Eigen/Eigenvalues>
+
 #include "gridnbv/registration/localizer.hpp"
 #include "icp_pair.hpp"
 using namespace gridnbv;
@@ -20,7 +21,8 @@ int main(int argc, char** argv) {
   LocalizerSettings ls;
   bool verbose = false;  // every image's registrations
   for (int a = 1; a + 1 < argc; a += 2) {
-    std::string k = argv[a]; double v = atof(argv[a + 1]);
+    std::string k = argv[a];
+    double v = atof(argv[a + 1]);
     if (k == "weak") ls.icp.weak_constraint = v;
     if (k == "refs") ls.max_references = (int)v;
     if (k == "minsig") ls.min_sigma_m = v;
@@ -29,9 +31,9 @@ int main(int argc, char** argv) {
     if (k == "huber") ls.graph.huber_loss = v;
     if (k == "overlap") ls.min_reference_overlap = v;
     if (k == "nrad") ls.icp.normal_radius_m = v;
-    if (k == "assoc") ls.icp.association = v == 0 ? "nearest" : v == 1 ? "projective" : "refine_projective";
+    if (k == "assoc")
+      ls.icp.association = v == 0 ? "nearest" : v == 1 ? "projective" : "refine_projective";
     if (k == "verbose") verbose = v != 0;
-
   }
   ScanLocalizer loc(ls, sc.settings().T_base_sensor());
   // Waypoints (truth): room A centre, door (3.55, 2.0), corridor y = 1.0 to x = 17, back to x = 4.
@@ -43,10 +45,17 @@ int main(int argc, char** argv) {
     Vec2 from(p.x, p.y);
     const double len = (to - from).norm(), yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
     const int n = std::max(1, (int)std::ceil(len / 1.0));
-    for (int i = 1; i <= n; ++i) { Vec2 q = from + (to - from) * (double(i) / n); truth.push_back({q.x(), q.y(), yaw}); }
+    for (int i = 1; i <= n; ++i) {
+      Vec2 q = from + (to - from) * (double(i) / n);
+      truth.push_back({q.x(), q.y(), yaw});
+    }
   };
-  go({3.55, 3.0}); go({3.55, 1.0}); go({17.0, 1.0}); go({4.0, 1.2});
-  // The odometry increments, 5 % of distance and 2 deg per metre (plus 0.5 % of each turn), drawn once.
+  go({3.55, 3.0});
+  go({3.55, 1.0});
+  go({17.0, 1.0});
+  go({4.0, 1.2});
+  // The odometry increments, 5 % of distance and 2 deg per metre (plus 0.5 % of each turn), drawn
+  // once.
   std::mt19937_64 rng(5);
   std::normal_distribution<double> N(0, 1);
   std::vector<Pose2> incs(truth.size());
@@ -80,14 +89,19 @@ int main(int argc, char** argv) {
   for (const auto& e : loc.graph().edges()) {
     if (!e.loop) continue;  // registration edges only
     const Pose2 t = relative_pose(truth[e.i], truth[e.j]);
-    const double et = std::hypot(e.T_i_j.x - t.x, e.T_i_j.y - t.y), ea = rad2deg(std::abs(wrap_angle(e.T_i_j.yaw - t.yaw)));
+    const double et = std::hypot(e.T_i_j.x - t.x, e.T_i_j.y - t.y),
+                 ea = rad2deg(std::abs(wrap_angle(e.T_i_j.yaw - t.yaw)));
     if (et > 0.02 || ea > 0.2) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(e.information.topLeftCorner<2, 2>());
-      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j, "reg", et, ea,
-             e.T_i_j.x - t.x, e.T_i_j.y - t.y, es.eigenvalues()(0), es.eigenvalues()(1));
+      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j,
+             "reg", et, ea, e.T_i_j.x - t.x, e.T_i_j.y - t.y, es.eigenvalues()(0),
+             es.eigenvalues()(1));
     }
   }
   const auto& st = loc.stats();
-  printf("images %zu ATE odometry %.3f m, localiser %.4f m (worst %.3f); accepted %d failed %d loops %d\n", truth.size(),
-         std::sqrt(se_odo / truth.size()), std::sqrt(se / truth.size()), worst, st.accepted, st.failed, st.loop_edges);
+  printf(
+      "images %zu ATE odometry %.3f m, localiser %.4f m (worst %.3f); accepted %d failed %d loops "
+      "%d\n",
+      truth.size(), std::sqrt(se_odo / truth.size()), std::sqrt(se / truth.size()), worst,
+      st.accepted, st.failed, st.loop_edges);
 }

@@ -1,12 +1,12 @@
 #pragma once
 // Shared test helpers: temporary folders and the real data in ../shared/data ($GRIDNBV_DATA).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace gridnbv::test {
 

@@ -11,7 +11,8 @@ namespace gridnbv::cli {
 
 namespace {
 
-const char* kPlotPy = R"PY(# Written by gridnbv benchmark: coverage curves per world (python3-matplotlib).
+const char* kPlotPy =
+    R"PY(# Written by gridnbv benchmark: coverage curves per world (python3-matplotlib).
 import csv, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -74,10 +75,12 @@ std::string make_benchmark_plots(const std::filesystem::path& out) {
   // Debian's interpreter first: that is where make deps puts matplotlib (a pyenv or venv python3
   // earlier on PATH may lack it).
   const std::string py = std::ifstream("/usr/bin/python3").good() ? "/usr/bin/python3" : "python3";
-  const std::string cmd = py + " '" + script + "' '" + out.string() + "' > '" + (out / "plot.log").string() + "' 2>&1";
+  const std::string cmd =
+      py + " '" + script + "' '" + out.string() + "' > '" + (out / "plot.log").string() + "' 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     const std::string last = last_line_of((out / "plot.log").string());
-    std::fprintf(stderr, "benchmark: plots skipped: %s (make deps installs python3-matplotlib)\n", last.c_str());
+    std::fprintf(stderr, "benchmark: plots skipped: %s (make deps installs python3-matplotlib)\n",
+                 last.c_str());
     return "Plots skipped: " + last + " (make deps installs python3-matplotlib).\n";
   }
   std::string md = "Coverage plots:\n\n";

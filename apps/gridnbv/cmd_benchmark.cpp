@@ -54,7 +54,8 @@ std::string pose_arg(const Pose2& p) {
   return b;
 }
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& env) {
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log,
+            const std::vector<std::string>& env) {
   std::vector<char*> argv, envp;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -106,7 +107,8 @@ std::vector<Pose2> starts_for(const SuiteWorld& sw, int seeds, std::string* why)
 }  // namespace
 
 void register_benchmark(CLI::App& app) {
-  auto* cmd = app.add_subcommand("benchmark", "run a suite of worlds x planners x seeds and compare the planners");
+  auto* cmd = app.add_subcommand(
+      "benchmark", "run a suite of worlds x planners x seeds and compare the planners");
   struct Opts {
     std::string suite, out, data, planners;
     int seeds = 0, jobs = 1;
@@ -117,14 +119,20 @@ void register_benchmark(CLI::App& app) {
   cmd->add_option("--suite", o->suite, "suite file (bench/suites/default.yaml)")->required();
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("--planners", o->planners, "comma-separated planners (default: the suite's)");
-  cmd->add_option("--seeds", o->seeds, "seeds per world and planner, 1..N (default: the suite's)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--jobs", o->jobs, "runs at once")->check(CLI::Range(1, 64))->capture_default_str();
-  cmd->add_option("--data", o->data, "the public data folder (default: $GRIDNBV_DATA, else ../shared/data)");
-  cmd->add_option("--timeout-s", o->timeout_s, "per run (default: the suite's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", o->seeds, "seeds per world and planner, 1..N (default: the suite's)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--jobs", o->jobs, "runs at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--data", o->data,
+                  "the public data folder (default: $GRIDNBV_DATA, else ../shared/data)");
+  cmd->add_option("--timeout-s", o->timeout_s, "per run (default: the suite's)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plots", o->no_plots, "skip the PNG plots");
   cmd->callback([o] {
     std::string data = o->data;
-    if (data.empty()) data = std::getenv("GRIDNBV_DATA") ? std::getenv("GRIDNBV_DATA") : "../shared/data";
+    if (data.empty())
+      data = std::getenv("GRIDNBV_DATA") ? std::getenv("GRIDNBV_DATA") : "../shared/data";
     Suite suite = load_suite(o->suite, fs::exists(data) ? fs::absolute(data).string() : data);
     if (!o->planners.empty()) {
       suite.planners.clear();
@@ -150,7 +158,8 @@ void register_benchmark(CLI::App& app) {
     for (const auto& sw : suite.worlds) {
       if (!sw.available) {
         skipped.push_back(sw.name + ": " + sw.missing);
-        std::fprintf(stderr, "benchmark: world %s skipped: %s\n", sw.name.c_str(), sw.missing.c_str());
+        std::fprintf(stderr, "benchmark: world %s skipped: %s\n", sw.name.c_str(),
+                     sw.missing.c_str());
         continue;
       }
       std::string why;
@@ -163,7 +172,8 @@ void register_benchmark(CLI::App& app) {
       const fs::path wdir = out / "runs" / sw.name;
       fs::create_directories(wdir, ec);
       const fs::path cfg = wdir / "config.yaml";
-      if (!sw.config_yaml.empty()) write_file_atomic(cfg.string(), [&](std::ostream& f) { f << sw.config_yaml; });
+      if (!sw.config_yaml.empty())
+        write_file_atomic(cfg.string(), [&](std::ostream& f) { f << sw.config_yaml; });
       for (const auto& planner : suite.planners)
         for (int seed = 1; seed <= suite.seeds; ++seed) {
           Job j;
@@ -179,10 +189,17 @@ void register_benchmark(CLI::App& app) {
           j.dir = wdir / (planner + "-s" + std::to_string(seed));
           fs::remove_all(j.dir, ec);
           fs::create_directories(j.dir, ec);
-          j.args = {"gridnbv", "explore", "--world", sw.spec, "--planner", planner, "--seed", std::to_string(seed),
-                    "--start", pose_arg(j.rec.start), "--out", j.dir.string(), "--quiet", "--no-images"};
+          j.args = {"gridnbv",   "explore",
+                    "--world",   sw.spec,
+                    "--planner", planner,
+                    "--seed",    std::to_string(seed),
+                    "--start",   pose_arg(j.rec.start),
+                    "--out",     j.dir.string(),
+                    "--quiet",   "--no-images"};
           if (!sw.config_yaml.empty()) j.args.insert(j.args.end(), {"--config", cfg.string()});
-          if (sw.meters_per_pixel > 0) j.args.insert(j.args.end(), {"--meters-per-pixel", std::to_string(sw.meters_per_pixel)});
+          if (sw.meters_per_pixel > 0)
+            j.args.insert(j.args.end(),
+                          {"--meters-per-pixel", std::to_string(sw.meters_per_pixel)});
           j.timeout_s = o->timeout_s > 0 ? o->timeout_s : sw.timeout_s;
           jobs.push_back(std::move(j));
         }
@@ -192,10 +209,12 @@ void register_benchmark(CLI::App& app) {
     for (char** e = environ; *e; ++e)
       if (std::string(*e).rfind("OMP_NUM_THREADS=", 0) != 0) env.emplace_back(*e);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    env.push_back("OMP_NUM_THREADS=" + std::to_string(std::max(1u, cores / static_cast<unsigned>(o->jobs))));
+    env.push_back("OMP_NUM_THREADS=" +
+                  std::to_string(std::max(1u, cores / static_cast<unsigned>(o->jobs))));
 
     auto write_results = [&] {
-      write_file_atomic((out / "results.csv").string(), [&](std::ostream& f) { f << results_csv(done); });
+      write_file_atomic((out / "results.csv").string(),
+                        [&](std::ostream& f) { f << results_csv(done); });
     };
     const bool tty = isatty(2);
     const auto t_start = Clock::now();
@@ -206,12 +225,15 @@ void register_benchmark(CLI::App& app) {
     auto progress = [&](const std::string& last) {
       const double el = std::chrono::duration<double>(Clock::now() - t_start).count();
       const double per = finished_runs ? busy_s / static_cast<double>(finished_runs) : 0;
-      const double eta = finished_runs ? per * static_cast<double>(total - finished_runs) / o->jobs : 0;
+      const double eta =
+          finished_runs ? per * static_cast<double>(total - finished_runs) / o->jobs : 0;
       const int width = 30, fill = total ? static_cast<int>(width * finished_runs / total) : width;
       char line[512];
-      std::snprintf(line, sizeof(line), "[%s%s] %zu/%zu runs, %zu running, elapsed %s, ETA %s%s%s", std::string(fill, '#').c_str(),
-                    std::string(width - fill, '.').c_str(), finished_runs, total, running.size(), hms(el).c_str(),
-                    finished_runs ? hms(eta).c_str() : "?", last.empty() ? "" : "  last: ", last.c_str());
+      std::snprintf(line, sizeof(line), "[%s%s] %zu/%zu runs, %zu running, elapsed %s, ETA %s%s%s",
+                    std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(),
+                    finished_runs, total, running.size(), hms(el).c_str(),
+                    finished_runs ? hms(eta).c_str() : "?",
+                    last.empty() ? "" : "  last: ", last.c_str());
       if (tty)
         std::fprintf(stderr, "\r%-150s", line);
       else if (!last.empty())
@@ -244,7 +266,8 @@ void register_benchmark(CLI::App& app) {
         j.rec.wall_s = el;
         const fs::path summary = j.dir / "summary.json";
         if (timed_out) {
-          j.rec.status = "timeout", j.rec.reason = "killed after " + hms(j.timeout_s) + " (timeout_s)";
+          j.rec.status = "timeout",
+          j.rec.reason = "killed after " + hms(j.timeout_s) + " (timeout_s)";
         } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(summary)) {
           try {
             std::ifstream in(summary);
@@ -252,20 +275,23 @@ void register_benchmark(CLI::App& app) {
             j.rec.status = "ok";
             j.rec.reason = j.rec.summary.value("finish_reason", "");
           } catch (const std::exception& e) {
-            j.rec.status = "failed", j.rec.reason = summary.string() + ": unreadable (" + e.what() + ")";
+            j.rec.status = "failed",
+            j.rec.reason = summary.string() + ": unreadable (" + e.what() + ")";
           }
         } else {
           j.rec.status = "failed";
-          j.rec.reason = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + ": " + last_line_of((j.dir / "log.txt").string())
-                                              : last_line_of((j.dir / "log.txt").string());
+          j.rec.reason = WIFSIGNALED(status)
+                             ? "killed by signal " + std::to_string(WTERMSIG(status)) + ": " +
+                                   last_line_of((j.dir / "log.txt").string())
+                             : last_line_of((j.dir / "log.txt").string());
         }
         busy_s += el;
         ++finished_runs;
         done.push_back(j.rec);
         write_results();
         char last[256];
-        std::snprintf(last, sizeof(last), "%s %s s%d %s %.0f s", j.rec.world.c_str(), j.rec.planner.c_str(), j.rec.seed,
-                      j.rec.status.c_str(), el);
+        std::snprintf(last, sizeof(last), "%s %s s%d %s %.0f s", j.rec.world.c_str(),
+                      j.rec.planner.c_str(), j.rec.seed, j.rec.status.c_str(), el);
         it = running.erase(it);
         progress(last);
       }
@@ -280,11 +306,13 @@ void register_benchmark(CLI::App& app) {
             if (r.world == sw.name && r.planner == p && r.seed == s) rows.push_back(r);
     done = rows;
     write_results();
-    write_file_atomic((out / "curves.csv").string(), [&](std::ostream& f) { f << curves_csv(done); });
-    std::string report = "# Benchmark: " + suite.name + "\n\n" + std::to_string(suite.seeds) + " seeds (start poses drawn from the reachable floor), planners:";
+    write_file_atomic((out / "curves.csv").string(),
+                      [&](std::ostream& f) { f << curves_csv(done); });
+    std::string report = "# Benchmark: " + suite.name + "\n\n" + std::to_string(suite.seeds) +
+                         " seeds (start poses drawn from the reachable floor), planners:";
     for (const auto& p : suite.planners) report += " " + p;
-    report += ". Wall time " + hms(std::chrono::duration<double>(Clock::now() - t_start).count()) + " with " +
-              std::to_string(o->jobs) + " jobs.\n\n";
+    report += ". Wall time " + hms(std::chrono::duration<double>(Clock::now() - t_start).count()) +
+              " with " + std::to_string(o->jobs) + " jobs.\n\n";
     for (const auto& sw : suite.worlds) {
       if (!sw.available) continue;
       const std::string t = world_table_markdown(sw.name, suite.planners, done);
@@ -300,7 +328,8 @@ void register_benchmark(CLI::App& app) {
     write_file_atomic((out / "report.md").string(), [&](std::ostream& f) { f << report; });
     std::size_t ok = 0;
     for (const auto& r : done) ok += r.status == "ok";
-    std::printf("benchmark %s: %zu runs, %zu ok -> %s/ (results.csv, report.md)\n", suite.name.c_str(), done.size(), ok, o->out.c_str());
+    std::printf("benchmark %s: %zu runs, %zu ok -> %s/ (results.csv, report.md)\n",
+                suite.name.c_str(), done.size(), ok, o->out.c_str());
   });
 }
 

@@ -1,10 +1,9 @@
 // gridnbv explore: the main job. A simulated robot explores a world with the strategy of Sec. IV
 // and writes how (steps, events, trajectory, an animation) and how well (summary.json).
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
@@ -34,7 +33,8 @@ std::vector<ImageRgb> align_frames(const std::vector<Frame>& frames, double px_m
     lo = lo.cwiseMin(f.origin);
     hi = hi.cwiseMax(f.origin + Vec2(f.img.width, f.img.height) * px_m);
   }
-  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / px_m)), h = static_cast<int>(std::ceil((hi.y() - lo.y()) / px_m));
+  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / px_m)),
+            h = static_cast<int>(std::ceil((hi.y() - lo.y()) / px_m));
   std::vector<ImageRgb> out;
   for (const auto& f : frames) {
     ImageRgb c(w, h, {70, 70, 70});
@@ -50,7 +50,8 @@ std::vector<ImageRgb> align_frames(const std::vector<Frame>& frames, double px_m
 }  // namespace
 
 void register_explore(CLI::App& app) {
-  auto* cmd = app.add_subcommand("explore", "explore a world with a simulated robot (the main job) and report how well");
+  auto* cmd = app.add_subcommand(
+      "explore", "explore a world with a simulated robot (the main job) and report how well");
   auto o = std::make_shared<CommonOptions>();
   auto world = std::make_shared<std::string>("builtin:lab");
   auto start = std::make_shared<std::string>();
@@ -59,14 +60,19 @@ void register_explore(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   auto no_images = std::make_shared<bool>(false);
   auto planner = std::make_shared<std::string>();
-  cmd->add_option("--world", *world, "builtin:lab, builtin:clinic, or a world file")->capture_default_str();
-  cmd->add_option("--start", *start, "start pose x,y,yaw_deg (default: the world's, or the inside rule for plans)");
+  cmd->add_option("--world", *world, "builtin:lab, builtin:clinic, or a world file")
+      ->capture_default_str();
+  cmd->add_option("--start", *start,
+                  "start pose x,y,yaw_deg (default: the world's, or the inside rule for plans)");
   cmd->add_option("--seed", *seed, "seed of the simulated noise")->capture_default_str();
   cmd->add_option("--out", *out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress lines");
-  cmd->add_option("--planner", *planner, "strand (the paper's, default), frontier (explore_lite) or volumetric (nbvplanner)")
+  cmd->add_option(
+         "--planner", *planner,
+         "strand (the paper's, default), frontier (explore_lite) or volumetric (nbvplanner)")
       ->check(CLI::IsMember({"strand", "frontier", "volumetric"}));
-  cmd->add_flag("--no-images", *no_images, "no steps/*.png and explore.gif (faster; the benchmark uses it)");
+  cmd->add_flag("--no-images", *no_images,
+                "no steps/*.png and explore.gif (faster; the benchmark uses it)");
   add_world_options(*cmd, *o);
   cmd->callback([=] {
     Config c = make_config(*o);
@@ -77,7 +83,9 @@ void register_explore(CLI::App& app) {
     // Without a start in the world (meshes, SDF): the inside spot farthest from any surface.
     const auto default_start = start->empty() ? interior_start(w, rc) : std::nullopt;
     if (start->empty() && !default_start)
-      throw Error(*world, "the world has no start pose and no enclosed floor to start on: give --start x,y,yaw_deg");
+      throw Error(*world,
+                  "the world has no start pose and no enclosed floor to start on: give --start "
+                  "x,y,yaw_deg");
     const Pose2 start_pose = start->empty() ? *default_start : parse_pose(*start, "--start");
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -87,7 +95,8 @@ void register_explore(CLI::App& app) {
     const RosiScanner sc(c.scanner);
     SimulatedRobot robot(w, rc, sc, start_pose, c.sim);
     if (robot.collides({start_pose.x, start_pose.y}))
-      throw Error("--start", "the start pose collides with the world (inside a wall or too close to it)");
+      throw Error("--start",
+                  "the start pose collides with the world (inside a wall or too close to it)");
     CoverageSettings cs;
     cs.robot_radius_m = c.sim.robot_radius_m;
     cs.robot_height_m = c.grid.robot_height_m;
@@ -98,19 +107,26 @@ void register_explore(CLI::App& app) {
     const auto result = ex.run([&](const StepView& v) {
       const double walls = cov.add_model_points(v.new_points);
       const double floor = cov.floor_coverage(v.grid);
-      curve.push_back({{"scan", v.so_far.scans}, {"time_s", robot.clock_s()}, {"path_m", v.so_far.path_length_m},
-                       {"floor", floor}, {"walls", walls}});
+      curve.push_back({{"scan", v.so_far.scans},
+                       {"time_s", robot.clock_s()},
+                       {"path_m", v.so_far.path_length_m},
+                       {"floor", floor},
+                       {"walls", walls}});
       if (!*quiet)
-        std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n", v.step, to_string(v.mode),
-                    v.so_far.scans, 100 * floor, 100 * walls, v.so_far.path_length_m);
+        std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n",
+                    v.step, to_string(v.mode), v.so_far.scans, 100 * floor, 100 * walls,
+                    v.so_far.path_length_m);
       if (*no_images) return;
       char name[32];
       std::snprintf(name, sizeof(name), "steps/%03d.png", v.so_far.scans);
       const auto doors = find_doors(v.grid, c.doors);
       NbvDecision none;
-      const ImageRgb img = render_plan(v.grid, doors, v.decision ? *v.decision : none, v.pose, c.planner);
+      const ImageRgb img =
+          render_plan(v.grid, doors, v.decision ? *v.decision : none, v.pose, c.planner);
       write_png((fs::path(*out) / name).string(), img);
-      frames.push_back({render_plan(v.grid, doors, v.decision ? *v.decision : none, v.pose, c.planner, 1), v.grid.origin()});
+      frames.push_back(
+          {render_plan(v.grid, doors, v.decision ? *v.decision : none, v.pose, c.planner, 1),
+           v.grid.origin()});
       // At most ~60 frames in memory: beyond, every second one goes (the animation stays even).
       if (frames.size() > 60) {
         std::vector<Frame> kept;
@@ -128,7 +144,8 @@ void register_explore(CLI::App& app) {
         for (int x = 0; x < gw; ++x) g.set(x, y, f.img.get(x, y));
       f.img = std::move(g);
     }
-    if (!frames.empty()) write_gif((fs::path(*out) / "explore.gif").string(), align_frames(frames, c.grid.cell_m), 60);
+    if (!frames.empty())
+      write_gif((fs::path(*out) / "explore.gif").string(), align_frames(frames, c.grid.cell_m), 60);
     frames.clear();
     frames.shrink_to_fit();
 
@@ -143,8 +160,8 @@ void register_explore(CLI::App& app) {
       // true_*: the simulator's ground truth.
       f << "scan,time_s,x,y,yaw_deg,final_x,final_y,final_yaw_deg,true_x,true_y,true_yaw_deg\n";
       for (std::size_t i = 0; i < result.trajectory.size(); ++i) {
-        f << i + 1 << ',' << result.trajectory_t[i] << ',' << result.trajectory[i].x << ',' << result.trajectory[i].y << ','
-          << rad2deg(result.trajectory[i].yaw);
+        f << i + 1 << ',' << result.trajectory_t[i] << ',' << result.trajectory[i].x << ','
+          << result.trajectory[i].y << ',' << rad2deg(result.trajectory[i].yaw);
         for (const auto* v : {&result.final_poses, &result.truth}) {
           if (i < v->size())
             f << ',' << (*v)[i].x << ',' << (*v)[i].y << ',' << rad2deg((*v)[i].yaw);
@@ -156,7 +173,13 @@ void register_explore(CLI::App& app) {
     });
     write_file_atomic((fs::path(*out) / "events.jsonl").string(), [&](std::ostream& f) {
       for (const auto& e : result.events)
-        f << nlohmann::json{{"step", e.step}, {"time_s", e.time_s}, {"mode", e.mode}, {"type", e.type}, {"detail", e.detail}}.dump() << '\n';
+        f << nlohmann::json{{"step", e.step},
+                            {"time_s", e.time_s},
+                            {"mode", e.mode},
+                            {"type", e.type},
+                            {"detail", e.detail}}
+                 .dump()
+          << '\n';
     });
     // Sec. V-A: the merged model against the ground-truth surface.
     const PointCloud merged = merge_model(model, c.evaluation.merge_resolution_m);
@@ -167,7 +190,8 @@ void register_explore(CLI::App& app) {
       const SurfaceDistance surface(w.mesh);
       const ModelErrorResult me = evaluate_model(merged, w, surface, c.evaluation, "model");
       model_error = model_error_json(me, c.evaluation);
-      write_png((fs::path(*out) / "model_error.png").string(), render_error_top_view(merged, me.distances, w, c.evaluation));
+      write_png((fs::path(*out) / "model_error.png").string(),
+                render_error_top_view(merged, me.distances, w, c.evaluation));
     }
     nlohmann::json s;
     s["world"] = *world;
@@ -182,9 +206,10 @@ void register_explore(CLI::App& app) {
     s["path_length_m"] = result.path_length_m;
     s["mission_time_s"] = result.mission_time_s;
     s["compute_s"] = result.compute_s;
-    s["planning"] = {{"decisions", result.decisions},
-                     {"compute_s", result.planning_s},
-                     {"per_decision_ms", result.decisions ? 1e3 * result.planning_s / result.decisions : 0.0}};
+    s["planning"] = {
+        {"decisions", result.decisions},
+        {"compute_s", result.planning_s},
+        {"per_decision_ms", result.decisions ? 1e3 * result.planning_s / result.decisions : 0.0}};
     s["coverage"] = {{"floor", curve.empty() ? 0.0 : curve.back()["floor"].get<double>()},
                      {"walls", cov.wall_coverage()},
                      {"reachable_floor_m2", cov.reachable_floor_m2()},
@@ -197,8 +222,10 @@ void register_explore(CLI::App& app) {
       const std::size_t n = std::min(result.final_poses.size(), result.truth.size());
       double se = 0, sa = 0, worst = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        const double e = std::hypot(result.final_poses[i].x - result.truth[i].x, result.final_poses[i].y - result.truth[i].y);
-        const double a = rad2deg(std::abs(wrap_angle(result.final_poses[i].yaw - result.truth[i].yaw)));
+        const double e = std::hypot(result.final_poses[i].x - result.truth[i].x,
+                                    result.final_poses[i].y - result.truth[i].y);
+        const double a =
+            rad2deg(std::abs(wrap_angle(result.final_poses[i].yaw - result.truth[i].yaw)));
         se += e * e, sa += a * a, worst = std::max(worst, e);
       }
       loc["ate_m"] = n ? std::sqrt(se / n) : 0.0;
@@ -206,30 +233,43 @@ void register_explore(CLI::App& app) {
       loc["max_error_m"] = worst;
       const auto& st = result.localization;
       if (c.explorer.pose_source == "registration")
-        loc["registration"] = {{"images", st.images},         {"accepted", st.accepted},
-                               {"failed", st.failed},         {"no_reference", st.no_reference},
-                               {"loop_edges", st.loop_edges}, {"optimizations", st.optimizations},
+        loc["registration"] = {{"images", st.images},
+                               {"accepted", st.accepted},
+                               {"failed", st.failed},
+                               {"no_reference", st.no_reference},
+                               {"loop_edges", st.loop_edges},
+                               {"optimizations", st.optimizations},
                                {"mean_rms_m", st.accepted ? st.rms_sum_m / st.accepted : 0.0},
-                               {"icp_s", st.icp_s},           {"graph_s", st.graph_s},
+                               {"icp_s", st.icp_s},
+                               {"graph_s", st.graph_s},
                                {"map_rebuilds", result.map_rebuilds}};
       s["localization"] = loc;
     }
     s["regions"] = nlohmann::json::array();
     for (const auto& r : result.regions)
-      s["regions"].push_back({{"type", r.type}, {"spot", {r.spot.x(), r.spot.y()}}, {"no_return_share", r.no_return_share}, {"scans", r.scans}, {"area_m2", r.area_m2}});
+      s["regions"].push_back({{"type", r.type},
+                              {"spot", {r.spot.x(), r.spot.y()}},
+                              {"no_return_share", r.no_return_share},
+                              {"scans", r.scans},
+                              {"area_m2", r.area_m2}});
     s["doors_found"] = find_doors(ex.grid(), c.doors).size();
     s["collisions"] = result.collisions;
     s["leftovers"] = nlohmann::json::array();
-    for (const auto& l : result.leftovers) s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});
+    for (const auto& l : result.leftovers)
+      s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});
     s["coverage_curve"] = curve;
-    write_file_atomic((fs::path(*out) / "summary.json").string(), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
-    std::printf("%s, %s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model error %.2f +- %.2f cm, "
-                "ATE %.3f m, %d collisions -> %s/\n",
-                w.name.c_str(), c.explorer.planner.c_str(), result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
-                result.path_length_m, result.mission_time_s, 100 * s["coverage"]["floor"].get<double>(),
-                100 * cov.wall_coverage(), model_error.is_null() ? 0.0 : 100 * model_error["mean_m"].get<double>(),
-                model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(), s["localization"]["ate_m"].get<double>(),
-                result.collisions, out->c_str());
+    write_file_atomic((fs::path(*out) / "summary.json").string(),
+                      [&](std::ostream& f) { f << s.dump(2) << '\n'; });
+    std::printf(
+        "%s, %s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model "
+        "error %.2f +- %.2f cm, "
+        "ATE %.3f m, %d collisions -> %s/\n",
+        w.name.c_str(), c.explorer.planner.c_str(), result.finished ? "finished" : "NOT finished",
+        result.finish_reason.c_str(), result.scans, result.path_length_m, result.mission_time_s,
+        100 * s["coverage"]["floor"].get<double>(), 100 * cov.wall_coverage(),
+        model_error.is_null() ? 0.0 : 100 * model_error["mean_m"].get<double>(),
+        model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(),
+        s["localization"]["ate_m"].get<double>(), result.collisions, out->c_str());
   });
 }
 

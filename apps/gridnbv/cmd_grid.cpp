@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "grid_job.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
-#include "grid_job.hpp"
 
 namespace gridnbv::cli {
 
@@ -31,15 +31,18 @@ std::vector<Iso3> read_poses(const std::string& path) {
       try {
         std::size_t used = 0;
         v.push_back(std::stod(tok, &used));
-        if (tok.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(v.back())) numbers = false;
+        if (tok.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(v.back()))
+          numbers = false;
       } catch (const std::exception&) {
         numbers = false;
       }
     }
     if (!numbers && poses.empty() && n == 1) continue;  // header
     if (!numbers || v.size() != 6)
-      throw Error(path, "line " + std::to_string(n) + ": expected x,y,z,roll_deg,pitch_deg,yaw_deg");
-    poses.push_back(iso3_from_xyzrpy(v[0], v[1], v[2], deg2rad(v[3]), deg2rad(v[4]), deg2rad(v[5])));
+      throw Error(path,
+                  "line " + std::to_string(n) + ": expected x,y,z,roll_deg,pitch_deg,yaw_deg");
+    poses.push_back(
+        iso3_from_xyzrpy(v[0], v[1], v[2], deg2rad(v[3]), deg2rad(v[4]), deg2rad(v[5])));
   }
   return poses;
 }
@@ -47,12 +50,16 @@ std::vector<Iso3> read_poses(const std::string& path) {
 }  // namespace
 
 void register_grid(CLI::App& app) {
-  auto* cmd = app.add_subcommand("grid", "build the navigation grid from recorded clouds and write its layers, PNG and ROS map");
+  auto* cmd = app.add_subcommand(
+      "grid",
+      "build the navigation grid from recorded clouds and write its layers, PNG and ROS map");
   auto clouds = std::make_shared<std::vector<std::string>>();
   auto poses = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto config = std::make_shared<std::string>();
-  cmd->add_option("--cloud", *clouds, "point clouds (.ply, .pcd), in the world frame unless --poses")->required();
+  cmd->add_option("--cloud", *clouds,
+                  "point clouds (.ply, .pcd), in the world frame unless --poses")
+      ->required();
   cmd->add_option("--poses", *poses, "CSV, one row per cloud: x,y,z,roll_deg,pitch_deg,yaw_deg");
   cmd->add_option("--out", *out, "output folder")->required();
   cmd->add_option("--config", *config, "YAML config file");
@@ -62,7 +69,8 @@ void register_grid(CLI::App& app) {
     if (!poses->empty()) {
       T = read_poses(*poses);
       if (T.size() != clouds->size())
-        throw Error(*poses, std::to_string(T.size()) + " poses for " + std::to_string(clouds->size()) + " clouds");
+        throw Error(*poses, std::to_string(T.size()) + " poses for " +
+                                std::to_string(clouds->size()) + " clouds");
     }
     std::vector<PointCloud> world;
     for (std::size_t i = 0; i < clouds->size(); ++i) {

@@ -1,8 +1,7 @@
 // gridnbv register: one ICP registration of two point clouds (Sec. I), as JSON: the transform
 // T_target_source, whether it converged and was accepted, and why not.
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
@@ -17,23 +16,29 @@ namespace {
 Iso3 parse_init(const std::string& text) {
   const std::vector<double> v = parse_numbers(text, "--init", "x,y,z,yaw_deg");
   if (v.size() == 4) return iso3_from_xyzrpy(v[0], v[1], v[2], 0, 0, deg2rad(v[3]));
-  if (v.size() == 6) return iso3_from_xyzrpy(v[0], v[1], v[2], deg2rad(v[3]), deg2rad(v[4]), deg2rad(v[5]));
+  if (v.size() == 6)
+    return iso3_from_xyzrpy(v[0], v[1], v[2], deg2rad(v[3]), deg2rad(v[4]), deg2rad(v[5]));
   throw Error("--init", "'" + text + "' is not x,y,z,yaw_deg or x,y,z,roll_deg,pitch_deg,yaw_deg");
 }
 
 }  // namespace
 
 void register_register(CLI::App& app) {
-  auto* cmd = app.add_subcommand("register", "register a source cloud to a target cloud by ICP (Sec. I); prints JSON");
+  auto* cmd = app.add_subcommand(
+      "register", "register a source cloud to a target cloud by ICP (Sec. I); prints JSON");
   auto source = std::make_shared<std::string>();
   auto target = std::make_shared<std::string>();
   auto init = std::make_shared<std::string>();
   auto config = std::make_shared<std::string>();
   auto method = std::make_shared<std::string>();
-  cmd->add_option("--source", *source, "the cloud to move (PLY or PCD, compressed PCD included)")->required();
+  cmd->add_option("--source", *source, "the cloud to move (PLY or PCD, compressed PCD included)")
+      ->required();
   cmd->add_option("--target", *target, "the reference cloud")->required();
-  cmd->add_option("--init", *init, "initial T_target_source: x,y,z,yaw_deg (or x,y,z,roll,pitch,yaw in deg); default identity");
-  cmd->add_option("--method", *method, "point_to_plane or point_to_point (default: registration.method)");
+  cmd->add_option(
+      "--init", *init,
+      "initial T_target_source: x,y,z,yaw_deg (or x,y,z,roll,pitch,yaw in deg); default identity");
+  cmd->add_option("--method", *method,
+                  "point_to_plane or point_to_point (default: registration.method)");
   cmd->add_option("--config", *config, "YAML config file (its registration section is used)");
   cmd->callback([=] {
     Config c = config->empty() ? Config{} : load_config(*config);
@@ -50,7 +55,8 @@ void register_register(CLI::App& app) {
     if (src.cloud.empty()) throw Error(*source, "the cloud has no points");
     if (dst.cloud.empty()) throw Error(*target, "the cloud has no points");
     const IcpSettings& s = c.registration.icp;
-    const ScanFeatures fs(src.cloud, s, ScanFeatures::Role::kSource), ft(dst.cloud, s, ScanFeatures::Role::kTarget);
+    const ScanFeatures fs(src.cloud, s, ScanFeatures::Role::kSource),
+        ft(dst.cloud, s, ScanFeatures::Role::kTarget);
     const IcpResult r = register_scans(fs, ft, T0, s);
     nlohmann::json j;
     j["source"] = *source;
@@ -58,7 +64,8 @@ void register_register(CLI::App& app) {
     j["method"] = s.method;
     j["T_target_source"] = nlohmann::json::array();
     for (int row = 0; row < 4; ++row)
-      j["T_target_source"].push_back({r.T_target_source(row, 0), r.T_target_source(row, 1), r.T_target_source(row, 2), r.T_target_source(row, 3)});
+      j["T_target_source"].push_back({r.T_target_source(row, 0), r.T_target_source(row, 1),
+                                      r.T_target_source(row, 2), r.T_target_source(row, 3)});
     const Vec3 t = r.T_target_source.translation();
     const Vec3 rpy = r.T_target_source.linear().eulerAngles(2, 1, 0);
     j["translation_m"] = {t.x(), t.y(), t.z()};
@@ -72,8 +79,11 @@ void register_register(CLI::App& app) {
     j["rms_m"] = r.rms_m;
     j["constraint"] = r.constraint;
     j["weak_directions"] = r.weak_directions;
-    j["points"] = {{"source", src.cloud.size()}, {"target", dst.cloud.size()}, {"source_sample", fs.sample().size()},
-                   {"source_silhouettes", fs.silhouettes().size()}, {"target_thinned", ft.points().size()}};
+    j["points"] = {{"source", src.cloud.size()},
+                   {"target", dst.cloud.size()},
+                   {"source_sample", fs.sample().size()},
+                   {"source_silhouettes", fs.silhouettes().size()},
+                   {"target_thinned", ft.points().size()}};
     j["information"] = nlohmann::json::array();
     for (int row = 0; row < 6; ++row) {
       nlohmann::json rr = nlohmann::json::array();

@@ -5,15 +5,18 @@
 namespace gridnbv::cli {
 
 void register_scan(CLI::App& app) {
-  auto* cmd = app.add_subcommand("scan", "take one simulated RoSi depth image (64,800 beams) of a world");
+  auto* cmd =
+      app.add_subcommand("scan", "take one simulated RoSi depth image (64,800 beams) of a world");
   auto o = std::make_shared<CommonOptions>();
   auto job = std::make_shared<ScanJob>();
   auto pose = std::make_shared<std::string>();
-  cmd->add_option("--world", job->world, "builtin:lab, builtin:clinic, or a world file")->capture_default_str();
+  cmd->add_option("--world", job->world, "builtin:lab, builtin:clinic, or a world file")
+      ->capture_default_str();
   cmd->add_option("--pose", *pose, "robot pose x,y,yaw_deg (default: the world's start)");
   cmd->add_option("--out", job->out, "write the cloud: .ply or .pcd");
   cmd->add_option("--format", job->format, "ascii, binary or binary_compressed (PCD)");
-  cmd->add_option("--frame", job->frame, "frame of the written points: world or sensor")->capture_default_str();
+  cmd->add_option("--frame", job->frame, "frame of the written points: world or sensor")
+      ->capture_default_str();
   cmd->add_option("--seed", job->seed, "range-noise seed")->capture_default_str();
   cmd->add_option("--top-view", job->top_view, "write a PNG top view of the scan");
   add_world_options(*cmd, *o);

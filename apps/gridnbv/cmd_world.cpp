@@ -1,7 +1,6 @@
 // gridnbv world: load a world, print what is known of it, export its mesh.
-#include <nlohmann/json.hpp>
-
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "common.hpp"
 #include "gridnbv/io/mesh_io.hpp"
@@ -14,11 +13,14 @@ nlohmann::json world_json(const World& w) {
   const Bounds3 b = w.bounds();
   nlohmann::json j;
   j["name"] = w.name;
-  j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
+  j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}},
+                 {"max", {b.max.x(), b.max.y(), b.max.z()}}};
   j["triangles"] = w.mesh.num_triangles();
-  j["floor_area_m2"] = std::isfinite(w.floor_area_m2) ? nlohmann::json(w.floor_area_m2) : nlohmann::json();
+  j["floor_area_m2"] =
+      std::isfinite(w.floor_area_m2) ? nlohmann::json(w.floor_area_m2) : nlohmann::json();
   j["rooms"] = nlohmann::json::array();
-  for (const auto& r : w.rooms) j["rooms"].push_back({{"name", r.name}, {"type", r.type}, {"area_m2", r.area_m2()}});
+  for (const auto& r : w.rooms)
+    j["rooms"].push_back({{"name", r.name}, {"type", r.type}, {"area_m2", r.area_m2()}});
   j["doors"] = nlohmann::json::array();
   for (const auto& d : w.doors)
     j["doors"].push_back({{"center", {d.center.x(), d.center.y()}},
@@ -26,7 +28,8 @@ nlohmann::json world_json(const World& w) {
                           {"width_m", d.width_m},
                           {"height_m", d.height_m},
                           {"has_lintel", d.has_lintel}});
-  if (w.start) j["start"] = {{"x", w.start->x}, {"y", w.start->y}, {"yaw_deg", rad2deg(w.start->yaw)}};
+  if (w.start)
+    j["start"] = {{"x", w.start->x}, {"y", w.start->y}, {"yaw_deg", rad2deg(w.start->yaw)}};
   j["notes"] = w.notes;
   return j;
 }
@@ -35,8 +38,9 @@ void print_info(const World& w) {
   const Bounds3 b = w.bounds();
   const Vec3 s = b.size();
   std::printf("world       %s\n", w.name.c_str());
-  std::printf("bounds      x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)\n",
-              b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), s.x(), s.y(), s.z());
+  std::printf(
+      "bounds      x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)\n",
+      b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), s.x(), s.y(), s.z());
   std::printf("triangles   %zu\n", w.mesh.num_triangles());
   if (std::isfinite(w.floor_area_m2))
     std::printf("floor area  %.1f m2\n", w.floor_area_m2);
@@ -48,23 +52,27 @@ void print_info(const World& w) {
   std::printf("doors       %zu\n", w.doors.size());
   for (const auto& d : w.doors)
     std::printf("  at (%.2f, %.2f)  width %.2f m  %s\n", d.center.x(), d.center.y(), d.width_m,
-                d.has_lintel ? ("lintel at " + std::to_string(d.height_m).substr(0, 4) + " m").c_str()
-                             : "no lintel");
+                d.has_lintel
+                    ? ("lintel at " + std::to_string(d.height_m).substr(0, 4) + " m").c_str()
+                    : "no lintel");
   if (w.start)
-    std::printf("start       (%.2f, %.2f) yaw %.1f deg\n", w.start->x, w.start->y, rad2deg(w.start->yaw));
+    std::printf("start       (%.2f, %.2f) yaw %.1f deg\n", w.start->x, w.start->y,
+                rad2deg(w.start->yaw));
   for (const auto& n : w.notes) std::printf("note        %s\n", n.c_str());
 }
 
 }  // namespace
 
 void register_world(CLI::App& app) {
-  auto* cmd = app.add_subcommand("world", "load a world; print its bounds, floor area, rooms and doors; export its mesh");
+  auto* cmd = app.add_subcommand(
+      "world", "load a world; print its bounds, floor area, rooms and doors; export its mesh");
   auto o = std::make_shared<CommonOptions>();
   auto spec = std::make_shared<std::string>("builtin:lab");
   auto out = std::make_shared<std::string>();
   auto info = std::make_shared<bool>(false);
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("--world", *spec, "builtin:lab, builtin:clinic, or a world file (docs/world-format.md)")
+  cmd->add_option("--world", *spec,
+                  "builtin:lab, builtin:clinic, or a world file (docs/world-format.md)")
       ->capture_default_str();
   cmd->add_flag("--info", *info, "print bounds, floor area, rooms and doors");
   cmd->add_flag("--json", *json, "print the information as JSON");

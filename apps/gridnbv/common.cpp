@@ -13,7 +13,8 @@ void add_world_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--meters-per-pixel", o.meters_per_pixel, "scale of a floor-plan bitmap");
   app.add_option("--unit-scale", o.unit_scale, "scale of mesh coordinates (0.001: mm)");
   app.add_option("--up-axis", o.up_axis, "up axis of mesh files: z or y");
-  app.add_option("--model-path", o.model_paths, "folder for model:// URIs of SDF worlds (repeatable)");
+  app.add_option("--model-path", o.model_paths,
+                 "folder for model:// URIs of SDF worlds (repeatable)");
 }
 
 Config make_config(const CommonOptions& o) {
@@ -30,7 +31,8 @@ World load_world_for_cli(const std::string& spec, const Config& c) {
   return load_world(spec, c.world_load());
 }
 
-std::vector<double> parse_numbers(const std::string& text, const std::string& option, const std::string& form) {
+std::vector<double> parse_numbers(const std::string& text, const std::string& option,
+                                  const std::string& form) {
   std::stringstream ss(text);
   std::string tok;
   std::vector<double> v;

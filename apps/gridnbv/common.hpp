@@ -1,9 +1,8 @@
 #pragma once
 // Options shared by the subcommands of the gridnbv CLI.
 #include <CLI/CLI.hpp>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "gridnbv/config/config.hpp"
 #include "gridnbv/eval/model_error.hpp"
@@ -27,7 +26,8 @@ Config make_config(const CommonOptions& o);
 nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
 World load_world_for_cli(const std::string& spec, const Config& c);
 // A comma-separated list of finite numbers; Error(option, "... is not <form>") otherwise.
-std::vector<double> parse_numbers(const std::string& text, const std::string& option, const std::string& form);
+std::vector<double> parse_numbers(const std::string& text, const std::string& option,
+                                  const std::string& form);
 // The last non-empty line of a text file (a failed process's error), or "no output".
 std::string last_line_of(const std::string& path);
 // "x,y,yaw_deg" -> Pose2 (yaw in degrees on the command line).

@@ -1,10 +1,9 @@
 #include "grid_job.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/grid/grid_export.hpp"
@@ -13,14 +12,16 @@
 
 namespace gridnbv::cli {
 
-GridProducts write_grid_products(const std::vector<PointCloud>& clouds, const Config& c, const std::string& dir) {
+GridProducts write_grid_products(const std::vector<PointCloud>& clouds, const Config& c,
+                                 const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error(dir, "cannot create folder: " + ec.message());
   GridProducts out{NavGrid(c.grid), {}};
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& pc : clouds) out.grid.insert(pc);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (out.grid.empty()) throw Error(dir, "the clouds hold no returned points: no grid to build");
   out.doors = find_doors(out.grid, c.doors);
   const RegionMap regions = segment_regions(out.grid, out.doors);
@@ -33,15 +34,21 @@ GridProducts write_grid_products(const std::vector<PointCloud>& clouds, const Co
   j["cell_m"] = out.grid.cell_m();
   j["origin"] = {out.grid.origin().x(), out.grid.origin().y()};
   j["size_cells"] = {out.grid.width(), out.grid.height()};
-  j["explored_m2"] = static_cast<double>(out.grid.count(kExplored)) * out.grid.cell_m() * out.grid.cell_m();
+  j["explored_m2"] =
+      static_cast<double>(out.grid.count(kExplored)) * out.grid.cell_m() * out.grid.cell_m();
   j["doors"] = nlohmann::json::array();
   for (const auto& d : out.doors)
-    j["doors"].push_back({{"center", {d.center.x(), d.center.y()}}, {"normal", {d.normal.x(), d.normal.y()}},
-                          {"width_m", d.width_m}, {"has_lintel", d.has_lintel},
+    j["doors"].push_back({{"center", {d.center.x(), d.center.y()}},
+                          {"normal", {d.normal.x(), d.normal.y()}},
+                          {"width_m", d.width_m},
+                          {"has_lintel", d.has_lintel},
                           {"side_explored", {d.side_explored[0], d.side_explored[1]}}});
   j["regions"] = nlohmann::json::array();
   for (const auto& r : regions.regions)
-    j["regions"].push_back({{"id", r.id}, {"area_m2", r.area_m2}, {"centroid", {r.centroid.x(), r.centroid.y()}}, {"doors", r.doors}});
+    j["regions"].push_back({{"id", r.id},
+                            {"area_m2", r.area_m2},
+                            {"centroid", {r.centroid.x(), r.centroid.y()}},
+                            {"doors", r.doors}});
   std::size_t beams = 0, missing = 0;
   bool has_returned = true;
   for (const auto& pc : clouds) {
@@ -55,10 +62,12 @@ GridProducts write_grid_products(const std::vector<PointCloud>& clouds, const Co
     j["region_type"] = share > c.regions.floor_no_return_share ? "floor" : "room";
   }
   write_file_atomic(dir + "/grid.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
-  std::printf("grid of %zu clouds: %d x %d cells at %.3f m, %.1f m2 explored, %zu doors, %zu regions%s, %.1f ms\n",
-              clouds.size(), out.grid.width(), out.grid.height(), out.grid.cell_m(), j["explored_m2"].get<double>(),
-              out.doors.size(), regions.regions.size(),
-              j.contains("region_type") ? (", a " + j["region_type"].get<std::string>()).c_str() : "", ms);
+  std::printf(
+      "grid of %zu clouds: %d x %d cells at %.3f m, %.1f m2 explored, %zu doors, %zu regions%s, "
+      "%.1f ms\n",
+      clouds.size(), out.grid.width(), out.grid.height(), out.grid.cell_m(),
+      j["explored_m2"].get<double>(), out.doors.size(), regions.regions.size(),
+      j.contains("region_type") ? (", a " + j["region_type"].get<std::string>()).c_str() : "", ms);
   return out;
 }
 

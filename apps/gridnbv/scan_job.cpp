@@ -23,8 +23,10 @@ DepthImage run_scan_job(const ScanJob& job, const Config& c) {
   const RosiScanner scanner(c.scanner);
   const auto t0 = std::chrono::steady_clock::now();
   DepthImage img = scanner.scan(caster, scanner.sensor_pose(pose, w.floor_z_m), job.seed);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (!job.out.empty()) write_cloud(job.out, job.frame == "world" ? img.world_cloud() : img.cloud, job.format);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!job.out.empty())
+    write_cloud(job.out, job.frame == "world" ? img.world_cloud() : img.cloud, job.format);
   if (!job.top_view.empty()) {
     TopView tv(w.bounds(), 0.03);
     tv.draw_world(w);
@@ -33,9 +35,11 @@ DepthImage run_scan_job(const ScanJob& job, const Config& c) {
     tv.draw_pose(pose, {220, 0, 0});
     write_png(job.top_view, tv.img);
   }
-  std::printf("scan of %s from (%.2f, %.2f, %.1f deg): %zu beams, %zu returns, %.1f%% no-returns, %.1f ms\n",
-              w.name.c_str(), pose.x, pose.y, rad2deg(pose.yaw), img.cloud.size(),
-              img.cloud.count_returns(), 100.0 * img.no_return_share(), ms);
+  std::printf(
+      "scan of %s from (%.2f, %.2f, %.1f deg): %zu beams, %zu returns, %.1f%% no-returns, %.1f "
+      "ms\n",
+      w.name.c_str(), pose.x, pose.y, rad2deg(pose.yaw), img.cloud.size(),
+      img.cloud.count_returns(), 100.0 * img.no_return_share(), ms);
   return img;
 }
 

@@ -12,10 +12,10 @@ struct ScanJob {
   std::string world = "builtin:lab";
   std::optional<Pose2> pose;  // default: the world's start
   std::uint64_t seed = 1;
-  std::string out;            // .ply or .pcd; empty: none
-  std::string format;         // see write_cloud
+  std::string out;              // .ply or .pcd; empty: none
+  std::string format;           // see write_cloud
   std::string frame = "world";  // world or sensor
-  std::string top_view;       // .png; empty: none
+  std::string top_view;         // .png; empty: none
 };
 
 // Runs the job and prints one summary line; throws Error on bad input.

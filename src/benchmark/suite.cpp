@@ -24,7 +24,8 @@ YAML::Node merge_config(const YAML::Node& a, const YAML::Node& b) {
   for (const auto& sec : b) {
     const std::string name = sec.first.as<std::string>();
     if (sec.second.IsMap() && out[name] && out[name].IsMap())
-      for (const auto& kv : sec.second) out[name][kv.first.as<std::string>()] = YAML::Clone(kv.second);
+      for (const auto& kv : sec.second)
+        out[name][kv.first.as<std::string>()] = YAML::Clone(kv.second);
     else
       out[name] = YAML::Clone(sec.second);
   }
@@ -44,18 +45,22 @@ Suite load_suite(const std::string& path, const std::string& data_dir) {
   const yamlu::Reader r{path};
   const YAML::Node root = yamlu::load_file(path);
   r.require_map(root, "");
-  r.check_keys(root, {"gridnbv_suite", "name", "planners", "seeds", "timeout_s", "config", "worlds"}, "");
+  r.check_keys(root,
+               {"gridnbv_suite", "name", "planners", "seeds", "timeout_s", "config", "worlds"}, "");
   if (!root["gridnbv_suite"] || r.to_int(root["gridnbv_suite"], "gridnbv_suite") != 1)
     r.fail("gridnbv_suite", "must be 1 (the format version)");
   Suite s;
-  s.name = root["name"] ? r.to_string(root["name"], "name") : std::filesystem::path(path).stem().string();
+  s.name = root["name"] ? r.to_string(root["name"], "name")
+                        : std::filesystem::path(path).stem().string();
   if (root["planners"]) {
-    if (!root["planners"].IsSequence() || root["planners"].size() == 0) r.fail("planners", "expected a non-empty list");
+    if (!root["planners"].IsSequence() || root["planners"].size() == 0)
+      r.fail("planners", "expected a non-empty list");
     s.planners.clear();
     for (std::size_t i = 0; i < root["planners"].size(); ++i) {
       const std::string p = r.to_string(root["planners"][i], yamlu::Reader::index("planners", i));
       if (p != "strand" && p != "frontier" && p != "volumetric")
-        r.fail(yamlu::Reader::index("planners", i), "'" + p + "' is no planner (strand, frontier, volumetric)");
+        r.fail(yamlu::Reader::index("planners", i),
+               "'" + p + "' is no planner (strand, frontier, volumetric)");
       s.planners.push_back(p);
     }
   }
@@ -66,7 +71,8 @@ Suite load_suite(const std::string& path, const std::string& data_dir) {
   const YAML::Node base = root["config"];
   if (base && !base.IsMap()) r.fail("config", "expected a mapping of config sections");
   const YAML::Node worlds = root["worlds"];
-  if (!worlds || !worlds.IsSequence() || worlds.size() == 0) r.fail("worlds", "expected a non-empty list");
+  if (!worlds || !worlds.IsSequence() || worlds.size() == 0)
+    r.fail("worlds", "expected a non-empty list");
   std::set<std::string> names;
   for (std::size_t i = 0; i < worlds.size(); ++i) {
     const std::string where = yamlu::Reader::index("worlds", i);
@@ -76,17 +82,27 @@ Suite load_suite(const std::string& path, const std::string& data_dir) {
     if (!w["world"]) r.fail(where, "missing key 'world'");
     SuiteWorld sw;
     sw.spec = r.to_string(w["world"], yamlu::Reader::join(where, "world"));
-    sw.name = w["name"] ? r.to_string(w["name"], yamlu::Reader::join(where, "name")) : std::filesystem::path(sw.spec).stem().string();
+    sw.name = w["name"] ? r.to_string(w["name"], yamlu::Reader::join(where, "name"))
+                        : std::filesystem::path(sw.spec).stem().string();
     if (sw.name.empty() || sw.name.find_first_of("/\\ ,") != std::string::npos)
-      r.fail(yamlu::Reader::join(where, "name"), "'" + sw.name + "' must be a plain folder name (no spaces, commas or slashes)");
-    if (!names.insert(sw.name).second) r.fail(yamlu::Reader::join(where, "name"), "'" + sw.name + "' is used twice");
-    if (w["meters_per_pixel"]) sw.meters_per_pixel = r.to_double(w["meters_per_pixel"], yamlu::Reader::join(where, "meters_per_pixel"));
-    if (sw.meters_per_pixel < 0) r.fail(yamlu::Reader::join(where, "meters_per_pixel"), "must be >= 0");
-    sw.timeout_s = w["timeout_s"] ? r.to_double(w["timeout_s"], yamlu::Reader::join(where, "timeout_s")) : s.timeout_s;
+      r.fail(yamlu::Reader::join(where, "name"),
+             "'" + sw.name + "' must be a plain folder name (no spaces, commas or slashes)");
+    if (!names.insert(sw.name).second)
+      r.fail(yamlu::Reader::join(where, "name"), "'" + sw.name + "' is used twice");
+    if (w["meters_per_pixel"])
+      sw.meters_per_pixel =
+          r.to_double(w["meters_per_pixel"], yamlu::Reader::join(where, "meters_per_pixel"));
+    if (sw.meters_per_pixel < 0)
+      r.fail(yamlu::Reader::join(where, "meters_per_pixel"), "must be >= 0");
+    sw.timeout_s = w["timeout_s"]
+                       ? r.to_double(w["timeout_s"], yamlu::Reader::join(where, "timeout_s"))
+                       : s.timeout_s;
     if (!(sw.timeout_s > 0)) r.fail(yamlu::Reader::join(where, "timeout_s"), "must be > 0");
-    if (w["config"] && !w["config"].IsMap()) r.fail(yamlu::Reader::join(where, "config"), "expected a mapping of config sections");
+    if (w["config"] && !w["config"].IsMap())
+      r.fail(yamlu::Reader::join(where, "config"), "expected a mapping of config sections");
     sw.config_yaml = to_yaml(merge_config(base, w["config"]));
-    if (!sw.config_yaml.empty()) parse_config(sw.config_yaml, path + ": " + where + ".config");  // errors now, not per run
+    if (!sw.config_yaml.empty())
+      parse_config(sw.config_yaml, path + ": " + where + ".config");  // errors now, not per run
     if (sw.spec.rfind("data:", 0) == 0) {
       const auto file = std::filesystem::path(data_dir) / sw.spec.substr(5);
       sw.spec = file.string();
@@ -106,22 +122,26 @@ CurveFigures curve_figures(const nlohmann::json& summary) {
   for (const auto& p : summary["coverage_curve"]) {
     const double floor = p.value("floor", 0.0);
     if (!f.scans_to_90 && floor >= 0.90)
-      f.scans_to_90 = p.value("scan", 0.0), f.t90_s = p.value("time_s", 0.0), f.path_to_90_m = p.value("path_m", 0.0);
+      f.scans_to_90 = p.value("scan", 0.0), f.t90_s = p.value("time_s", 0.0),
+      f.path_to_90_m = p.value("path_m", 0.0);
     if (!f.scans_to_95 && floor >= 0.95)
-      f.scans_to_95 = p.value("scan", 0.0), f.t95_s = p.value("time_s", 0.0), f.path_to_95_m = p.value("path_m", 0.0);
+      f.scans_to_95 = p.value("scan", 0.0), f.t95_s = p.value("time_s", 0.0),
+      f.path_to_95_m = p.value("path_m", 0.0);
   }
   return f;
 }
 
 std::vector<std::pair<std::string, nlohmann::json>> flatten_scalars(const nlohmann::json& j) {
   std::vector<std::pair<std::string, nlohmann::json>> out;
-  std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& n, const std::string& name) {
-    if (n.is_object()) {
-      for (auto it = n.begin(); it != n.end(); ++it) walk(it.value(), name.empty() ? it.key() : name + "." + it.key());
-    } else if (!n.is_array()) {
-      out.emplace_back(name, n);
-    }
-  };
+  std::function<void(const nlohmann::json&, const std::string&)> walk =
+      [&](const nlohmann::json& n, const std::string& name) {
+        if (n.is_object()) {
+          for (auto it = n.begin(); it != n.end(); ++it)
+            walk(it.value(), name.empty() ? it.key() : name + "." + it.key());
+        } else if (!n.is_array()) {
+          out.emplace_back(name, n);
+        }
+      };
   walk(j, "");
   return out;
 }
@@ -154,8 +174,10 @@ std::string opt(const std::optional<double>& v) { return v ? fmt(*v, 8) : ""; }
 }  // namespace
 
 std::string results_csv(const std::vector<RunRecord>& runs) {
-  const std::vector<std::string> fixed = {"world", "planner", "seed", "status", "reason", "start_x", "start_y", "start_yaw_deg",
-                                          "wall_s", "scans_to_90", "scans_to_95", "t90_s", "t95_s", "path_to_90_m", "path_to_95_m"};
+  const std::vector<std::string> fixed = {"world",  "planner",      "seed",        "status",
+                                          "reason", "start_x",      "start_y",     "start_yaw_deg",
+                                          "wall_s", "scans_to_90",  "scans_to_95", "t90_s",
+                                          "t95_s",  "path_to_90_m", "path_to_95_m"};
   std::vector<std::string> keys;  // summary scalars, in order of first appearance
   std::set<std::string> have(fixed.begin(), fixed.end());
   for (const auto& r : runs)
@@ -167,9 +189,10 @@ std::string results_csv(const std::vector<RunRecord>& runs) {
   o << '\n';
   for (const auto& r : runs) {
     const CurveFigures f = curve_figures(r.summary);
-    o << csv_field(r.world) << ',' << r.planner << ',' << r.seed << ',' << r.status << ',' << csv_field(r.reason) << ','
-      << fmt(r.start.x, 8) << ',' << fmt(r.start.y, 8) << ',' << fmt(rad2deg(r.start.yaw), 6) << ',' << fmt(r.wall_s, 5) << ','
-      << opt(f.scans_to_90) << ',' << opt(f.scans_to_95) << ',' << opt(f.t90_s) << ',' << opt(f.t95_s) << ','
+    o << csv_field(r.world) << ',' << r.planner << ',' << r.seed << ',' << r.status << ','
+      << csv_field(r.reason) << ',' << fmt(r.start.x, 8) << ',' << fmt(r.start.y, 8) << ','
+      << fmt(rad2deg(r.start.yaw), 6) << ',' << fmt(r.wall_s, 5) << ',' << opt(f.scans_to_90) << ','
+      << opt(f.scans_to_95) << ',' << opt(f.t90_s) << ',' << opt(f.t95_s) << ','
       << opt(f.path_to_90_m) << ',' << opt(f.path_to_95_m);
     std::map<std::string, nlohmann::json> vals;
     for (auto& [k, v] : flatten_scalars(r.summary)) vals[k] = v;
@@ -185,8 +208,9 @@ std::string curves_csv(const std::vector<RunRecord>& runs) {
   for (const auto& r : runs) {
     if (r.status != "ok" || !r.summary.contains("coverage_curve")) continue;
     for (const auto& p : r.summary["coverage_curve"])
-      o << csv_field(r.world) << ',' << r.planner << ',' << r.seed << ',' << p.value("scan", 0) << ',' << fmt(p.value("time_s", 0.0), 8)
-        << ',' << fmt(p.value("path_m", 0.0), 8) << ',' << fmt(p.value("floor", 0.0), 6) << ',' << fmt(p.value("walls", 0.0), 6) << '\n';
+      o << csv_field(r.world) << ',' << r.planner << ',' << r.seed << ',' << p.value("scan", 0)
+        << ',' << fmt(p.value("time_s", 0.0), 8) << ',' << fmt(p.value("path_m", 0.0), 8) << ','
+        << fmt(p.value("floor", 0.0), 6) << ',' << fmt(p.value("walls", 0.0), 6) << '\n';
   }
   return o.str();
 }
@@ -265,7 +289,8 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
   };
   std::ostringstream o;
   o << "### " << world << "\n\n";
-  o << "Median [min, max] over the seeds; in brackets after it, the median's ratio to strand's.\n\n";
+  o << "Median [min, max] over the seeds; in brackets after it, the median's ratio to "
+       "strand's.\n\n";
   o << "| figure |";
   for (const auto& p : planners) o << ' ' << p << " |";
   o << "\n|---|";
@@ -296,10 +321,11 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
       }
       const double med = median(v);
       if (p == "strand") strand_median[m.label] = med;
-      o << ' ' << cell(med, m.prec) << " [" << cell(*std::min_element(v.begin(), v.end()), m.prec) << ", "
-        << cell(*std::max_element(v.begin(), v.end()), m.prec) << "]";
+      o << ' ' << cell(med, m.prec) << " [" << cell(*std::min_element(v.begin(), v.end()), m.prec)
+        << ", " << cell(*std::max_element(v.begin(), v.end()), m.prec) << "]";
       const auto s = strand_median.find(m.label);
-      if (p != "strand" && s != strand_median.end() && std::isfinite(s->second) && s->second > 0 && std::isfinite(med))
+      if (p != "strand" && s != strand_median.end() && std::isfinite(s->second) && s->second > 0 &&
+          std::isfinite(med))
         o << " (" << cell(med / s->second, 2) << "x)";
       o << " |";
     }
@@ -313,24 +339,31 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
         if (const auto x = m.get(r)) v.push_back(*x);
     return median(v);
   };
-  auto has = [&](const char* p) { return std::find(planners.begin(), planners.end(), p) != planners.end(); };
+  auto has = [&](const char* p) {
+    return std::find(planners.begin(), planners.end(), p) != planners.end();
+  };
   if (has("strand") && has("frontier")) {
     o << "\nGoals (strand's median against frontier's):\n\n";
     auto ratio_goal = [&](const Metric& m, double limit) {
       const double a = med_of("strand", m), b = med_of("frontier", m);
       const bool known = std::isfinite(a) && std::isfinite(b) && b > 0;
-      o << "- " << m.label << ": strand / frontier = " << (known ? cell(a / b, 2) : std::string(std::isinf(a) ? "never reached by strand" : "n/a"))
-        << " (goal <= " << cell(limit, 1) << "): " << (known && a / b <= limit ? "met" : std::isfinite(a) && std::isinf(b) ? "met (frontier never got there)" : "NOT met") << "\n";
+      o << "- " << m.label << ": strand / frontier = "
+        << (known ? cell(a / b, 2) : std::string(std::isinf(a) ? "never reached by strand" : "n/a"))
+        << " (goal <= " << cell(limit, 1) << "): "
+        << (known && a / b <= limit             ? "met"
+            : std::isfinite(a) && std::isinf(b) ? "met (frontier never got there)"
+                                                : "NOT met")
+        << "\n";
     };
     ratio_goal(metrics[1], 0.8);
     ratio_goal(metrics[2], 0.9);
     const double ws = med_of("strand", metrics[5]), wf = med_of("frontier", metrics[5]);
-    o << "- final wall coverage: strand " << cell(ws, 1) << " %, frontier " << cell(wf, 1) << " % (goal: strand >= frontier): "
-      << (ws >= wf ? "met" : "NOT met") << "\n";
+    o << "- final wall coverage: strand " << cell(ws, 1) << " %, frontier " << cell(wf, 1)
+      << " % (goal: strand >= frontier): " << (ws >= wf ? "met" : "NOT met") << "\n";
     if (has("volumetric")) {
       const double ps = med_of("strand", metrics[9]), pv = med_of("volumetric", metrics[9]);
-      o << "- planning per decision: strand " << cell(ps, 1) << " ms, volumetric " << cell(pv, 1) << " ms (goal: below volumetric's): "
-        << (ps < pv ? "met" : "NOT met") << "\n";
+      o << "- planning per decision: strand " << cell(ps, 1) << " ms, volumetric " << cell(pv, 1)
+        << " ms (goal: below volumetric's): " << (ps < pv ? "met" : "NOT met") << "\n";
     }
     o << '\n';
   }

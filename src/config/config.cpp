@@ -32,14 +32,16 @@ void fields(RosiSettings& s, V& v) {
 
 template <class V>
 void fields(FloorPlanSettings& s, V& v) {
-  v("meters_per_pixel", s.meters_per_pixel, "scale of plain bitmaps (required for them; ROS maps carry their own)");
+  v("meters_per_pixel", s.meters_per_pixel,
+    "scale of plain bitmaps (required for them; ROS maps carry their own)");
   v("wall_height_m", s.wall_height_m, "height walls are extruded to");
   v("ceiling_height_m", s.ceiling_height_m, "ceiling over the plan; 0 for none");
   v("door_height_m", s.door_height_m, "lintel height over door-wide gaps");
   v("door_min_width_m", s.door_min_width_m, "narrower gaps are no doors");
   v("door_max_width_m", s.door_max_width_m, "wider gaps are open passages, no doors");
   v("max_wall_thickness_m", s.max_wall_thickness_m, "a door gap is at most this deep");
-  v("seal_gaps_below_m", s.seal_gaps_below_m, "narrower wall gaps do not join inside and outside (SLAM maps)");
+  v("seal_gaps_below_m", s.seal_gaps_below_m,
+    "narrower wall gaps do not join inside and outside (SLAM maps)");
   v("occupied_thresh", s.occupied_thresh, "bitmaps: darkness above which a pixel is a wall");
   v("free_thresh", s.free_thresh, "bitmaps: darkness below which a pixel is free");
   v("negate", s.negate, "bitmaps: white is occupied");
@@ -58,12 +60,14 @@ void fields(GridSettings& s, V& v) {
   v("floor_z_m", s.floor_z_m, "height of the floor the robot drives on");
   v("floor_tolerance_m", s.floor_tolerance_m, "points up to this above a cell's ground are ground");
   v("robot_height_m", s.robot_height_m, "points below it are low obstacles (hasLowObstacle)");
-  v("ceiling_cutoff_m", s.ceiling_cutoff_m, "points from robot height to this are high obstacles; above: ceiling (max 2.8)");
+  v("ceiling_cutoff_m", s.ceiling_cutoff_m,
+    "points from robot height to this are high obstacles; above: ceiling (max 2.8)");
   v("robot_radius_m", s.robot_radius_m, "low obstacles are inflated by it (isNearObstacle)");
   v("step_max_m", s.step_max_m, "neighbouring ground differing more is a step (negative obstacle)");
   v("slope_max_deg", s.slope_max_deg, "steeper ground is not drivable");
   v("slope_baseline_m", s.slope_baseline_m, "distance the slope is measured over");
-  v("ground_max_height_m", s.ground_max_height_m, "highest ground level above the floor (ramps, steps up)");
+  v("ground_max_height_m", s.ground_max_height_m,
+    "highest ground level above the floor (ramps, steps up)");
   v("grow_margin_m", s.grow_margin_m, "the grid grows at least this far beyond new points");
   v("max_cells", s.max_cells, "the grid never grows beyond this many cells (16 bytes each)");
 }
@@ -75,12 +79,14 @@ void fields(DoorSettings& s, V& v) {
   v("max_wall_thickness_m", s.max_wall_thickness_m, "an opening is at most this deep");
   v("side_probe_m", s.side_probe_m, "a door's side is the half-disk of this radius beyond it");
   v("side_explored_share", s.side_explored_share, "a side is explored when this share of it is");
-  v("find_openings_without_lintel", s.find_openings_without_lintel, "also report gaps between walls without a lintel");
+  v("find_openings_without_lintel", s.find_openings_without_lintel,
+    "also report gaps between walls without a lintel");
 }
 
 template <class V>
 void fields(RegionTypeSettings& s, V& v) {
-  v("floor_no_return_share", s.floor_no_return_share, "FastRoomScan no-return share above which a region is a floor (Sec. IV)");
+  v("floor_no_return_share", s.floor_no_return_share,
+    "FastRoomScan no-return share above which a region is a floor (Sec. IV)");
 }
 
 template <class V>
@@ -88,37 +94,55 @@ void fields(NbvSettings& s, V& v) {
   v("candidate_step_m", s.candidate_step_m, "lattice of candidate view positions (Sec. III-A)");
   v("headings", s.headings, "K headings rated per candidate, 360/K apart");
   v("fov_deg", s.fov_deg, "field of view of the simulated horizontal scan");
-  v("beam_step_deg", s.beam_step_deg, "angular step of the simulated beams; 360/K must be a multiple");
+  v("beam_step_deg", s.beam_step_deg,
+    "angular step of the simulated beams; 360/K must be a multiple");
   v("max_range_m", s.max_range_m, "range of the simulated beams");
-  v("distance_weight", s.distance_weight, "Fig. 2: [distance_m, weight] breakpoints, linear between");
-  v("wall_weight", s.wall_weight, "weight of beams ending at known walls (overlap for registration)");
-  v("unexplored_weight", s.unexplored_weight, "weight of beams ending at unexplored cells (new area)");
+  v("distance_weight", s.distance_weight,
+    "Fig. 2: [distance_m, weight] breakpoints, linear between");
+  v("wall_weight", s.wall_weight,
+    "weight of beams ending at known walls (overlap for registration)");
+  v("unexplored_weight", s.unexplored_weight,
+    "weight of beams ending at unexplored cells (new area)");
   v("min_wall_hits", s.min_wall_hits, "fewer wall hits: the view is rated 0");
   v("min_unexplored_hits", s.min_unexplored_hits, "fewer unexplored hits: the view is rated 0");
-  v("obstacles_stop_beams", s.obstacles_stop_beams, "low obstacles reaching the scan plane stop beams (as known surfaces)");
+  v("obstacles_stop_beams", s.obstacles_stop_beams,
+    "low obstacles reaching the scan plane stop beams (as known surfaces)");
   v("scan_height_m", s.scan_height_m, "height of the simulated scan plane above the floor");
-  v("floor_travel_weight_per_m", s.floor_travel_weight_per_m, "on a floor: quality / (1 + this * path length)");
-  v("room_travel_weight_per_m", s.room_travel_weight_per_m, "the same in a room (0: as in the paper)");
+  v("floor_travel_weight_per_m", s.floor_travel_weight_per_m,
+    "on a floor: quality / (1 + this * path length)");
+  v("room_travel_weight_per_m", s.room_travel_weight_per_m,
+    "the same in a room (0: as in the paper)");
   v("max_ranked", s.max_ranked, "views kept in the ranked list");
   v("threads", s.threads, "threads for the rating; 0: all");
 }
 
 template <class V>
 void fields(ExplorerSettings& s, V& v) {
-  v("planner", s.planner, "strand (the paper's), frontier (explore_lite baseline) or volumetric (nbvplanner baseline); --planner sets it");
-  v("fast_room_scan_images", s.fast_room_scan_images, "FastRoomScan: n depth images 360/n apart (Sec. IV)");
-  v("intermediate_scan_m", s.intermediate_scan_m, "a longer drive is cut by a scan on the way (relocalisation)");
+  v("planner", s.planner,
+    "strand (the paper's), frontier (explore_lite baseline) or volumetric (nbvplanner baseline); "
+    "--planner sets it");
+  v("fast_room_scan_images", s.fast_room_scan_images,
+    "FastRoomScan: n depth images 360/n apart (Sec. IV)");
+  v("intermediate_scan_m", s.intermediate_scan_m,
+    "a longer drive is cut by a scan on the way (relocalisation)");
   v("max_steps", s.max_steps, "every mission ends after at most this many decisions");
   v("stall_views", s.stall_views, "views in a row adding less than min_gain_m2 end a region");
-  v("finish_stall_views", s.finish_stall_views, "depth images in a row adding little, anywhere: with no new room left, done");
+  v("finish_stall_views", s.finish_stall_views,
+    "depth images in a row adding little, anywhere: with no new room left, done");
   v("min_gain_m2", s.min_gain_m2, "newly explored area a view must add to count as progress");
   v("min_quality", s.min_quality, "views rated lower are not worth the drive");
-  v("pose_source", s.pose_source, "poses of the depth images: registration (ICP + pose graph), odometry, or ground_truth (simulation)");
-  v("registration_scan_m", s.registration_scan_m, "with registration, a longer drive is cut by a scan (odometry drifts in between)");
+  v("pose_source", s.pose_source,
+    "poses of the depth images: registration (ICP + pose graph), odometry, or ground_truth "
+    "(simulation)");
+  v("registration_scan_m", s.registration_scan_m,
+    "with registration, a longer drive is cut by a scan (odometry drifts in between)");
   v("look_back_drift_m", s.look_back_drift_m,
-    "with registration, an image whose position rests on odometry by more than this (drift sigma) is followed by one turned around on the spot; 0: never");
-  v("door_clearance_m", s.door_clearance_m, "a door is approached and left this far from its centre");
-  v("min_view_spacing_m", s.min_view_spacing_m, "strand: no next view closer than this to an earlier one");
+    "with registration, an image whose position rests on odometry by more than this (drift sigma) "
+    "is followed by one turned around on the spot; 0: never");
+  v("door_clearance_m", s.door_clearance_m,
+    "a door is approached and left this far from its centre");
+  v("min_view_spacing_m", s.min_view_spacing_m,
+    "strand: no next view closer than this to an earlier one");
 }
 
 template <class V>
@@ -126,8 +150,11 @@ void fields(FrontierSettings& s, V& v) {
   v("potential_scale", s.potential_scale, "cost per metre of path to the frontier (explore_lite)");
   v("gain_scale", s.gain_scale, "cost bonus per metre of frontier size (explore_lite)");
   v("min_frontier_size_m", s.min_frontier_size_m, "smaller frontiers are ignored");
-  v("goal_radius_m", s.goal_radius_m, "the goal: the reachable cell nearest to the frontier's centroid within this of one of its cells");
-  v("blacklist_radius_m", s.blacklist_radius_m, "frontiers whose goal lies this close to a failed goal are skipped");
+  v("goal_radius_m", s.goal_radius_m,
+    "the goal: the reachable cell nearest to the frontier's centroid within this of one of its "
+    "cells");
+  v("blacklist_radius_m", s.blacklist_radius_m,
+    "frontiers whose goal lies this close to a failed goal are skipped");
 }
 
 template <class V>
@@ -136,7 +163,8 @@ void fields(VolumetricSettings& s, V& v) {
   v("max_range_m", s.max_range_m, "insertion and gain range; no-returns clear free space up to it");
   v("ray_step_deg", s.ray_step_deg, "angular spacing of the gain rays over the sphere");
   v("candidates", s.candidates, "views sampled over the reachable floor per batch");
-  v("max_candidates", s.max_candidates, "batches are drawn until a view sees min_gain_voxels, up to this many views");
+  v("max_candidates", s.max_candidates,
+    "batches are drawn until a view sees min_gain_voxels, up to this many views");
   v("lambda_per_m", s.lambda_per_m, "gain * exp(-lambda * path length) (nbvplanner)");
   v("min_gain_voxels", s.min_gain_voxels, "no view seeing this many unknown voxels: done");
   v("min_z_m", s.min_z_m, "the explored volume's lower bound above the floor");
@@ -149,19 +177,25 @@ template <class V>
 void fields(SimSettings& s, V& v) {
   v("speed_m_s", s.speed_m_s, "driving speed (at most 1.5 m/s, the paper's platform)");
   v("turn_rate_deg_s", s.turn_rate_deg_s, "turning in place");
-  v("robot_radius_m", s.robot_radius_m, "footprint for the collision check against the ground truth");
+  v("robot_radius_m", s.robot_radius_m,
+    "footprint for the collision check against the ground truth");
   v("robot_height_m", s.robot_height_m, "height of the footprint");
   v("step_tolerance_m", s.step_tolerance_m, "the floor under the robot may change by this much");
-  v("odom_distance_sigma", s.odom_distance_sigma, "odometry: distance scale error (share), per move");
-  v("odom_yaw_drift_deg_per_m", s.odom_yaw_drift_deg_per_m, "odometry: heading drift per metre driven");
-  v("odom_yaw_sigma_per_rad", s.odom_yaw_sigma_per_rad, "odometry: turn scale error (share), per turn");
+  v("odom_distance_sigma", s.odom_distance_sigma,
+    "odometry: distance scale error (share), per move");
+  v("odom_yaw_drift_deg_per_m", s.odom_yaw_drift_deg_per_m,
+    "odometry: heading drift per metre driven");
+  v("odom_yaw_sigma_per_rad", s.odom_yaw_sigma_per_rad,
+    "odometry: turn scale error (share), per turn");
   v("seed", s.seed, "seed of the simulated noise (scanner and odometry); --seed sets it");
 }
 
 template <class V>
 void fields(EvalSettings& s, V& v) {
-  v("merge_resolution_m", s.merge_resolution_m, "the merged model keeps one point per cube of this size (Sec. V-A)");
-  v("within_m", s.within_m, "reported: the share of model points at most this far from the surface");
+  v("merge_resolution_m", s.merge_resolution_m,
+    "the merged model keeps one point per cube of this size (Sec. V-A)");
+  v("within_m", s.within_m,
+    "reported: the share of model points at most this far from the surface");
   v("histogram_range_m", s.histogram_range_m, "the error histogram spans [-range, range]");
   v("histogram_bins", s.histogram_bins, "bins of the error histogram");
   v("error_clip_m", s.error_clip_m, "colours of the error top view saturate at this distance");
@@ -172,41 +206,68 @@ void fields(EvalSettings& s, V& v) {
 template <class V>
 void fields(LocalizerSettings& s, V& v) {
   auto& i = s.icp;
-  v("method", i.method, "ICP variant: point_to_plane (default) or point_to_point (the paper's SVD)");
-  v("association", i.association, "correspondences after the silhouette iterations: refine_projective (default: the k-d tree until an update at min_correspondence_m is small, then the target image's line/beam grid), nearest (k-d tree throughout) or projective (the grid throughout, O(1), fastest)");
-  v("target_resolution_m", i.target_resolution_m, "a reference image is thinned to this constant resolution (Sec. I)");
-  v("source_resolution_m", i.source_resolution_m, "the registered image's sample is thinned to this");
-  v("silhouette_jump_m", i.silhouette_jump_m, "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");
-  v("silhouette_iterations", i.silhouette_iterations, "the first iterations register the silhouettes only (Sec. I)");
-  v("coarse_sample_stride", i.coarse_sample_stride, "every n-th sample point until an update at min_correspondence_m is small, then all");
+  v("method", i.method,
+    "ICP variant: point_to_plane (default) or point_to_point (the paper's SVD)");
+  v("association", i.association,
+    "correspondences after the silhouette iterations: refine_projective (default: the k-d tree "
+    "until an update at min_correspondence_m is small, then the target image's line/beam grid), "
+    "nearest (k-d tree throughout) or projective (the grid throughout, O(1), fastest)");
+  v("target_resolution_m", i.target_resolution_m,
+    "a reference image is thinned to this constant resolution (Sec. I)");
+  v("source_resolution_m", i.source_resolution_m,
+    "the registered image's sample is thinned to this");
+  v("silhouette_jump_m", i.silhouette_jump_m,
+    "a range jump beyond this (+5% of the range) makes the nearer point a silhouette");
+  v("silhouette_iterations", i.silhouette_iterations,
+    "the first iterations register the silhouettes only (Sec. I)");
+  v("coarse_sample_stride", i.coarse_sample_stride,
+    "every n-th sample point until an update at min_correspondence_m is small, then all");
   v("max_iterations", i.max_iterations, "ICP iterations at most");
-  v("max_correspondence_m", i.max_correspondence_m, "outlier threshold of the first iteration; it shrinks each iteration");
+  v("max_correspondence_m", i.max_correspondence_m,
+    "outlier threshold of the first iteration; it shrinks each iteration");
   v("min_correspondence_m", i.min_correspondence_m, "... down to this");
   v("shrink", i.shrink, "the threshold's factor per iteration");
   v("normal_radius_m", i.normal_radius_m, "neighbours a normal is fitted to (point_to_plane)");
-  v("normal_planarity", i.normal_planarity, "a window has a normal when its smallest covariance eigenvalue is at most this share of the middle one (stricter: fewer tilted normals across corners)");
-  v("converged_translation_m", i.converged_translation_m, "an update below this and converged_rotation_deg: converged");
+  v("normal_planarity", i.normal_planarity,
+    "a window has a normal when its smallest covariance eigenvalue is at most this share of the "
+    "middle one (stricter: fewer tilted normals across corners)");
+  v("converged_translation_m", i.converged_translation_m,
+    "an update below this and converged_rotation_deg: converged");
   v("converged_rotation_deg", i.converged_rotation_deg, "see converged_translation_m");
   v("min_inliers", i.min_inliers, "fewer matched points: the registration is refused");
   v("min_overlap", i.min_overlap, "a smaller matched share of the sample: refused (no overlap)");
   v("max_rms_m", i.max_rms_m, "a larger residual: refused");
   v("max_correction_m", i.max_correction_m, "further from the odometry guess: refused (diverged)");
   v("max_correction_deg", i.max_correction_deg, "see max_correction_m");
-  v("weak_constraint", i.weak_constraint, "a translation direction with less than this share of the strongest's information (a corridor) keeps the odometry guess");
-  v("back_face_margin", i.back_face_margin, "a match onto a plane whose back faces the source's sensor by more than asin(this) is refused (the other face of a thin wall)");
-  v("back_face_below_m", i.back_face_below_m, "... once the correspondence threshold is down to this");
-  v("max_references", s.max_references, "earlier images each new image is registered against, by overlap (Sec. IV)");
-  v("min_reference_overlap", s.min_reference_overlap, "share of the new image's footprint an earlier image must share");
+  v("weak_constraint", i.weak_constraint,
+    "a translation direction with less than this share of the strongest's information (a corridor) "
+    "keeps the odometry guess");
+  v("back_face_margin", i.back_face_margin,
+    "a match onto a plane whose back faces the source's sensor by more than asin(this) is refused "
+    "(the other face of a thin wall)");
+  v("back_face_below_m", i.back_face_below_m,
+    "... once the correspondence threshold is down to this");
+  v("max_references", s.max_references,
+    "earlier images each new image is registered against, by overlap (Sec. IV)");
+  v("min_reference_overlap", s.min_reference_overlap,
+    "share of the new image's footprint an earlier image must share");
   v("footprint_cell_m", s.footprint_cell_m, "cell size the footprints' overlap is counted on");
-  v("max_image_reach_m", s.max_image_reach_m, "images further apart than twice this are not compared");
-  v("yaw_retry_deg", s.yaw_retry_deg, "when every registration of an image failed: retry from guesses turned by multiples of this, within the odometry gate (two registrations must agree on the result); 0: never");
+  v("max_image_reach_m", s.max_image_reach_m,
+    "images further apart than twice this are not compared");
+  v("yaw_retry_deg", s.yaw_retry_deg,
+    "when every registration of an image failed: retry from guesses turned by multiples of this, "
+    "within the odometry gate (two registrations must agree on the result); 0: never");
   v("odom_sigma_share", s.odom_sigma_share,
-    "odometry model (edges and the registration gate): translation sigma per metre driven; unless set, sim.odom_distance_sigma");
-  v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m, "odometry model: heading sigma per metre driven; unless set, sim.odom_yaw_drift_deg_per_m");
-  v("odom_yaw_sigma_share", s.odom_yaw_sigma_share, "odometry model: heading sigma per radian turned; unless set, sim.odom_yaw_sigma_per_rad");
+    "odometry model (edges and the registration gate): translation sigma per metre driven; unless "
+    "set, sim.odom_distance_sigma");
+  v("odom_yaw_sigma_deg_per_m", s.odom_yaw_sigma_deg_per_m,
+    "odometry model: heading sigma per metre driven; unless set, sim.odom_yaw_drift_deg_per_m");
+  v("odom_yaw_sigma_share", s.odom_yaw_sigma_share,
+    "odometry model: heading sigma per radian turned; unless set, sim.odom_yaw_sigma_per_rad");
   v("min_sigma_m", s.min_sigma_m, "registration edges are never more certain than this");
   v("min_sigma_deg", s.min_sigma_deg, "see min_sigma_m");
-  v("rebuild_change_m", s.rebuild_change_m, "a graph update moving an earlier image more rebuilds the map");
+  v("rebuild_change_m", s.rebuild_change_m,
+    "a graph update moving an earlier image more rebuilds the map");
   v("graph_max_iterations", s.graph.max_iterations, "Ceres iterations of a pose graph update");
   v("graph_huber_loss", s.graph.huber_loss, "robust loss on whitened edge residuals; 0: none");
 }
@@ -214,18 +275,25 @@ void fields(LocalizerSettings& s, V& v) {
 template <class V>
 void sections(Config& c, V& v) {
   v.section("scanner", "RoSi scanner (Sec. I)", [&](auto& f) { fields(c.scanner, f); });
-  v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds", [&](auto& f) { fields(c.floorplan, f); });
+  v.section("floorplan", "floor plans and ROS maps extruded to 3D worlds",
+            [&](auto& f) { fields(c.floorplan, f); });
   v.section("mesh", "triangle meshes and SDF worlds", [&](auto& f) { fields(c.mesh, f); });
   v.section("grid", "attributed 2D navigation grid (Sec. II)", [&](auto& f) { fields(c.grid, f); });
   v.section("doors", "door detection on the grid (Sec. IV)", [&](auto& f) { fields(c.doors, f); });
   v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
-  v.section("planner", "next-best-view rating and path planning (Sec. III)", [&](auto& f) { fields(c.planner, f); });
-  v.section("explorer", "the exploration strategy (Sec. IV)", [&](auto& f) { fields(c.explorer, f); });
-  v.section("frontier", "baseline planner: frontier exploration as in explore_lite", [&](auto& f) { fields(c.frontier, f); });
-  v.section("volumetric", "baseline planner: volumetric next best view as in nbvplanner", [&](auto& f) { fields(c.volumetric, f); });
+  v.section("planner", "next-best-view rating and path planning (Sec. III)",
+            [&](auto& f) { fields(c.planner, f); });
+  v.section("explorer", "the exploration strategy (Sec. IV)",
+            [&](auto& f) { fields(c.explorer, f); });
+  v.section("frontier", "baseline planner: frontier exploration as in explore_lite",
+            [&](auto& f) { fields(c.frontier, f); });
+  v.section("volumetric", "baseline planner: volumetric next best view as in nbvplanner",
+            [&](auto& f) { fields(c.volumetric, f); });
   v.section("sim", "the simulated robot", [&](auto& f) { fields(c.sim, f); });
-  v.section("registration", "ICP and the pose graph: explorer.pose_source registration (Sec. I)", [&](auto& f) { fields(c.registration, f); });
-  v.section("evaluation", "the model against ground truth (Sec. V-A)", [&](auto& f) { fields(c.evaluation, f); });
+  v.section("registration", "ICP and the pose graph: explorer.pose_source registration (Sec. I)",
+            [&](auto& f) { fields(c.registration, f); });
+  v.section("evaluation", "the model against ground truth (Sec. V-A)",
+            [&](auto& f) { fields(c.evaluation, f); });
 }
 
 struct Loader {
@@ -328,14 +396,18 @@ struct Dumper {
 struct SectionNames {
   std::set<std::string>& k;
   template <class Fn>
-  void section(const char* name, const char*, Fn&&) { k.insert(name); }
+  void section(const char* name, const char*, Fn&&) {
+    k.insert(name);
+  }
 };
 
 }  // namespace
 
 void Config::validate() const {
   scanner.validate();
-  auto bad = [](const std::string& key, const std::string& what) { throw Error("config", key + ": " + what); };
+  auto bad = [](const std::string& key, const std::string& what) {
+    throw Error("config", key + ": " + what);
+  };
   const auto& f = floorplan;
   if (f.meters_per_pixel < 0) bad("floorplan.meters_per_pixel", "must be >= 0");
   if (!(f.wall_height_m > 0)) bad("floorplan.wall_height_m", "must be > 0");
@@ -345,7 +417,8 @@ void Config::validate() const {
   if (!(f.door_min_width_m > 0 && f.door_min_width_m < f.door_max_width_m))
     bad("floorplan.door_min_width_m", "must be > 0 and below door_max_width_m");
   if (!(f.max_wall_thickness_m > 0)) bad("floorplan.max_wall_thickness_m", "must be > 0");
-  if (!(f.seal_gaps_below_m >= 0 && f.seal_gaps_below_m < 10)) bad("floorplan.seal_gaps_below_m", "must lie in [0, 10)");
+  if (!(f.seal_gaps_below_m >= 0 && f.seal_gaps_below_m < 10))
+    bad("floorplan.seal_gaps_below_m", "must lie in [0, 10)");
   if (!(f.free_thresh >= 0 && f.free_thresh < f.occupied_thresh && f.occupied_thresh <= 1))
     bad("floorplan.free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1");
   if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");
@@ -388,8 +461,10 @@ Config parse_config(const std::string& text, const std::string& source, Config b
     const YAML::Node reg = l.root["registration"];
     auto given = [&](const char* k) { return reg && reg.IsMap() && reg[k]; };
     if (!given("odom_sigma_share")) base.registration.odom_sigma_share = followed.odom_sigma_share;
-    if (!given("odom_yaw_sigma_deg_per_m")) base.registration.odom_yaw_sigma_deg_per_m = followed.odom_yaw_sigma_deg_per_m;
-    if (!given("odom_yaw_sigma_share")) base.registration.odom_yaw_sigma_share = followed.odom_yaw_sigma_share;
+    if (!given("odom_yaw_sigma_deg_per_m"))
+      base.registration.odom_yaw_sigma_deg_per_m = followed.odom_yaw_sigma_deg_per_m;
+    if (!given("odom_yaw_sigma_share"))
+      base.registration.odom_yaw_sigma_share = followed.odom_yaw_sigma_share;
   }
   try {
     base.validate();

@@ -8,8 +8,8 @@ namespace gridnbv {
 
 std::size_t PointCloud::count_returns() const {
   if (returned.empty()) return points.size();
-  return static_cast<std::size_t>(std::count_if(returned.begin(), returned.end(),
-                                                [](std::uint8_t r) { return r != 0; }));
+  return static_cast<std::size_t>(
+      std::count_if(returned.begin(), returned.end(), [](std::uint8_t r) { return r != 0; }));
 }
 
 void PointCloud::reserve(std::size_t n) {

@@ -27,8 +27,9 @@ std::vector<int> chamfer_distance(const std::vector<std::uint8_t>& seed, int w, 
   return d;
 }
 
-std::vector<int> geodesic_distance(const std::vector<std::uint8_t>& seed, const std::vector<std::uint8_t>& passable,
-                                   int w, int h, int limit) {
+std::vector<int> geodesic_distance(const std::vector<std::uint8_t>& seed,
+                                   const std::vector<std::uint8_t>& passable, int w, int h,
+                                   int limit) {
   const int far = std::numeric_limits<int>::max() / 2;
   std::vector<int> d(seed.size(), far);
   using Item = std::pair<int, std::size_t>;

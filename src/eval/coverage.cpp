@@ -1,18 +1,20 @@
 #include "gridnbv/eval/coverage.hpp"
 
-#include "gridnbv/core/raster_distance.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
+
+#include "gridnbv/core/raster_distance.hpp"
 
 namespace gridnbv {
 
 namespace {
 
-
 std::uint64_t voxel_key(const Vec3f& p, float inv) {
-  const auto q = [inv](float v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv)) + (1 << 20)) & 0x1FFFFF; };
+  const auto q = [inv](float v) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv)) + (1 << 20)) &
+           0x1FFFFF;
+  };
   return q(p.x()) | (q(p.y()) << 21) | (q(p.z()) << 42);
 }
 
@@ -24,7 +26,8 @@ bool inside_solid(const World& w, const RayCaster& rc, const Vec3f& p) {
   rc.cast_one(p, Vec3f(0, 0, 1), 1e4f, &tri);
   if (tri < 0) return false;
   const auto& f = w.mesh.triangles[tri];
-  const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]]).cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
+  const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]])
+                      .cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
   return n.z() > 0;
 }
 
@@ -41,7 +44,8 @@ bool wall_in_cell(const RayCaster& rc, const Vec3f& o, float floor_z, float robo
 
 }  // namespace
 
-CoverageReference::CoverageReference(const World& world, const RayCaster& rc, const Pose2& start, const CoverageSettings& s)
+CoverageReference::CoverageReference(const World& world, const RayCaster& rc, const Pose2& start,
+                                     const CoverageSettings& s)
     : s_(s) {
   const Bounds3 b = world.bounds();
   origin_ = b.min.head<2>();
@@ -49,21 +53,27 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
   h_ = static_cast<int>(std::ceil(b.size().y() / s_.cell_m));
   const std::size_t n = static_cast<std::size_t>(w_) * h_;
   std::vector<std::uint8_t> floor(n, 0), not_floor(n, 1);
-  const float probe = static_cast<float>(world.floor_z_m + s_.robot_height_m + 0.01);  // a box as tall as the robot is hit
+  const float probe = static_cast<float>(world.floor_z_m + s_.robot_height_m +
+                                         0.01);  // a box as tall as the robot is hit
   for (int y = 0; y < h_; ++y)
     for (int x = 0; x < w_; ++x) {
-      const Vec3f o(static_cast<float>(origin_.x() + (x + 0.5) * s_.cell_m), static_cast<float>(origin_.y() + (y + 0.5) * s_.cell_m), probe);
+      const Vec3f o(static_cast<float>(origin_.x() + (x + 0.5) * s_.cell_m),
+                    static_cast<float>(origin_.y() + (y + 0.5) * s_.cell_m), probe);
       int tri = -1;
-      const float t = rc.cast_one(o, Vec3f(0, 0, -1), static_cast<float>(s_.robot_height_m + 1.0), &tri);
+      const float t =
+          rc.cast_one(o, Vec3f(0, 0, -1), static_cast<float>(s_.robot_height_m + 1.0), &tri);
       if (tri < 0 || std::abs(probe - t - world.floor_z_m) > s_.floor_tolerance_m) continue;
-      if (!world.inside.contains(o.head<2>().cast<double>())) continue;  // outside a plan's building
-      if (inside_solid(world, rc, o)) continue;                             // under a wall
+      if (!world.inside.contains(o.head<2>().cast<double>()))
+        continue;                                // outside a plan's building
+      if (inside_solid(world, rc, o)) continue;  // under a wall
       const auto& f = world.mesh.triangles[tri];
-      const Vec3f nrm = (world.mesh.vertices[f[1]] - world.mesh.vertices[f[0]]).cross(world.mesh.vertices[f[2]] - world.mesh.vertices[f[0]]);
+      const Vec3f nrm = (world.mesh.vertices[f[1]] - world.mesh.vertices[f[0]])
+                            .cross(world.mesh.vertices[f[2]] - world.mesh.vertices[f[0]]);
       if (nrm.z() <= 0) continue;  // seen from inside a solid
       floor[static_cast<std::size_t>(y) * w_ + x] = 1;
       // A cell a thin wall crosses counts as floor, but the robot cannot stand in it or pass it.
-      if (wall_in_cell(rc, o, static_cast<float>(world.floor_z_m), static_cast<float>(s_.robot_height_m), static_cast<float>(s_.cell_m)))
+      if (wall_in_cell(rc, o, static_cast<float>(world.floor_z_m),
+                       static_cast<float>(s_.robot_height_m), static_cast<float>(s_.cell_m)))
         continue;
       not_floor[static_cast<std::size_t>(y) * w_ + x] = 0;
     }
@@ -71,7 +81,8 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
   const int r3 = static_cast<int>(std::round(3.0 * s_.robot_radius_m / s_.cell_m));
   const auto clearance = chamfer_distance(not_floor, w_, h_);
   std::vector<std::uint8_t> centre(n, 0);
-  const int sx = static_cast<int>((start.x - origin_.x()) / s_.cell_m), sy = static_cast<int>((start.y - origin_.y()) / s_.cell_m);
+  const int sx = static_cast<int>((start.x - origin_.x()) / s_.cell_m),
+            sy = static_cast<int>((start.y - origin_.y()) / s_.cell_m);
   if (sx >= 0 && sy >= 0 && sx < w_ && sy < h_) {
     std::deque<std::size_t> q{static_cast<std::size_t>(sy) * w_ + sx};
     centre[q.front()] = 1;
@@ -103,12 +114,14 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
   const float h = static_cast<float>(s_.sample_m);
   const float ceiling = static_cast<float>(b.max.z());
   for (const auto& t : world.mesh.triangles) {
-    const Vec3f a = world.mesh.vertices[t[0]], e1 = world.mesh.vertices[t[1]] - a, e2 = world.mesh.vertices[t[2]] - a;
+    const Vec3f a = world.mesh.vertices[t[0]], e1 = world.mesh.vertices[t[1]] - a,
+                e2 = world.mesh.vertices[t[2]] - a;
     Vec3f nrm = e1.cross(e2);
     if (nrm.norm() < 1e-9f) continue;
     nrm.normalize();
     if (std::abs(nrm.z()) > 0.3f) continue;
-    const int n1 = std::max(1, static_cast<int>(std::ceil(e1.norm() / h))), n2 = std::max(1, static_cast<int>(std::ceil(e2.norm() / h)));
+    const int n1 = std::max(1, static_cast<int>(std::ceil(e1.norm() / h))),
+              n2 = std::max(1, static_cast<int>(std::ceil(e2.norm() / h)));
     for (int i = 0; i <= n1; ++i)
       for (int j = 0; j <= n2; ++j) {
         const float u = static_cast<float>(i) / n1, v = static_cast<float>(j) / n2;
@@ -116,7 +129,8 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
         const Vec3f p = a + e1 * u + e2 * v;
         if (p.z() < world.floor_z_m + 0.05f || p.z() > ceiling - 0.05f) continue;
         if (!reachable((p + nrm * 0.3f).head<2>().cast<double>())) continue;
-        if (rc.cast_one(p + nrm * 0.005f, nrm, 0.1f) < 0.1f) continue;  // covered by another surface
+        if (rc.cast_one(p + nrm * 0.005f, nrm, 0.1f) < 0.1f)
+          continue;  // covered by another surface
         samples_.push_back(p);
       }
   }
@@ -125,11 +139,13 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
   std::unordered_map<std::uint64_t, std::uint32_t> dedupe;
   std::vector<Vec3f> unique;
   for (const auto& p : samples_)
-    if (dedupe.emplace(voxel_key(p, inv), static_cast<std::uint32_t>(unique.size())).second) unique.push_back(p);
+    if (dedupe.emplace(voxel_key(p, inv), static_cast<std::uint32_t>(unique.size())).second)
+      unique.push_back(p);
   samples_ = std::move(unique);
   covered_.assign(samples_.size(), 0);
   const float vinv = static_cast<float>(1.0 / s_.match_m);
-  for (std::uint32_t i = 0; i < samples_.size(); ++i) sample_voxels_[voxel_key(samples_[i], vinv)].push_back(i);
+  for (std::uint32_t i = 0; i < samples_.size(); ++i)
+    sample_voxels_[voxel_key(samples_[i], vinv)].push_back(i);
 }
 
 bool CoverageReference::reachable(const Vec2& p) const {
@@ -177,7 +193,8 @@ double CoverageReference::add_model_points(const PointCloud& pc) {
           const auto it = sample_voxels_.find(voxel_key(q, inv));
           if (it == sample_voxels_.end()) continue;
           for (const std::uint32_t s : it->second)
-            if (!covered_[s] && (samples_[s] - p).squaredNorm() <= m2) covered_[s] = 1, ++covered_count_;
+            if (!covered_[s] && (samples_[s] - p).squaredNorm() <= m2)
+              covered_[s] = 1, ++covered_count_;
         }
   }
   return wall_coverage();

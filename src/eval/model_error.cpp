@@ -10,8 +10,11 @@
 namespace gridnbv {
 
 void EvalSettings::validate() const {
-  auto bad = [](const std::string& k, const std::string& w) { throw Error("config", "evaluation." + k + ": " + w); };
-  if (!(merge_resolution_m >= 0.001 && merge_resolution_m <= 1.0)) bad("merge_resolution_m", "must lie in [0.001, 1] m");
+  auto bad = [](const std::string& k, const std::string& w) {
+    throw Error("config", "evaluation." + k + ": " + w);
+  };
+  if (!(merge_resolution_m >= 0.001 && merge_resolution_m <= 1.0))
+    bad("merge_resolution_m", "must lie in [0.001, 1] m");
   if (!(within_m > 0)) bad("within_m", "must be > 0");
   if (!(histogram_range_m > 0)) bad("histogram_range_m", "must be > 0");
   if (histogram_bins < 2 || histogram_bins > 1000) bad("histogram_bins", "must lie in [2, 1000]");
@@ -30,13 +33,15 @@ PointCloud merge_model(const std::vector<PointCloud>& clouds, double res) {
     const std::int64_t z = static_cast<std::int64_t>(std::floor(p.z() / res)) + kHalf;
     if (x < 0 || y < 0 || z < 0 || x >= 2 * kHalf || y >= 2 * kHalf || z >= 2 * kHalf)
       throw Error("merge", "a point lies too far from the origin for the resolution");
-    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
+    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) |
+           static_cast<std::uint64_t>(z);
   };
   // Sort (cube key, point) pairs and average each run: faster than hashing millions of points,
   // and the output comes ordered by cube. The pairs are sorted a slab of x at a time, slabs of at
   // most kSlabPoints points, so the memory beyond the output stays bounded for any model size.
   constexpr std::size_t kSlabPoints = 2'000'000;
-  std::int64_t x_lo = std::numeric_limits<std::int64_t>::max(), x_hi = std::numeric_limits<std::int64_t>::min();
+  std::int64_t x_lo = std::numeric_limits<std::int64_t>::max(),
+               x_hi = std::numeric_limits<std::int64_t>::min();
   for (const auto& c : clouds)
     for (std::size_t i = 0; i < c.size(); ++i) {
       if (!c.is_return(i)) continue;
@@ -49,7 +54,9 @@ PointCloud merge_model(const std::vector<PointCloud>& clouds, double res) {
   std::vector<std::uint32_t> per_x(static_cast<std::size_t>(x_hi - x_lo + 1), 0);
   for (const auto& c : clouds)
     for (std::size_t i = 0; i < c.size(); ++i)
-      if (c.is_return(i)) ++per_x[static_cast<std::size_t>(static_cast<std::int64_t>(key_of(c.points[i]) >> 42) - x_lo)];
+      if (c.is_return(i))
+        ++per_x[static_cast<std::size_t>(static_cast<std::int64_t>(key_of(c.points[i]) >> 42) -
+                                         x_lo)];
   std::vector<std::pair<std::uint64_t, Vec3f>> keyed;
   for (std::size_t first = 0; first < per_x.size();) {
     std::size_t last = first, n = 0;  // the slab: x columns [first, last)
@@ -64,11 +71,13 @@ PointCloud merge_model(const std::vector<PointCloud>& clouds, double res) {
         if (col >= first && col < last) keyed.emplace_back(k, c.points[i]);
       }
     // Stable: equal keys keep the input order, so the sums (and the output) are deterministic.
-    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+    std::stable_sort(keyed.begin(), keyed.end(),
+                     [](const auto& l, const auto& r) { return l.first < r.first; });
     for (std::size_t i = 0; i < keyed.size();) {
       std::size_t j = i;
       Vec3 sum = Vec3::Zero();
-      for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j) sum += keyed[j].second.cast<double>();
+      for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j)
+        sum += keyed[j].second.cast<double>();
       out.points.push_back((sum / static_cast<double>(j - i)).cast<float>());
       i = j;
     }
@@ -99,15 +108,17 @@ ErrorStats error_stats(const std::vector<float>& d, double within_m) {
   const auto mid = sd.begin() + static_cast<std::ptrdiff_t>(sd.size() / 2);
   std::nth_element(sd.begin(), mid, sd.end());
   s.median_m = *mid;
-  const auto p95 = absd.begin() + static_cast<std::ptrdiff_t>(std::min(absd.size() - 1, static_cast<std::size_t>(0.95 * n)));
+  const auto p95 = absd.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                      absd.size() - 1, static_cast<std::size_t>(0.95 * n)));
   std::nth_element(absd.begin(), p95, absd.end());
   s.p95_m = *p95;
   s.max_abs_m = *std::max_element(p95, absd.end());
   return s;
 }
 
-ModelErrorResult evaluate_model(const PointCloud& model, const World& world, const SurfaceDistance& surface,
-                                const EvalSettings& s, const std::string& name) {
+ModelErrorResult evaluate_model(const PointCloud& model, const World& world,
+                                const SurfaceDistance& surface, const EvalSettings& s,
+                                const std::string& name) {
   if (model.empty()) throw Error(name, "the model has no points");
   model.validate(name);
   // A model in other units or another frame lies mostly outside the world: say so, rather than
@@ -126,7 +137,8 @@ ModelErrorResult evaluate_model(const PointCloud& model, const World& world, con
     const double ratio = mb.size().norm() / std::max(1e-9, wb.size().norm());
     char msg[256];
     std::snprintf(msg, sizeof(msg),
-                  "only %.0f%% of the points lie within 1 m of the world's bounds (model extent %.3g m, world %.3g m): "
+                  "only %.0f%% of the points lie within 1 m of the world's bounds (model extent "
+                  "%.3g m, world %.3g m): "
                   "%s",
                   100 * share, mb.size().norm(), wb.size().norm(),
                   ratio > 20 || ratio < 0.05 ? "mismatched units?" : "a different frame?");
@@ -150,14 +162,15 @@ ModelErrorResult evaluate_model(const PointCloud& model, const World& world, con
     for (std::size_t j = 0; j < per.size(); ++j) {
       if (per[j].empty()) continue;
       const bool room = j < world.rooms.size();
-      r.regions.push_back({room ? world.rooms[j].name : "outside rooms", room ? world.rooms[j].type : "",
-                           error_stats(per[j], s.within_m)});
+      r.regions.push_back({room ? world.rooms[j].name : "outside rooms",
+                           room ? world.rooms[j].type : "", error_stats(per[j], s.within_m)});
     }
   }
   return r;
 }
 
-ImageRgb render_error_histogram(const std::vector<float>& d, const ErrorStats& st, const EvalSettings& s) {
+ImageRgb render_error_histogram(const std::vector<float>& d, const ErrorStats& st,
+                                const EvalSettings& s) {
   const int bins = s.histogram_bins, bw = std::max(3, 640 / bins);
   const int left = 60, top = 64, plot_h = 300, w = left + bins * bw + 40, h = top + plot_h + 60;
   ImageRgb img(w, h, {255, 255, 255});
@@ -173,7 +186,8 @@ ImageRgb render_error_histogram(const std::vector<float>& d, const ErrorStats& s
     const int bh = static_cast<int>(std::lround(static_cast<double>(count[b]) / peak * plot_h));
     const double centre = -range + (b + 0.5) * 2 * range / bins;
     const bool end = b == 0 || b == bins - 1;  // the end bins also hold everything beyond
-    const Rgb c = end ? Rgb{120, 120, 120} : (std::abs(centre) <= s.within_m ? Rgb{40, 120, 200} : Rgb{220, 120, 40});
+    const Rgb c = end ? Rgb{120, 120, 120}
+                      : (std::abs(centre) <= s.within_m ? Rgb{40, 120, 200} : Rgb{220, 120, 40});
     if (bh > 0) img.rect(left + b * bw, base - bh, left + (b + 1) * bw - 2, base - 1, c);
   }
   img.line(left, base, left + bins * bw, base, {0, 0, 0});
@@ -186,18 +200,20 @@ ImageRgb render_error_histogram(const std::vector<float>& d, const ErrorStats& s
     std::snprintf(t, sizeof(t), "%g", 100 * range * k / 4);
     img.text(x - 8, base + 10, t, {0, 0, 0}, 2);
   }
-  img.text(left + bins * bw / 2 - 120, base + 35, "signed distance to the surface [cm]", {0, 0, 0}, 2);
+  img.text(left + bins * bw / 2 - 120, base + 35, "signed distance to the surface [cm]", {0, 0, 0},
+           2);
   char title[200];
-  std::snprintf(title, sizeof(title), "N %zu   mu %.2f cm   sigma %.2f cm", st.points, 100 * st.mean_m, 100 * st.std_m);
+  std::snprintf(title, sizeof(title), "N %zu   mu %.2f cm   sigma %.2f cm", st.points,
+                100 * st.mean_m, 100 * st.std_m);
   img.text(left, 8, title, {0, 0, 0}, 2);
-  std::snprintf(title, sizeof(title), "p95 |d| %.2f cm   within %g cm: %.1f%%", 100 * st.p95_m, 100 * s.within_m,
-                100 * st.within_share);
+  std::snprintf(title, sizeof(title), "p95 |d| %.2f cm   within %g cm: %.1f%%", 100 * st.p95_m,
+                100 * s.within_m, 100 * st.within_share);
   img.text(left, 32, title, {0, 0, 0}, 2);
   return img;
 }
 
-ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& d, const World& world,
-                               const EvalSettings& s) {
+ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& d,
+                               const World& world, const EvalSettings& s) {
   Bounds3 b = world.bounds();
   for (const auto& p : model.points) b.extend(p.cast<double>());
   TopView tv(b, s.top_view_m_per_px, 0.5);
@@ -222,7 +238,8 @@ ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>
   for (int x = 0; x < lw; ++x) {
     const double t = 2.0 * x / std::max(1, lw - 1) - 1.0;
     const auto fade = static_cast<std::uint8_t>(255 * (1 - std::abs(t)));
-    out.rect(10 + x, tv.img.height + 5, 10 + x, tv.img.height + 15, t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
+    out.rect(10 + x, tv.img.height + 5, 10 + x, tv.img.height + 15,
+             t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
   }
   char t[64];
   std::snprintf(t, sizeof(t), "-%g .. +%g cm", 100 * s.error_clip_m, 100 * s.error_clip_m);

@@ -28,7 +28,8 @@ Vec3f closest_on_triangle(const Vec3f& p, const Vec3f& a, const Vec3f& b, const 
   const float vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
   const float va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   const float denom = 1.0f / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
@@ -97,11 +98,13 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : impl_(std::make_uni
   if (!im.device) throw Error("embree", "cannot create a device");
   im.scene = rtcNewScene(im.device);
   RTCGeometry geom = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), mesh.vertices.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), mesh.triangles.size()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
+                                                             RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                             mesh.triangles.size()));
   const std::size_t nt = mesh.triangles.size();
   m.a.resize(nt), m.b.resize(nt), m.c.resize(nt), m.n.resize(nt);
   for (std::size_t i = 0; i < nt; ++i) {
@@ -132,7 +135,8 @@ double SurfaceDistance::signed_distance(const Vec3f& p, int* triangle) const {
   return q.best_signed;
 }
 
-std::vector<float> SurfaceDistance::signed_distances(const std::vector<Vec3f>& points, int threads) const {
+std::vector<float> SurfaceDistance::signed_distances(const std::vector<Vec3f>& points,
+                                                     int threads) const {
   std::vector<float> out(points.size());
   const int nt = threads > 0 ? threads : omp_get_max_threads();
   const long long n = static_cast<long long>(points.size());

@@ -15,14 +15,22 @@ namespace gridnbv {
 
 const char* to_string(Mode m) {
   switch (m) {
-    case Mode::kMakeFirstScan: return "MakeFirstScan";
-    case Mode::kFastRoomScan: return "FastRoomScan";
-    case Mode::kExploreRoom: return "ExploreRoom";
-    case Mode::kExploreFloor: return "ExploreFloor";
-    case Mode::kFindNewRoom: return "FindNewRoom";
-    case Mode::kFinished: return "Finished";
-    case Mode::kFrontier: return "Frontier";
-    case Mode::kVolumetric: return "Volumetric";
+    case Mode::kMakeFirstScan:
+      return "MakeFirstScan";
+    case Mode::kFastRoomScan:
+      return "FastRoomScan";
+    case Mode::kExploreRoom:
+      return "ExploreRoom";
+    case Mode::kExploreFloor:
+      return "ExploreFloor";
+    case Mode::kFindNewRoom:
+      return "FindNewRoom";
+    case Mode::kFinished:
+      return "Finished";
+    case Mode::kFrontier:
+      return "Frontier";
+    case Mode::kVolumetric:
+      return "Volumetric";
   }
   return "?";
 }
@@ -31,7 +39,8 @@ void ExplorerSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("explorer", m); };
   if (planner != "strand" && planner != "frontier" && planner != "volumetric")
     bad("planner must be strand, frontier or volumetric, got '" + planner + "'");
-  if (fast_room_scan_images < 1 || fast_room_scan_images > 36) bad("fast_room_scan_images must lie in [1, 36]");
+  if (fast_room_scan_images < 1 || fast_room_scan_images > 36)
+    bad("fast_room_scan_images must lie in [1, 36]");
   if (!(intermediate_scan_m > 0)) bad("intermediate_scan_m must be > 0");
   if (max_steps < 1) bad("max_steps must be >= 1");
   if (stall_views < 1) bad("stall_views must be >= 1");
@@ -42,7 +51,8 @@ void ExplorerSettings::validate() const {
   if (!(registration_scan_m > 0)) bad("registration_scan_m must be > 0");
   if (!(look_back_drift_m >= 0)) bad("look_back_drift_m must be >= 0");
   if (!(door_clearance_m > 0)) bad("door_clearance_m must be > 0");
-  if (!(min_view_spacing_m >= 0 && min_view_spacing_m <= 10)) bad("min_view_spacing_m must lie in [0, 10]");
+  if (!(min_view_spacing_m >= 0 && min_view_spacing_m <= 10))
+    bad("min_view_spacing_m must lie in [0, 10]");
 }
 
 namespace {
@@ -78,7 +88,9 @@ bool near_any(const std::vector<Vec2>& list, const Vec2& p, double r) {
 class Stopwatch {
  public:
   explicit Stopwatch(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() { acc_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  ~Stopwatch() {
+    acc_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
   Stopwatch(const Stopwatch&) = delete;
   Stopwatch& operator=(const Stopwatch&) = delete;
 
@@ -94,10 +106,13 @@ Explorer::Explorer(Robot& robot, const Config& config)
   s_.validate();
   c_.validate();
   if (s_.pose_source == "ground_truth" && !robot_.ground_truth())
-    throw Error("explorer", "pose_source ground_truth needs a simulated robot; use registration on a real one");
-  if (s_.pose_source == "registration") localizer_ = std::make_unique<ScanLocalizer>(c_.registration, robot_.T_base_sensor());
+    throw Error("explorer",
+                "pose_source ground_truth needs a simulated robot; use registration on a real one");
+  if (s_.pose_source == "registration")
+    localizer_ = std::make_unique<ScanLocalizer>(c_.registration, robot_.T_base_sensor());
   if (s_.planner == "volumetric")
-    volume_ = std::make_unique<VolumetricMap>(c_.volumetric, c_.grid.floor_z_m, robot_.T_base_sensor().translation().z());
+    volume_ = std::make_unique<VolumetricMap>(c_.volumetric, c_.grid.floor_z_m,
+                                              robot_.T_base_sensor().translation().z());
 }
 
 std::vector<PointCloud> Explorer::clouds() const {
@@ -144,7 +159,8 @@ void Explorer::event(Mode mode, const std::string& type, const std::string& deta
   r_.events.push_back({step_, robot_.clock_s(), to_string(mode), type, detail});
 }
 
-double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb) {
+double Explorer::scan(Mode mode, const NbvDecision* d,
+                      const std::function<void(const StepView&)>& cb) {
   DepthImage img = robot_.take_depth_image();
   if (robot_.ground_truth()) r_.truth.push_back(*robot_.ground_truth());
   LocalizeResult loc;
@@ -155,8 +171,10 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     localizer_->odometry_reset(loc.pose);  // the next increment starts from the corrected pose
     if (!loc.detail.empty()) event(mode, "registration", loc.detail);
     if (loc.registrations == 0 && r_.scans > 0)
-      event(mode, "registration", "no registration accepted (" + (loc.failure.empty() ? std::string("no overlapping image") : loc.failure) +
-                                      "): odometry only");
+      event(mode, "registration",
+            "no registration accepted (" +
+                (loc.failure.empty() ? std::string("no overlapping image") : loc.failure) +
+                "): odometry only");
   }
   const Pose2 est = estimate();
   img.T_world_sensor = to_iso3(est, c_.grid.floor_z_m) * robot_.T_base_sensor();
@@ -209,7 +227,8 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     rebuild_grid();
     newly = grid_.count_explored() > before ? grid_.count_explored() - before : 0;
     std::ostringstream m;
-    m << "loop closed: earlier poses moved up to " << loc.max_change_m << " m, map rebuilt from " << poses_.size() << " images";
+    m << "loop closed: earlier poses moved up to " << loc.max_change_m << " m, map rebuilt from "
+      << poses_.size() << " images";
     event(mode, "loop", m.str());
   } else {
     if (localizer_) poses_ = localizer_->poses();
@@ -217,18 +236,24 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     grid_.mark_void(crossings);
   }
   ++r_.scans;
-  if (r_.modes.empty() || r_.modes.back().mode != to_string(mode)) r_.modes.push_back({to_string(mode), 0});
+  if (r_.modes.empty() || r_.modes.back().mode != to_string(mode))
+    r_.modes.push_back({to_string(mode), 0});
   ++r_.modes.back().scans;
   if (!r_.regions.empty()) ++r_.regions.back().scans;
   r_.trajectory.push_back(est);
   r_.trajectory_t.push_back(robot_.clock_s());
   since_scan_m_ = 0.0;
   std::ostringstream o;
-  o << "depth image " << r_.scans << " at " << fmt_xy({est.x, est.y}) << " heading " << rad2deg(est.yaw) << " deg, "
-    << (1.0 - static_cast<double>(img.cloud.count_returns()) / std::max<std::size_t>(1, img.cloud.size())) * 100 << "% no-returns";
+  o << "depth image " << r_.scans << " at " << fmt_xy({est.x, est.y}) << " heading "
+    << rad2deg(est.yaw) << " deg, "
+    << (1.0 - static_cast<double>(img.cloud.count_returns()) /
+                  std::max<std::size_t>(1, img.cloud.size())) *
+           100
+    << "% no-returns";
   const double gain_m2 = static_cast<double>(newly) * grid_.cell_m() * grid_.cell_m();
   o << ", +" << gain_m2 << " m2 explored";
-  if (!looking_back_) stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;  // a view back is for the pose
+  if (!looking_back_)
+    stall_all_ = gain_m2 < s_.min_gain_m2 ? stall_all_ + 1 : 0;  // a view back is for the pose
   event(mode, "scan", o.str());
   last_no_return_.push_back(img.no_return_share());
   last_world_ = std::move(world);
@@ -236,8 +261,8 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
   // Beyond the paper: RoSi sees the half-space ahead, and in a corridor that holds little along
   // it (a door jamb's face); the view back holds the doors and the end wall passed, seen before.
   // The turn on the spot keeps the two positions one (the odometry edge between them is tight).
-  if (localizer_ && s_.look_back_drift_m > 0 && loc.drift_m > s_.look_back_drift_m && !looking_back_ &&
-      mode != Mode::kFastRoomScan) {
+  if (localizer_ && s_.look_back_drift_m > 0 && loc.drift_m > s_.look_back_drift_m &&
+      !looking_back_ && mode != Mode::kFastRoomScan) {
     std::ostringstream why;
     why.precision(3);
     why << "position rests on odometry (drift " << loc.drift_m << " m): one image turned around";
@@ -245,7 +270,8 @@ double Explorer::scan(Mode mode, const NbvDecision* d, const std::function<void(
     const MoveResult turned = robot_.turn_to(wrap_angle(est.yaw + std::numbers::pi));
     if (!turned.ok) {  // a robot that cannot turn here goes on without the view back
       if (turned.collision) ++r_.collisions;
-      event(mode, turned.collision ? "collision" : "localization", "no view back: " + turned.reason);
+      event(mode, turned.collision ? "collision" : "localization",
+            "no view back: " + turned.reason);
       return gain_m2;
     }
     looking_back_ = true;  // the image back neither looks back again nor counts as a stalled view
@@ -261,7 +287,8 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
   const Vec2 here(estimate().x, estimate().y);
   // A path planned from elsewhere would be driven blind from here to its start.
   if (!waypoints.empty() && (waypoints.front() - here).norm() > 2.0 * grid_.cell_m())
-    throw Error("explorer", "internal: a path starts " + std::to_string((waypoints.front() - here).norm()) +
+    throw Error("explorer", "internal: a path starts " +
+                                std::to_string((waypoints.front() - here).norm()) +
                                 " m from the robot (planned from a stale pose)");
   std::vector<Vec2> leg = {waypoints.empty() ? here : waypoints.front()};
   const bool localised = s_.pose_source == "ground_truth";
@@ -287,7 +314,8 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
       const double leg_yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
       for (int k = 1; k <= n; ++k) {
         const Pose2 at = estimate();
-        if (!follow({Vec2(at.x, at.y), a + (b - a) * (static_cast<double>(k) / n)}, leg_yaw)) return false;
+        if (!follow({Vec2(at.x, at.y), a + (b - a) * (static_cast<double>(k) / n)}, leg_yaw))
+          return false;
       }
     }
     robot_.turn_to(yaw);
@@ -295,7 +323,8 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
     return true;
   };
   // With registration the pose is corrected at scans only: drives are cut more often.
-  const double every_m = localizer_ ? std::min(s_.intermediate_scan_m, s_.registration_scan_m) : s_.intermediate_scan_m;
+  const double every_m = localizer_ ? std::min(s_.intermediate_scan_m, s_.registration_scan_m)
+                                    : s_.intermediate_scan_m;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     Vec2 from = leg.back();
     const Vec2 to = waypoints[i];
@@ -331,12 +360,15 @@ void Explorer::fast_room_scan(bool first_taken, const std::function<void(const S
   // Room or floor from the ring's no-return share (Sec. IV).
   double share = 0.0;
   const std::size_t m = std::min<std::size_t>(last_no_return_.size(), static_cast<std::size_t>(n));
-  for (std::size_t i = last_no_return_.size() - m; i < last_no_return_.size(); ++i) share += last_no_return_[i];
+  for (std::size_t i = last_no_return_.size() - m; i < last_no_return_.size(); ++i)
+    share += last_no_return_[i];
   share /= std::max<std::size_t>(1, m);
   region_ = share > c_.regions.floor_no_return_share ? RegionType::kFloor : RegionType::kRoom;
   r_.regions.back().type = to_string(region_);
   r_.regions.back().no_return_share = share;
-  event(Mode::kFastRoomScan, "region", std::string("a ") + to_string(region_) + ": " + std::to_string(share * 100) + "% no-returns");
+  event(
+      Mode::kFastRoomScan, "region",
+      std::string("a ") + to_string(region_) + ": " + std::to_string(share * 100) + "% no-returns");
   last_no_return_.clear();
 }
 
@@ -356,7 +388,8 @@ bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
   // and the region on the other side holds none (or is still unknown): rooms are entered once.
   const RegionMap regions = segment_regions(grid_, doors);
   auto label_beyond = [&](const GridDoor& d, double side) {
-    for (double off = 0.5 * d.depth_m + 2 * grid_.cell_m(); off <= s_.door_clearance_m + 0.5; off += grid_.cell_m()) {
+    for (double off = 0.5 * d.depth_m + 2 * grid_.cell_m(); off <= s_.door_clearance_m + 0.5;
+         off += grid_.cell_m()) {
       const auto c = grid_.cell_of(d.center + d.normal * side * off);
       if (c && regions.at(c->x(), c->y()) >= 0) return regions.at(c->x(), c->y());
     }
@@ -382,9 +415,11 @@ bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
     const double cost = field.distance(cell->x(), cell->y());
     if (!std::isfinite(cost)) continue;
     const Vec2 n = -d.normal * side;
-    options.push_back({*snapped, d.center + n * s_.door_clearance_m, std::atan2(n.y(), n.x()), cost, d.center});
+    options.push_back(
+        {*snapped, d.center + n * s_.door_clearance_m, std::atan2(n.y(), n.x()), cost, d.center});
   }
-  std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
+  std::sort(options.begin(), options.end(),
+            [](const Option& a, const Option& b) { return a.cost < b.cost; });
   deciding.reset();
   for (const Option& o : options) {
     ++step_;
@@ -403,7 +438,8 @@ bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
     const auto beyond = snap_drivable(grid_, o.cross, 0.4);
     const PathResult cross = beyond ? plan_path(grid_, from_door, *beyond) : PathResult{};
     if (!cross.reachable) {
-      event(Mode::kFindNewRoom, "door", "cannot cross the door at " + fmt_xy(o.center) + ": the far side is not drivable");
+      event(Mode::kFindNewRoom, "door",
+            "cannot cross the door at " + fmt_xy(o.center) + ": the far side is not drivable");
       failed_doors_.push_back(o.center);
       continue;
     }
@@ -419,18 +455,22 @@ bool Explorer::find_new_room(const std::function<void(const StepView&)>& cb) {
 void Explorer::explain_leftovers() {
   const auto doors = find_doors(grid_, c_.doors);
   for (const auto& d : doors) {
-    std::string reason = near_any(crossed_doors_, d.center, 0.4) ? "crossed, the room beyond explored"
-                         : near_any(failed_doors_, d.center, 0.4) ? "the far side is not drivable (step, obstacle or too narrow)"
-                         : !d.open()                              ? "both sides explored"
-                                                                  : "unreachable from the robot";
-    r_.leftovers.push_back({"door at " + fmt_xy(d.center) + (d.has_lintel ? "" : " (no lintel)"), reason});
+    std::string reason = near_any(crossed_doors_, d.center, 0.4)
+                             ? "crossed, the room beyond explored"
+                         : near_any(failed_doors_, d.center, 0.4)
+                             ? "the far side is not drivable (step, obstacle or too narrow)"
+                         : !d.open() ? "both sides explored"
+                                     : "unreachable from the robot";
+    r_.leftovers.push_back(
+        {"door at " + fmt_xy(d.center) + (d.has_lintel ? "" : " (no lintel)"), reason});
   }
   // Frontiers (is_frontier_cell: explored ground next to unknown floor), grouped.
   const Pose2 est = estimate();
   const PathField field(grid_, {est.x, est.y});
   // (The grid's border row stays out: its neighbours are off the grid.)
   auto frontier = [&](int x, int y) {
-    return x >= 1 && y >= 1 && x + 1 < grid_.width() && y + 1 < grid_.height() && is_frontier_cell(grid_, x, y);
+    return x >= 1 && y >= 1 && x + 1 < grid_.width() && y + 1 < grid_.height() &&
+           is_frontier_cell(grid_, x, y);
   };
   struct Cluster {
     std::size_t cells = 0;
@@ -452,22 +492,28 @@ void Explorer::explain_leftovers() {
     }
     clusters.push_back(c);
   }
-  std::sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) { return a.cells > b.cells; });
+  std::sort(clusters.begin(), clusters.end(),
+            [](const Cluster& a, const Cluster& b) { return a.cells > b.cells; });
   const double cell2 = grid_.cell_m() * grid_.cell_m();
   for (std::size_t i = 0; i < clusters.size() && i < 20; ++i) {
     const auto& c = clusters[i];
     std::ostringstream o;
     o.precision(3);
-    o << "frontier at " << fmt_xy(c.sum / static_cast<double>(c.cells)) << ", " << c.cells * cell2 << " m2";
-    const char* why_left = s_.planner == "frontier"     ? "reachable, but blacklisted (its images added little) or below min_frontier_size_m"
-                           : s_.planner == "volumetric" ? "reachable, but no sampled view saw min_gain_voxels unknown voxels"
-                                                        : "reachable, but no view from there rates above min_quality";
+    o << "frontier at " << fmt_xy(c.sum / static_cast<double>(c.cells)) << ", " << c.cells * cell2
+      << " m2";
+    const char* why_left =
+        s_.planner == "frontier"
+            ? "reachable, but blacklisted (its images added little) or below min_frontier_size_m"
+        : s_.planner == "volumetric"
+            ? "reachable, but no sampled view saw min_gain_voxels unknown voxels"
+            : "reachable, but no view from there rates above min_quality";
     r_.leftovers.push_back({o.str(), c.reachable ? why_left
                                      : c.step    ? "behind a step (not drivable)"
                                                  : "unreachable (no drivable path)"});
   }
   if (clusters.size() > 20)
-    r_.leftovers.push_back({std::to_string(clusters.size() - 20) + " smaller frontiers", "not listed"});
+    r_.leftovers.push_back(
+        {std::to_string(clusters.size() - 20) + " smaller frontiers", "not listed"});
 }
 
 void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
@@ -488,24 +534,28 @@ void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
     // then the side it is on (without a region, the views of every region would be open to it,
     // and a room would be explored as a part of the corridor, its door never taken as one).
     if (const auto cell = grid_.cell_of({est.x, est.y}))
-      here = region_near(regions, cell->x(), cell->y(), static_cast<int>(std::ceil(0.5 / grid_.cell_m())));
+      here = region_near(regions, cell->x(), cell->y(),
+                         static_cast<int>(std::ceil(0.5 / grid_.cell_m())));
     // No view twice from the same spot: a view whose unknown cells stay unknown (hidden in 3D)
     // would otherwise be taken again and again.
     const auto fresh = [&](const Eigen::Vector2i& c) {
       const Vec2 p = grid_.cell_center(c.x(), c.y());
-      return std::none_of(r_.trajectory.begin(), r_.trajectory.end(),
-                          [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < s_.min_view_spacing_m; });
+      return std::none_of(r_.trajectory.begin(), r_.trajectory.end(), [&](const Pose2& q) {
+        return (Vec2(q.x, q.y) - p).norm() < s_.min_view_spacing_m;
+      });
     };
     const auto in_region = [&](const Eigen::Vector2i& c) {
       return fresh(c) && (here < 0 || regions.at(c.x(), c.y()) == here);
     };
     NbvDecision d = decide_next_view(grid_, est, region_, c_.planner, in_region);
-    bool good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality && stall < s_.stall_views;
+    bool good = d.path.reachable && d.rating.ranked.front().quality >= s_.min_quality &&
+                stall < s_.stall_views;
     deciding.reset();
     if (!good) {
-      event(mode, "decision", !d.path.reachable ? "region done: " + d.path.reason
-                              : stall >= s_.stall_views ? "region done: the last views added little"
-                                                        : "region done: the best view rates below min_quality");
+      event(mode, "decision",
+            !d.path.reachable         ? "region done: " + d.path.reason
+            : stall >= s_.stall_views ? "region done: the last views added little"
+                                      : "region done: the best view rates below min_quality");
       stall = 0;
       if (find_new_room(cb)) continue;
       if (r_.collisions > 0) {
@@ -542,17 +592,19 @@ void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
         break;
       }
       // That region's type is the one its FastRoomScan found.
-      if (const auto t = grid_.cell_of(d.rating.ranked.front().position); t && regions.at(t->x(), t->y()) >= 0)
+      if (const auto t = grid_.cell_of(d.rating.ranked.front().position);
+          t && regions.at(t->x(), t->y()) >= 0)
         for (const auto& rec : r_.regions)
-          if (const auto sc = grid_.cell_of(rec.spot); sc && regions.at(sc->x(), sc->y()) == regions.at(t->x(), t->y()))
+          if (const auto sc = grid_.cell_of(rec.spot);
+              sc && regions.at(sc->x(), sc->y()) == regions.at(t->x(), t->y()))
             region_ = rec.type == "floor" ? RegionType::kFloor : RegionType::kRoom;
       event(mode, "decision", "back to an unfinished region");
     }
     const ViewCandidate& v = d.rating.ranked.front();
     std::ostringstream o;
     o.precision(3);
-    o << "next view " << fmt_xy(v.position) << " heading " << rad2deg(v.heading) << " deg, quality " << v.quality
-      << ", path " << d.path.length_m << " m";
+    o << "next view " << fmt_xy(v.position) << " heading " << rad2deg(v.heading) << " deg, quality "
+      << v.quality << ", path " << d.path.length_m << " m";
     event(mode, "decision", o.str());
     if (!drive(d.path.waypoints, v.heading, mode, cb)) {
       r_.finish_reason = "collision: " + r_.events.back().detail;
@@ -563,7 +615,8 @@ void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
     std::vector<Vec2> aimed;
     for (const auto& b : simulate_view(grid_, v.position, v.heading, c_.planner))
       if (b.kind == SimulatedBeam::kUnexplored)
-        aimed.push_back(v.position + (b.range_m + 0.5 * grid_.cell_m()) * Vec2(std::cos(b.angle), std::sin(b.angle)));
+        aimed.push_back(v.position + (b.range_m + 0.5 * grid_.cell_m()) *
+                                         Vec2(std::cos(b.angle), std::sin(b.angle)));
     const double gain = scan(mode, &d, cb);
     // ... and did not see are hidden in 3D: no view aims at them again (without this, views creep
     // by a lattice step towards the same hidden cells). mark_unseen leaves explored cells alone.
@@ -594,8 +647,8 @@ void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
     if (!f) {
       r_.finished = true;
       std::ostringstream o;
-      o << "no frontier left (" << fr.candidates << " frontiers: " << fr.candidates - fr.reachable << " unreachable, "
-        << fr.blacklisted << " blacklisted)";
+      o << "no frontier left (" << fr.candidates << " frontiers: " << fr.candidates - fr.reachable
+        << " unreachable, " << fr.blacklisted << " blacklisted)";
       r_.finish_reason = o.str();
       return;
     }
@@ -605,15 +658,16 @@ void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
       path = plan_path(grid_, *field, f->goal);
     }
     if (!path.reachable) {
-      event(Mode::kFrontier, "decision", "frontier goal " + fmt_xy(f->goal) + " blacklisted: " + path.reason);
+      event(Mode::kFrontier, "decision",
+            "frontier goal " + fmt_xy(f->goal) + " blacklisted: " + path.reason);
       blacklist.push_back(f->goal);
       continue;
     }
     std::ostringstream o;
     o.precision(3);
-    o << "frontier at " << fmt_xy(f->centroid) << ", " << f->size_m << " m: goal " << fmt_xy(f->goal) << " heading "
-      << rad2deg(f->heading) << " deg, path " << f->path_m << " m, cost " << f->cost << " (" << fr.reachable
-      << " reachable frontiers)";
+    o << "frontier at " << fmt_xy(f->centroid) << ", " << f->size_m << " m: goal "
+      << fmt_xy(f->goal) << " heading " << rad2deg(f->heading) << " deg, path " << f->path_m
+      << " m, cost " << f->cost << " (" << fr.reachable << " reachable frontiers)";
     event(Mode::kFrontier, "decision", o.str());
     const Vec2 goal = f->goal;
     if (!drive(path.waypoints, f->heading, Mode::kFrontier, cb)) {
@@ -622,7 +676,8 @@ void Explorer::run_frontier(const std::function<void(const StepView&)>& cb) {
     }
     if (scan(Mode::kFrontier, nullptr, cb) < s_.min_gain_m2) {
       blacklist.push_back(goal);
-      event(Mode::kFrontier, "decision", "frontier goal " + fmt_xy(goal) + " blacklisted: its image added little");
+      event(Mode::kFrontier, "decision",
+            "frontier goal " + fmt_xy(goal) + " blacklisted: its image added little");
     }
   }
   r_.finish_reason = "step limit reached (" + std::to_string(s_.max_steps) + " steps)";
@@ -649,8 +704,9 @@ void Explorer::run_volumetric(const std::function<void(const StepView&)>& cb) {
     }
     std::ostringstream o;
     o.precision(4);
-    o << "next view " << fmt_xy(v->position) << " heading " << rad2deg(v->heading) << " deg, " << v->gain_voxels
-      << " unknown voxels, path " << d.path.length_m << " m, score " << v->score << " (" << d.sampled << " sampled)";
+    o << "next view " << fmt_xy(v->position) << " heading " << rad2deg(v->heading) << " deg, "
+      << v->gain_voxels << " unknown voxels, path " << d.path.length_m << " m, score " << v->score
+      << " (" << d.sampled << " sampled)";
     event(Mode::kVolumetric, "decision", o.str());
     if (!drive(d.path.waypoints, v->heading, Mode::kVolumetric, cb)) {
       r_.finish_reason = "collision: " + r_.events.back().detail;

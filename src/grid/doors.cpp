@@ -1,14 +1,12 @@
 #include "gridnbv/grid/doors.hpp"
 
-#include "gridnbv/grid/cell_groups.hpp"
-
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <deque>
 
-#include <Eigen/Eigenvalues>
-
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/grid/cell_groups.hpp"
 
 namespace gridnbv {
 
@@ -53,7 +51,8 @@ Shape shape_of(const NavGrid& g, const Cells& cells) {
     n0 = std::min(n0, d.dot(normal)), n1 = std::max(n1, d.dot(normal));
   }
   const double cm = g.cell_m();
-  return {mean + along * (0.5 * (a0 + a1)) + normal * (0.5 * (n0 + n1)), along, normal, a1 - a0 + cm, n1 - n0 + cm};
+  return {mean + along * (0.5 * (a0 + a1)) + normal * (0.5 * (n0 + n1)), along, normal,
+          a1 - a0 + cm, n1 - n0 + cm};
 }
 
 bool wall_at(const NavGrid& g, const Vec2& p) {
@@ -82,13 +81,15 @@ bool has_jambs(const NavGrid& g, const Shape& s) {
     bool found = false;
     for (int k = 1; k <= 3 && !found; ++k)
       for (double off : {-0.5 * s.depth + 0.5 * cm, 0.0, 0.5 * s.depth - 0.5 * cm})
-        found = found || wall_at(g, s.center + s.along * side * (0.5 * s.length + (k - 0.5) * cm) + s.normal * off);
+        found = found || wall_at(g, s.center + s.along * side * (0.5 * s.length + (k - 0.5) * cm) +
+                                        s.normal * off);
     if (!found) return false;
   }
   return true;
 }
 
-GridDoor make_door(const NavGrid& g, const Shape& s, bool lintel, int cells, const DoorSettings& ds) {
+GridDoor make_door(const NavGrid& g, const Shape& s, bool lintel, int cells,
+                   const DoorSettings& ds) {
   GridDoor d;
   d.center = s.center;
   d.normal = s.normal;
@@ -98,7 +99,8 @@ GridDoor make_door(const NavGrid& g, const Shape& s, bool lintel, int cells, con
   d.cells = cells;
   for (int k = 0; k < 2; ++k) {
     const Vec2 n = s.normal * (k == 0 ? -1.0 : 1.0);
-    d.side_explored[k] = explored_share(g, s.center + n * (0.5 * s.depth), n, ds.side_probe_m) >= ds.side_explored_share;
+    d.side_explored[k] = explored_share(g, s.center + n * (0.5 * s.depth), n, ds.side_probe_m) >=
+                         ds.side_explored_share;
   }
   return d;
 }
@@ -116,7 +118,9 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
   // whose lower part hides behind a cupboard also shows only its top, but no floor). Cells
   // without floor within two cells of such a cell join it: the floor right under a lintel is
   // seen only sparsely, and a door must not fall apart into pieces.
-  auto bare_lintel = [&](int x, int y) { return g.has_high_obstacle(x, y) && !g.has_low_obstacle(x, y); };
+  auto bare_lintel = [&](int x, int y) {
+    return g.has_high_obstacle(x, y) && !g.has_low_obstacle(x, y);
+  };
   auto floor_lintel = [&](int x, int y) { return bare_lintel(x, y) && g.has(x, y, kHasFloor); };
   auto lintel = [&](int x, int y) {
     if (!bare_lintel(x, y)) return false;
@@ -129,10 +133,12 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
     bool borders_wall = false;
     for (const auto& p : c)
       for (int dy = -1; dy <= 1 && !borders_wall; ++dy)
-        for (int dx = -1; dx <= 1 && !borders_wall; ++dx) borders_wall = g.is_wall(p.x() + dx, p.y() + dy);
+        for (int dx = -1; dx <= 1 && !borders_wall; ++dx)
+          borders_wall = g.is_wall(p.x() + dx, p.y() + dy);
     if (!borders_wall) continue;
     const Shape sh = shape_of(g, c);
-    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh)) continue;
+    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh))
+      continue;
     doors.push_back(make_door(g, sh, true, static_cast<int>(c.size()), s));
   }
 
@@ -144,7 +150,9 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
   const int max_px = static_cast<int>(std::floor(s.door_max_width_m / cm + 1e-9));
   for (const bool rows : {true, false}) {
     const int n_lines = rows ? g.height() : g.width(), n_along = rows ? g.width() : g.height();
-    auto at = [&](int line, int k) { return rows ? Eigen::Vector2i(k, line) : Eigen::Vector2i(line, k); };
+    auto at = [&](int line, int k) {
+      return rows ? Eigen::Vector2i(k, line) : Eigen::Vector2i(line, k);
+    };
     for (int line = 0; line < n_lines; ++line)
       for (int k = 0; k < n_along;) {
         const auto p = at(line, k);
@@ -162,13 +170,15 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
         }
         const int len = k - k0;
         const auto before = at(line, k0 - 1);
-        if (clear && k < n_along && k0 > 0 && g.is_wall(before.x(), before.y()) && len >= min_px && len <= max_px)
+        if (clear && k < n_along && k0 > 0 && g.is_wall(before.x(), before.y()) && len >= min_px &&
+            len <= max_px)
           for (int j = k0; j < k; ++j) cand[g.index(at(line, j).x(), at(line, j).y())] = 1;
       }
   }
   for (const Cells& c : cell_groups(g, [&](int x, int y) { return cand[g.index(x, y)] != 0; })) {
     const Shape sh = shape_of(g, c);
-    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh)) continue;
+    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh))
+      continue;
     // Free space on both sides: a corridor is deeper than a wall, a pocket is closed.
     auto ground_at = [&](const Vec2& p) {
       const auto q = g.cell_of(p);

@@ -14,10 +14,14 @@ struct Legend {
   Rgb color;
 };
 const Legend kLegend[] = {
-    {"unexplored", {70, 70, 70}},        {"explored, no floor seen", {170, 170, 190}},
-    {"ground", {255, 255, 255}},         {"near obstacle", {255, 220, 160}},
-    {"low obstacle", {150, 90, 40}},     {"high obstacle only", {70, 110, 230}},
-    {"wall", {0, 0, 0}},                 {"step / steep", {230, 30, 30}},
+    {"unexplored", {70, 70, 70}},
+    {"explored, no floor seen", {170, 170, 190}},
+    {"ground", {255, 255, 255}},
+    {"near obstacle", {255, 220, 160}},
+    {"low obstacle", {150, 90, 40}},
+    {"high obstacle only", {70, 110, 230}},
+    {"wall", {0, 0, 0}},
+    {"step / steep", {230, 30, 30}},
     {"door", {0, 190, 0}},
 };
 
@@ -39,13 +43,16 @@ ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k
   const int legend_w = 190;
   ImageRgb img(g.width() * k + legend_w, std::max(g.height() * k, 20 + 16 * 10), {255, 255, 255});
   for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) img.rect(x * k, (g.height() - 1 - y) * k, x * k + k - 1, (g.height() - y) * k - 1, color_of(g, x, y));
+    for (int x = 0; x < g.width(); ++x)
+      img.rect(x * k, (g.height() - 1 - y) * k, x * k + k - 1, (g.height() - y) * k - 1,
+               color_of(g, x, y));
   for (const auto& d : doors) {
     const Vec2 along(-d.normal.y(), d.normal.x());
     for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)
       for (double n = -0.5 * d.depth_m; n <= 0.5 * d.depth_m; n += g.cell_m() * 0.5)
         if (const auto c = g.cell_of(d.center + along * a + d.normal * n))
-          img.rect(c->x() * k, (g.height() - 1 - c->y()) * k, c->x() * k + k - 1, (g.height() - c->y()) * k - 1, kLegend[8].color);
+          img.rect(c->x() * k, (g.height() - 1 - c->y()) * k, c->x() * k + k - 1,
+                   (g.height() - c->y()) * k - 1, kLegend[8].color);
   }
   const int lx = g.width() * k + 10;
   int ly = 10;
@@ -73,8 +80,10 @@ void write_ros_map(const NavGrid& g, const std::string& yaml_path) {
       for (int x = 0; x < g.width(); ++x) {
         const GridCell& c = g.cell(x, y);
         unsigned char v = 205;  // unknown
-        if (c.flags & (kLowObstacle | kWall | kStep)) v = 0;
-        else if (c.flags & kGround) v = 254;
+        if (c.flags & (kLowObstacle | kWall | kStep))
+          v = 0;
+        else if (c.flags & kGround)
+          v = 254;
         row[static_cast<std::size_t>(x)] = static_cast<char>(v);
       }
       out.write(row.data(), static_cast<std::streamsize>(row.size()));
@@ -82,8 +91,9 @@ void write_ros_map(const NavGrid& g, const std::string& yaml_path) {
   });
   write_file_atomic(yaml_path, [&](std::ostream& out) {
     out.precision(10);
-    out << "image: " << pgm_name << "\nresolution: " << g.cell_m() << "\norigin: [" << g.origin().x() << ", "
-        << g.origin().y() << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
+    out << "image: " << pgm_name << "\nresolution: " << g.cell_m() << "\norigin: ["
+        << g.origin().x() << ", " << g.origin().y()
+        << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
   });
 }
 

@@ -15,8 +15,8 @@ namespace gridnbv {
 namespace {
 constexpr double kBinBelowFloorM = 0.4;  // bins start this far below the floor
 constexpr double kBinM = 0.05;
-constexpr int kBins = 64;                // so they end 2.8 m above the floor
-constexpr int kChunk = 64;               // the grid grows in steps of 64 cells
+constexpr int kBins = 64;   // so they end 2.8 m above the floor
+constexpr int kChunk = 64;  // the grid grows in steps of 64 cells
 
 std::uint64_t bin_mask(int lo, int hi) {
   lo = std::max(lo, 0);
@@ -34,8 +34,9 @@ std::int16_t to_mm(float z) {
 
 void GridSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("grid", m); };
-  for (double v : {cell_m, floor_z_m, floor_tolerance_m, robot_height_m, ceiling_cutoff_m, robot_radius_m,
-                   step_max_m, slope_max_deg, slope_baseline_m, ground_max_height_m, grow_margin_m})
+  for (double v :
+       {cell_m, floor_z_m, floor_tolerance_m, robot_height_m, ceiling_cutoff_m, robot_radius_m,
+        step_max_m, slope_max_deg, slope_baseline_m, ground_max_height_m, grow_margin_m})
     if (!std::isfinite(v)) bad("every setting must be finite");
   if (!(cell_m >= 0.005 && cell_m <= 1.0)) bad("cell_m must lie in [0.005, 1]");
   if (!(floor_tolerance_m > 0 && floor_tolerance_m < robot_height_m))
@@ -69,7 +70,8 @@ NavGrid::NavGrid(const GridSettings& s) : s_(s) {
   band_.high = static_cast<float>((s_.robot_height_m - z0) / kBinM - 0.5);
   band_.top = static_cast<float>((s_.ceiling_cutoff_m - z0) / kBinM - 0.5);
   step_mm_ = static_cast<int>(std::lround(s_.step_max_m * 1000));
-  slope_rise_mm_ = static_cast<int>(slope_cells_ * s_.cell_m * std::tan(s_.slope_max_deg * std::numbers::pi / 180.0) * 1000.0);
+  slope_rise_mm_ = static_cast<int>(slope_cells_ * s_.cell_m *
+                                    std::tan(s_.slope_max_deg * std::numbers::pi / 180.0) * 1000.0);
 }
 
 void NavGrid::clear() {
@@ -87,8 +89,8 @@ std::optional<Eigen::Vector2i> NavGrid::cell_of(const Vec2& p) const {
 }
 
 std::size_t NavGrid::count(GridFlag f) const {
-  return static_cast<std::size_t>(
-      std::count_if(cells_.begin(), cells_.end(), [f](const GridCell& c) { return (c.flags & f) != 0; }));
+  return static_cast<std::size_t>(std::count_if(
+      cells_.begin(), cells_.end(), [f](const GridCell& c) { return (c.flags & f) != 0; }));
 }
 
 void NavGrid::grow_to(const Vec2& lo, const Vec2& hi) {
@@ -96,11 +98,15 @@ void NavGrid::grow_to(const Vec2& lo, const Vec2& hi) {
   // Global cell indices (anchored at the world origin) keep cells aligned across growth.
   auto gidx = [cm](double v) { return static_cast<long long>(std::floor(v / cm)); };
   const long long gx0 = std::llround(origin_.x() / cm), gy0 = std::llround(origin_.y() / cm);
-  const long long need_x0 = gidx(lo.x()), need_y0 = gidx(lo.y()), need_x1 = gidx(hi.x()), need_y1 = gidx(hi.y());
-  if (!cells_.empty() && need_x0 >= gx0 && need_y0 >= gy0 && need_x1 < gx0 + width_ && need_y1 < gy0 + height_)
+  const long long need_x0 = gidx(lo.x()), need_y0 = gidx(lo.y()), need_x1 = gidx(hi.x()),
+                  need_y1 = gidx(hi.y());
+  if (!cells_.empty() && need_x0 >= gx0 && need_y0 >= gy0 && need_x1 < gx0 + width_ &&
+      need_y1 < gy0 + height_)
     return;
   const long long m = static_cast<long long>(std::ceil(s_.grow_margin_m / cm));
-  auto align_down = [](long long v) { return v >= 0 ? v / kChunk * kChunk : -((-v + kChunk - 1) / kChunk) * kChunk; };
+  auto align_down = [](long long v) {
+    return v >= 0 ? v / kChunk * kChunk : -((-v + kChunk - 1) / kChunk) * kChunk;
+  };
   long long nx0 = align_down(need_x0 - m), ny0 = align_down(need_y0 - m);
   long long nx1 = align_down(need_x1 + m) + kChunk, ny1 = align_down(need_y1 + m) + kChunk;
   if (!cells_.empty()) {
@@ -108,10 +114,12 @@ void NavGrid::grow_to(const Vec2& lo, const Vec2& hi) {
     nx1 = std::max(nx1, gx0 + width_), ny1 = std::max(ny1, gy0 + height_);
   }
   const long long nw = nx1 - nx0, nh = ny1 - ny0;
-  if (nw > 2'000'000'000LL || nh > 2'000'000'000LL || static_cast<std::uint64_t>(nw) * static_cast<std::uint64_t>(nh) > s_.max_cells)
-    throw Error("grid", "a point at (" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) + ")..(" +
-                            std::to_string(hi.x()) + ", " + std::to_string(hi.y()) + ") would grow the grid to " +
-                            std::to_string(nw) + " x " + std::to_string(nh) + " cells, more than max_cells");
+  if (nw > 2'000'000'000LL || nh > 2'000'000'000LL ||
+      static_cast<std::uint64_t>(nw) * static_cast<std::uint64_t>(nh) > s_.max_cells)
+    throw Error("grid", "a point at (" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) +
+                            ")..(" + std::to_string(hi.x()) + ", " + std::to_string(hi.y()) +
+                            ") would grow the grid to " + std::to_string(nw) + " x " +
+                            std::to_string(nh) + " cells, more than max_cells");
   std::vector<GridCell> next(static_cast<std::size_t>(nw * nh));
   std::vector<std::uint16_t> next_near(next.size(), 0);
   for (int y = 0; y < height_; ++y) {
@@ -179,7 +187,8 @@ void NavGrid::recheck(std::size_t i) {
     // Interior: the floor is known all around (seen, or an obstacle there): a neighbour seen only
     // from above (the ceiling over a pit whose bottom is hidden) may be a hole.
     bool interior = true;
-    for (const std::ptrdiff_t d : ring) interior = interior && (c[d].flags & (kHasFloor | kLowObstacle));
+    for (const std::ptrdiff_t d : ring)
+      interior = interior && (c[d].flags & (kHasFloor | kLowObstacle));
     if (interior) c->flags |= kInterior;
     if (c->flags & kGround) {
       const int g = c->z_min_mm;
@@ -195,18 +204,22 @@ void NavGrid::recheck(std::size_t i) {
   }
   // A step's edge keeps the robot's footprint off as an obstacle does: its centre stays a radius
   // away, so no wheel hangs over a drop. (Cells a slope baseline away are steps, not edges.)
-  if (edge != was_edge) stamp_near(static_cast<int>(i % width_), static_cast<int>(i / width_), edge ? 1 : -1);
+  if (edge != was_edge)
+    stamp_near(static_cast<int>(i % width_), static_cast<int>(i / width_), edge ? 1 : -1);
 }
 
 std::size_t NavGrid::mark_void(std::span<const Vec2> pts) { return mark_unexplored(pts, kVoid); }
-std::size_t NavGrid::mark_unseen(std::span<const Vec2> pts) { return mark_unexplored(pts, kUnseen); }
+std::size_t NavGrid::mark_unseen(std::span<const Vec2> pts) {
+  return mark_unexplored(pts, kUnseen);
+}
 
 std::size_t NavGrid::mark_unexplored(std::span<const Vec2> pts, GridFlag flag) {
   if (pts.empty()) return 0;
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   std::size_t usable = 0;
   for (const Vec2& p : pts)
-    if (p.allFinite() && p.cwiseAbs().maxCoeff() < 1e7) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), ++usable;
+    if (p.allFinite() && p.cwiseAbs().maxCoeff() < 1e7)
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), ++usable;
   if (usable == 0) return 0;
   grow_to(lo, hi);
   std::size_t marked = 0;
@@ -228,7 +241,8 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
   // A returned point with finite coordinates (|v| < 1e7 is false for NaN and infinities).
   auto usable = [&](std::size_t i) {
     const Vec3f& p = pc.points[i];
-    return (!ret || ret[i]) && std::abs(p.x()) < 1e7f && std::abs(p.y()) < 1e7f && std::abs(p.z()) < 1e7f;
+    return (!ret || ret[i]) && std::abs(p.x()) < 1e7f && std::abs(p.y()) < 1e7f &&
+           std::abs(p.z()) < 1e7f;
   };
   const std::size_t n = pc.size();
   if (before_.size() < n) before_.resize(n);
@@ -259,7 +273,8 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     for (std::size_t i = from; i < n; ++i) {
       if (!usable(i)) continue;
       const Vec3f& p = pc.points[i];
-      x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+      x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()),
+      y1 = std::max(y1, p.y());
     }
     const Vec2 old_origin = origin_;
     const std::uint32_t old_w = w;
@@ -278,7 +293,8 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     ++st.points;
     const Vec3f& p = pc.points[i];
     const float fx = (p.x() - ox) * inv, fy = (p.y() - oy) * inv;
-    if (!(fx >= guard && fy >= guard && fx < static_cast<float>(w) - guard && fy < static_cast<float>(h) - guard)) {
+    if (!(fx >= guard && fy >= guard && fx < static_cast<float>(w) - guard &&
+          fy < static_cast<float>(h) - guard)) {
       grow_for_rest(i);
       --st.points, --i;  // this point again, in the grown grid
       continue;
@@ -301,8 +317,10 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
   // slope baseline away) for a recheck. Touched cells lie the guard band inside the grid, so the
   // offsets need no bounds checks; marked cells are then swept in memory order.
   const std::int64_t sw = width_, sk = slope_cells_;
-  const std::int64_t around[13] = {-sw - 1, -sw, -sw + 1, -1, 0, 1, sw - 1, sw, sw + 1, sk, -sk, sk * sw, -sk * sw};
-  constexpr std::uint16_t kShape = kExplored | kGround | kHasFloor | kLowObstacle;  // what neighbours read
+  const std::int64_t around[13] = {-sw - 1, -sw,    -sw + 1, -1,  0,       1,       sw - 1,
+                                   sw,      sw + 1, sk,      -sk, sk * sw, -sk * sw};
+  constexpr std::uint16_t kShape =
+      kExplored | kGround | kHasFloor | kLowObstacle;  // what neighbours read
   std::uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
   for (std::size_t k = 0; k < n_before; ++k) {
     const Before& b = before[k];
@@ -316,7 +334,8 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     if (b.z_min_mm != c.z_min_mm || ((b.flags ^ c.flags) & kShape)) {
       for (const std::int64_t d : around) cells[b.idx + d].flags |= kRecheck;
       const std::uint32_t ix = b.idx % w, iy = b.idx / w;
-      x_lo = std::min(x_lo, ix), x_hi = std::max(x_hi, ix), y_lo = std::min(y_lo, iy), y_hi = std::max(y_hi, iy);
+      x_lo = std::min(x_lo, ix), x_hi = std::max(x_hi, ix), y_lo = std::min(y_lo, iy),
+      y_hi = std::max(y_hi, iy);
     }
   }
   if (x_lo > x_hi) return st;
@@ -337,11 +356,21 @@ void NavGrid::rebuild(std::span<const PointCloud> clouds) {
 }
 
 namespace {
-constexpr char kMagic[16] = {'G', 'R', 'I', 'D', 'N', 'B', 'V', '-', 'G', 'R', 'I', 'D', 0, 0, 0, 2};
+constexpr char kMagic[16] = {'G', 'R', 'I', 'D', 'N', 'B', 'V', '-',
+                             'G', 'R', 'I', 'D', 0,   0,   0,   2};
 
 std::vector<double> settings_values(const GridSettings& s) {
-  return {s.cell_m, s.floor_z_m, s.floor_tolerance_m, s.robot_height_m, s.ceiling_cutoff_m, s.robot_radius_m,
-          s.step_max_m, s.slope_max_deg, s.slope_baseline_m, s.ground_max_height_m, s.grow_margin_m,
+  return {s.cell_m,
+          s.floor_z_m,
+          s.floor_tolerance_m,
+          s.robot_height_m,
+          s.ceiling_cutoff_m,
+          s.robot_radius_m,
+          s.step_max_m,
+          s.slope_max_deg,
+          s.slope_baseline_m,
+          s.ground_max_height_m,
+          s.grow_margin_m,
           static_cast<double>(s.max_cells)};
 }
 }  // namespace
@@ -356,8 +385,10 @@ void NavGrid::save(const std::string& path) const {
     const std::int32_t wh[2] = {width_, height_};
     out.write(reinterpret_cast<const char*>(wh), 8);
     out.write(reinterpret_cast<const char*>(origin_.data()), 16);
-    out.write(reinterpret_cast<const char*>(cells_.data()), static_cast<std::streamsize>(cells_.size() * sizeof(GridCell)));
-    out.write(reinterpret_cast<const char*>(near_.data()), static_cast<std::streamsize>(near_.size() * 2));
+    out.write(reinterpret_cast<const char*>(cells_.data()),
+              static_cast<std::streamsize>(cells_.size() * sizeof(GridCell)));
+    out.write(reinterpret_cast<const char*>(near_.data()),
+              static_cast<std::streamsize>(near_.size() * 2));
   });
 }
 
@@ -367,7 +398,8 @@ NavGrid NavGrid::load(const std::string& path) {
   const auto size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
   char magic[16];
-  if (!in.read(magic, 16) || std::memcmp(magic, kMagic, 12) != 0) throw Error(path, "not a gridnbv grid file");
+  if (!in.read(magic, 16) || std::memcmp(magic, kMagic, 12) != 0)
+    throw Error(path, "not a gridnbv grid file");
   if (std::memcmp(magic, kMagic, 16) != 0) throw Error(path, "unsupported grid file version");
   std::uint32_t n = 0;
   in.read(reinterpret_cast<char*>(&n), 4);
@@ -375,9 +407,10 @@ NavGrid NavGrid::load(const std::string& path) {
   std::vector<double> v(n);
   in.read(reinterpret_cast<char*>(v.data()), n * 8);
   GridSettings s;
-  double* fields[] = {&s.cell_m, &s.floor_z_m, &s.floor_tolerance_m, &s.robot_height_m, &s.ceiling_cutoff_m,
-                      &s.robot_radius_m, &s.step_max_m, &s.slope_max_deg, &s.slope_baseline_m,
-                      &s.ground_max_height_m, &s.grow_margin_m};
+  double* fields[] = {
+      &s.cell_m,           &s.floor_z_m,           &s.floor_tolerance_m, &s.robot_height_m,
+      &s.ceiling_cutoff_m, &s.robot_radius_m,      &s.step_max_m,        &s.slope_max_deg,
+      &s.slope_baseline_m, &s.ground_max_height_m, &s.grow_margin_m};
   for (std::size_t k = 0; k < 11; ++k) *fields[k] = v[k];
   if (!(v[11] >= 1 && v[11] < 1e15)) throw Error(path, "bad max_cells");
   s.max_cells = static_cast<std::uint64_t>(v[11]);
@@ -396,23 +429,25 @@ NavGrid NavGrid::load(const std::string& path) {
   const std::uint64_t header = 16 + 4 + n * 8 + 8 + 16;
   constexpr std::uint64_t per_cell = sizeof(GridCell) + 2;
   if (size < header || (size - header) != cells * per_cell)
-    throw Error(path, "truncated or oversized: " + std::to_string(wh[0]) + " x " + std::to_string(wh[1]) +
-                          " cells need " + std::to_string(cells * per_cell) + " bytes");
+    throw Error(path, "truncated or oversized: " + std::to_string(wh[0]) + " x " +
+                          std::to_string(wh[1]) + " cells need " +
+                          std::to_string(cells * per_cell) + " bytes");
   NavGrid g(s);
   g.width_ = wh[0];
   g.height_ = wh[1];
   g.origin_ = Vec2(origin[0], origin[1]);
   g.cells_.resize(cells);
   g.near_.resize(cells);
-  in.read(reinterpret_cast<char*>(g.cells_.data()), static_cast<std::streamsize>(cells * sizeof(GridCell)));
+  in.read(reinterpret_cast<char*>(g.cells_.data()),
+          static_cast<std::streamsize>(cells * sizeof(GridCell)));
   in.read(reinterpret_cast<char*>(g.near_.data()), static_cast<std::streamsize>(cells * 2));
   if (!in) throw Error(path, "truncated cell data");
   return g;
 }
 
 std::size_t NavGrid::count_explored() const {
-  return static_cast<std::size_t>(
-      std::count_if(cells_.begin(), cells_.end(), [](const GridCell& c) { return (c.flags & kExplored) != 0; }));
+  return static_cast<std::size_t>(std::count_if(
+      cells_.begin(), cells_.end(), [](const GridCell& c) { return (c.flags & kExplored) != 0; }));
 }
 
 }  // namespace gridnbv

@@ -1,14 +1,15 @@
 #include "gridnbv/grid/regions.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <deque>
 
 namespace gridnbv {
 
 const char* to_string(RegionType t) { return t == RegionType::kFloor ? "floor" : "room"; }
 
-RegionTypeResult classify_region_type(std::span<const DepthImage> images, const RegionTypeSettings& s) {
+RegionTypeResult classify_region_type(std::span<const DepthImage> images,
+                                      const RegionTypeSettings& s) {
   RegionTypeResult r;
   std::size_t missing = 0;
   for (const auto& img : images) {
@@ -20,7 +21,8 @@ RegionTypeResult classify_region_type(std::span<const DepthImage> images, const 
   return r;
 }
 
-RegionMap segment_regions(const NavGrid& g, const std::vector<GridDoor>& doors, double min_area_m2) {
+RegionMap segment_regions(const NavGrid& g, const std::vector<GridDoor>& doors,
+                          double min_area_m2) {
   RegionMap m;
   m.width = g.width();
   m.height = g.height();
@@ -33,7 +35,8 @@ RegionMap segment_regions(const NavGrid& g, const std::vector<GridDoor>& doors, 
     const Vec2 along(-d.normal.y(), d.normal.x());
     for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += 0.5 * cm)
       for (double n = -0.5 * d.depth_m - cm; n <= 0.5 * d.depth_m + cm; n += 0.5 * cm)
-        if (const auto c = g.cell_of(d.center + along * a + d.normal * n)) barrier[g.index(c->x(), c->y())] = 1;
+        if (const auto c = g.cell_of(d.center + along * a + d.normal * n))
+          barrier[g.index(c->x(), c->y())] = 1;
   }
   auto open = [&](int x, int y) {
     return g.is_explored(x, y) && !g.is_wall(x, y) && !barrier[g.index(x, y)];
@@ -86,7 +89,8 @@ RegionMap segment_regions(const NavGrid& g, const std::vector<GridDoor>& doors, 
         const int id = m.at(c->x(), c->y());
         if (id < 0) continue;
         auto& ds = m.regions[id].doors;
-        if (std::find(ds.begin(), ds.end(), static_cast<int>(di)) == ds.end()) ds.push_back(static_cast<int>(di));
+        if (std::find(ds.begin(), ds.end(), static_cast<int>(di)) == ds.end())
+          ds.push_back(static_cast<int>(di));
         break;
       }
     }

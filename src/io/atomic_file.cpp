@@ -11,7 +11,8 @@ namespace gridnbv {
 
 namespace fs = std::filesystem;
 
-void write_path_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
+void write_path_atomic(const std::string& path,
+                       const std::function<void(const std::string&)>& write) {
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path() && !fs::is_directory(target.parent_path(), ec))

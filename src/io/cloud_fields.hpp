@@ -59,19 +59,37 @@ class CloudAssembler {
     for (std::size_t k = 0; k < targets_.size(); ++k) {
       const double x = v[k];
       switch (targets_[k]) {
-        case kX: p.x() = static_cast<float>(x); break;
-        case kY: p.y() = static_cast<float>(x); break;
-        case kZ: p.z() = static_cast<float>(x); break;
-        case kLine: c_.line.push_back(to_u16(x, "line")); break;
-        case kBeam: c_.beam.push_back(to_u16(x, "beam")); break;
-        case kRange: c_.range_m.push_back(static_cast<float>(x)); break;
-        case kReturned: c_.returned.push_back(x != 0 ? 1 : 0); break;
-        case kIntensity: c_.intensity.push_back(static_cast<float>(x)); break;
-        case kIgnore: break;
+        case kX:
+          p.x() = static_cast<float>(x);
+          break;
+        case kY:
+          p.y() = static_cast<float>(x);
+          break;
+        case kZ:
+          p.z() = static_cast<float>(x);
+          break;
+        case kLine:
+          c_.line.push_back(to_u16(x, "line"));
+          break;
+        case kBeam:
+          c_.beam.push_back(to_u16(x, "beam"));
+          break;
+        case kRange:
+          c_.range_m.push_back(static_cast<float>(x));
+          break;
+        case kReturned:
+          c_.returned.push_back(x != 0 ? 1 : 0);
+          break;
+        case kIntensity:
+          c_.intensity.push_back(static_cast<float>(x));
+          break;
+        case kIgnore:
+          break;
       }
     }
     if (!p.allFinite())
-      throw Error(file_, "point " + std::to_string(c_.points.size()) + " has a non-finite coordinate");
+      throw Error(file_,
+                  "point " + std::to_string(c_.points.size()) + " has a non-finite coordinate");
     c_.points.push_back(p);
   }
 

@@ -15,7 +15,8 @@ namespace gridnbv {
 
 ImageRgb::ImageRgb(int w, int h, Rgb fill) : width(w), height(h) {
   data.resize(static_cast<std::size_t>(w) * h * 3);
-  for (std::size_t i = 0; i < data.size(); i += 3) data[i] = fill[0], data[i + 1] = fill[1], data[i + 2] = fill[2];
+  for (std::size_t i = 0; i < data.size(); i += 3)
+    data[i] = fill[0], data[i + 1] = fill[1], data[i + 2] = fill[2];
 }
 
 void ImageRgb::disc(int cx, int cy, int r, Rgb c) {
@@ -46,7 +47,8 @@ void ImageRgb::text(int x, int y, const std::string& s, Rgb c, int scale) {
   std::vector<char> buf(s.size() * 300 + 64);
   std::string copy = s;
   unsigned char col[4] = {c[0], c[1], c[2], 255};
-  const int quads = stb_easy_font_print(0, 0, copy.data(), col, buf.data(), static_cast<int>(buf.size()));
+  const int quads =
+      stb_easy_font_print(0, 0, copy.data(), col, buf.data(), static_cast<int>(buf.size()));
   struct V {
     float x, y, z;
     unsigned char c[4];
@@ -77,7 +79,8 @@ void write_png(const std::string& path, const ImageRgb& img) {
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < img.height; ++y)
-      png_write_row(png, const_cast<png_bytep>(&img.data[static_cast<std::size_t>(y) * img.width * 3]));
+      png_write_row(png,
+                    const_cast<png_bytep>(&img.data[static_cast<std::size_t>(y) * img.width * 3]));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     if (std::fclose(f) != 0) throw Error(path, "write failed");
@@ -98,8 +101,10 @@ TopView::TopView(const Bounds3& b, double res, double margin) : m_per_px(res) {
   if (b.empty() || !(res > 0)) throw Error("top view", "empty bounds or bad resolution");
   min = b.min.head<2>() - Vec2::Constant(margin);
   const Vec2 size = b.size().head<2>() + Vec2::Constant(2 * margin);
-  const int w = static_cast<int>(std::ceil(size.x() / res)), h = static_cast<int>(std::ceil(size.y() / res));
-  if (static_cast<long long>(w) * h > 64'000'000LL) throw Error("top view", "image would be too large");
+  const int w = static_cast<int>(std::ceil(size.x() / res)),
+            h = static_cast<int>(std::ceil(size.y() / res));
+  if (static_cast<long long>(w) * h > 64'000'000LL)
+    throw Error("top view", "image would be too large");
   img = ImageRgb(std::max(1, w), std::max(1, h));
 }
 

@@ -12,7 +12,8 @@ void write_mesh(const std::string& path, const TriangleMesh& m) {
   if (ext == ".ply") {
     write_file_atomic(path, [&](std::ostream& out) {
       out << "ply\nformat binary_little_endian 1.0\ncomment written by gridnbv\nelement vertex "
-          << m.vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
+          << m.vertices.size()
+          << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
           << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
       for (const auto& v : m.vertices) out.write(reinterpret_cast<const char*>(v.data()), 12);
       for (const auto& t : m.triangles) {
@@ -26,7 +27,8 @@ void write_mesh(const std::string& path, const TriangleMesh& m) {
       out << "# written by gridnbv\n";
       out.precision(7);
       for (const auto& v : m.vertices) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
-      for (const auto& t : m.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+      for (const auto& t : m.triangles)
+        out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
     });
   } else {
     throw Error(path, "unknown mesh format (use .ply or .obj)");

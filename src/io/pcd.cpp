@@ -103,8 +103,16 @@ double decode(const unsigned char* p, const PcdField& f) {
     case 'I': {
       std::int64_t v = 0;
       if (f.size == 1) v = static_cast<std::int8_t>(p[0]);
-      if (f.size == 2) { std::int16_t t; std::memcpy(&t, p, 2); v = t; }
-      if (f.size == 4) { std::int32_t t; std::memcpy(&t, p, 4); v = t; }
+      if (f.size == 2) {
+        std::int16_t t;
+        std::memcpy(&t, p, 2);
+        v = t;
+      }
+      if (f.size == 4) {
+        std::int32_t t;
+        std::memcpy(&t, p, 4);
+        v = t;
+      }
       if (f.size == 8) std::memcpy(&v, p, 8);
       return static_cast<double>(v);
     }
@@ -140,7 +148,8 @@ CloudReadResult read_pcd(const std::string& path) {
     std::string kw;
     ls >> kw;
     auto num = [&](const std::string& tok) -> std::uint64_t {
-      if (tok.empty() || tok.size() > 15 || tok.find_first_not_of("0123456789") != std::string::npos)
+      if (tok.empty() || tok.size() > 15 ||
+          tok.find_first_not_of("0123456789") != std::string::npos)
         throw Error(path, kw + ": '" + tok + "' is not a count");
       return std::stoull(tok);
     };
@@ -173,7 +182,8 @@ CloudReadResult read_pcd(const std::string& path) {
       if (data != "ascii" && data != "binary" && data != "binary_compressed")
         throw Error(path, "unknown DATA format '" + data + "'");
     } else {
-      throw Error(path, header_lines == 1 ? "not a PCD file" : "unknown header line '" + line + "'");
+      throw Error(path,
+                  header_lines == 1 ? "not a PCD file" : "unknown header line '" + line + "'");
     }
   }
   if (fields.empty()) throw Error(path, "no FIELDS line");
@@ -199,8 +209,8 @@ CloudReadResult read_pcd(const std::string& path) {
   if (points > (1ull << 40)) throw Error(path, "POINTS too large");
   if (!have_points) points = width * height;
   if (width * height != points)
-    throw Error(path, "WIDTH x HEIGHT (" + std::to_string(width * height) + ") differs from POINTS (" +
-                          std::to_string(points) + ")");
+    throw Error(path, "WIDTH x HEIGHT (" + std::to_string(width * height) +
+                          ") differs from POINTS (" + std::to_string(points) + ")");
 
   // Columns: every value of a COUNT > 1 field is one column; only the first of each is used.
   std::vector<std::string> names;
@@ -219,12 +229,14 @@ CloudReadResult read_pcd(const std::string& path) {
 
   if (data == "ascii") {
     if (points > (remaining + 1) / (2 * names.size()))
-      throw Error(path, "header promises " + std::to_string(points) + " points, more than the file holds");
+      throw Error(
+          path, "header promises " + std::to_string(points) + " points, more than the file holds");
     cloud.reserve(points);
     std::vector<double> vals(names.size());
     for (std::uint64_t i = 0; i < points; ++i) {
       if (!std::getline(in, line))
-        throw Error(path, "truncated: " + std::to_string(i) + " of " + std::to_string(points) + " points");
+        throw Error(
+            path, "truncated: " + std::to_string(i) + " of " + std::to_string(points) + " points");
       std::istringstream ls(line);
       for (std::size_t k = 0; k < names.size(); ++k) {
         std::string tok;
@@ -241,22 +253,26 @@ CloudReadResult read_pcd(const std::string& path) {
     std::vector<unsigned char> buf;
     if (data == "binary") {
       if (points > remaining / stride)
-        throw Error(path, "header promises " + std::to_string(points) + " points of " + std::to_string(stride) +
-                              " bytes, the file holds " + std::to_string(remaining) + " bytes of data");
+        throw Error(path, "header promises " + std::to_string(points) + " points of " +
+                              std::to_string(stride) + " bytes, the file holds " +
+                              std::to_string(remaining) + " bytes of data");
       buf.resize(points * stride);
       if (!in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
         throw Error(path, "truncated binary data");
     } else {
       std::uint32_t sizes2[2];
-      if (!in.read(reinterpret_cast<char*>(sizes2), 8)) throw Error(path, "truncated compressed header");
+      if (!in.read(reinterpret_cast<char*>(sizes2), 8))
+        throw Error(path, "truncated compressed header");
       const std::uint64_t csize = sizes2[0], usize = sizes2[1];
       if (usize != points * stride)
         throw Error(path, "compressed data decodes to " + std::to_string(usize) + " bytes, " +
-                              std::to_string(points) + " points need " + std::to_string(points * stride));
+                              std::to_string(points) + " points need " +
+                              std::to_string(points * stride));
       if (csize > remaining - 8)
         throw Error(path, "compressed size " + std::to_string(csize) + " exceeds the file");
       // LZF expands at most ~100x; anything claiming more is corrupt, not a reason to allocate.
-      if (usize > csize * 128 + 1024) throw Error(path, "implausible compression ratio (corrupt file)");
+      if (usize > csize * 128 + 1024)
+        throw Error(path, "implausible compression ratio (corrupt file)");
       std::vector<unsigned char> comp(csize);
       if (!in.read(reinterpret_cast<char*>(comp.data()), static_cast<std::streamsize>(csize)))
         throw Error(path, "truncated compressed data");
@@ -324,7 +340,8 @@ void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format) {
     std::vector<unsigned char> rows(c.size() * stride);
     for (std::size_t i = 0; i < c.size(); ++i) detail::pack_point(c, i, rows.data() + i * stride);
     if (format == PcdFormat::kBinary) {
-      out.write(reinterpret_cast<const char*>(rows.data()), static_cast<std::streamsize>(rows.size()));
+      out.write(reinterpret_cast<const char*>(rows.data()),
+                static_cast<std::streamsize>(rows.size()));
       return;
     }
     std::vector<unsigned char> soa(rows.size());
@@ -339,7 +356,8 @@ void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format) {
     const std::uint32_t sz[2] = {static_cast<std::uint32_t>(comp.size()),
                                  static_cast<std::uint32_t>(soa.size())};
     out.write(reinterpret_cast<const char*>(sz), 8);
-    out.write(reinterpret_cast<const char*>(comp.data()), static_cast<std::streamsize>(comp.size()));
+    out.write(reinterpret_cast<const char*>(comp.data()),
+              static_cast<std::streamsize>(comp.size()));
   });
 }
 
@@ -353,7 +371,8 @@ CloudReadResult read_cloud(const std::string& path) {
 void write_cloud(const std::string& path, const PointCloud& c, const std::string& format) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".ply" || ext == ".PLY") {
-    if (format.empty() || format == "binary") return write_ply(path, c, PlyFormat::kBinaryLittleEndian);
+    if (format.empty() || format == "binary")
+      return write_ply(path, c, PlyFormat::kBinaryLittleEndian);
     if (format == "ascii") return write_ply(path, c, PlyFormat::kAscii);
     throw Error(path, "PLY format must be ascii or binary, got '" + format + "'");
   }
@@ -362,7 +381,8 @@ void write_cloud(const std::string& path, const PointCloud& c, const std::string
       return write_pcd(path, c, PcdFormat::kBinaryCompressed);
     if (format == "binary") return write_pcd(path, c, PcdFormat::kBinary);
     if (format == "ascii") return write_pcd(path, c, PcdFormat::kAscii);
-    throw Error(path, "PCD format must be ascii, binary or binary_compressed, got '" + format + "'");
+    throw Error(path,
+                "PCD format must be ascii, binary or binary_compressed, got '" + format + "'");
   }
   throw Error(path, "unknown point cloud format (use .ply or .pcd)");
 }

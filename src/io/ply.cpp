@@ -14,7 +14,8 @@
 
 namespace gridnbv {
 
-static_assert(std::endian::native == std::endian::little, "gridnbv's binary I/O assumes little-endian");
+static_assert(std::endian::native == std::endian::little,
+              "gridnbv's binary I/O assumes little-endian");
 
 namespace {
 
@@ -35,10 +36,10 @@ struct PlyElement {
 
 bool ply_type(const std::string& t, int& size, char& kind) {
   static const std::pair<const char*, std::pair<int, char>> types[] = {
-      {"char", {1, 'i'}},   {"int8", {1, 'i'}},    {"uchar", {1, 'u'}},  {"uint8", {1, 'u'}},
-      {"short", {2, 'i'}},  {"int16", {2, 'i'}},   {"ushort", {2, 'u'}}, {"uint16", {2, 'u'}},
-      {"int", {4, 'i'}},    {"int32", {4, 'i'}},   {"uint", {4, 'u'}},   {"uint32", {4, 'u'}},
-      {"float", {4, 'f'}},  {"float32", {4, 'f'}}, {"double", {8, 'f'}}, {"float64", {8, 'f'}}};
+      {"char", {1, 'i'}},  {"int8", {1, 'i'}},    {"uchar", {1, 'u'}},  {"uint8", {1, 'u'}},
+      {"short", {2, 'i'}}, {"int16", {2, 'i'}},   {"ushort", {2, 'u'}}, {"uint16", {2, 'u'}},
+      {"int", {4, 'i'}},   {"int32", {4, 'i'}},   {"uint", {4, 'u'}},   {"uint32", {4, 'u'}},
+      {"float", {4, 'f'}}, {"float32", {4, 'f'}}, {"double", {8, 'f'}}, {"float64", {8, 'f'}}};
   for (const auto& [n, sk] : types)
     if (t == n) {
       size = sk.first;
@@ -53,7 +54,8 @@ double decode(const unsigned char* p, int size, char kind, bool swap) {
   std::memcpy(b, p, size);
   if (swap) std::reverse(b, b + size);
   switch (size) {
-    case 1: return kind == 'i' ? static_cast<double>(static_cast<std::int8_t>(b[0])) : b[0];
+    case 1:
+      return kind == 'i' ? static_cast<double>(static_cast<std::int8_t>(b[0])) : b[0];
     case 2: {
       std::uint16_t u;
       std::memcpy(&u, b, 2);
@@ -114,7 +116,8 @@ CloudReadResult read_ply(const std::string& path) {
       PlyElement e;
       std::string count;
       ls >> e.name >> count;
-      if (e.name.empty() || count.empty() || count.find_first_not_of("0123456789") != std::string::npos)
+      if (e.name.empty() || count.empty() ||
+          count.find_first_not_of("0123456789") != std::string::npos)
         throw Error(path, "bad element line '" + line + "'");
       if (count.size() > 18) throw Error(path, "element count '" + count + "' too large");
       e.count = std::stoull(count);
@@ -130,7 +133,8 @@ CloudReadResult read_ply(const std::string& path) {
         p.is_list = true;
         if (!ply_type(ct, p.count_size, p.count_kind) || p.count_kind == 'f')
           throw Error(path, "unknown list count type '" + ct + "'");
-        if (!ply_type(it, p.type_size, p.kind)) throw Error(path, "unknown property type '" + it + "'");
+        if (!ply_type(it, p.type_size, p.kind))
+          throw Error(path, "unknown property type '" + it + "'");
       } else {
         ls >> p.name;
         if (!ply_type(type, p.type_size, p.kind))
@@ -185,10 +189,13 @@ CloudReadResult read_ply(const std::string& path) {
   if (ascii) {
     // Each ascii vertex takes at least two bytes per property.
     if (n > (remaining + 1) / (2 * names.size()))
-      throw Error(path, "header promises " + std::to_string(n) + " vertices, more than the file holds");
+      throw Error(path,
+                  "header promises " + std::to_string(n) + " vertices, more than the file holds");
     cloud.reserve(n);
     for (std::uint64_t i = 0; i < n; ++i) {
-      if (!next_line()) throw Error(path, "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " vertices");
+      if (!next_line())
+        throw Error(path,
+                    "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " vertices");
       std::istringstream ls(line);
       for (std::size_t k = 0; k < names.size(); ++k) {
         std::string tok;
@@ -204,8 +211,9 @@ CloudReadResult read_ply(const std::string& path) {
     std::size_t stride = 0;
     for (const auto& p : vit->props) stride += p.type_size;
     if (n > remaining / stride)
-      throw Error(path, "header promises " + std::to_string(n) + " vertices of " + std::to_string(stride) +
-                            " bytes, the file holds " + std::to_string(remaining) + " bytes of data");
+      throw Error(path, "header promises " + std::to_string(n) + " vertices of " +
+                            std::to_string(stride) + " bytes, the file holds " +
+                            std::to_string(remaining) + " bytes of data");
     std::vector<unsigned char> buf(n * stride);
     if (!in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
       throw Error(path, "truncated vertex data");
@@ -254,7 +262,8 @@ void write_ply(const std::string& path, const PointCloud& c, PlyFormat format) {
         const std::size_t k = detail::pack_point(c, i, row);
         buf.insert(buf.end(), row, row + k);
       }
-      out.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+      out.write(reinterpret_cast<const char*>(buf.data()),
+                static_cast<std::streamsize>(buf.size()));
     }
   });
 }

@@ -11,7 +11,8 @@ YAML::Node load_file(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw Error(path, "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw Error(path,
+                "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 
@@ -19,7 +20,8 @@ YAML::Node load_string(const std::string& text, const std::string& name) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(name, "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw Error(name,
+                "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 

@@ -11,7 +11,8 @@ namespace gridnbv {
 
 void FrontierSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("frontier", m); };
-  if (!(potential_scale >= 0) || !(gain_scale >= 0)) bad("potential_scale and gain_scale must be >= 0");
+  if (!(potential_scale >= 0) || !(gain_scale >= 0))
+    bad("potential_scale and gain_scale must be >= 0");
   if (!(min_frontier_size_m >= 0)) bad("min_frontier_size_m must be >= 0");
   if (!(goal_radius_m >= 0 && goal_radius_m <= 10)) bad("goal_radius_m must lie in [0, 10]");
   if (!(blacklist_radius_m >= 0)) bad("blacklist_radius_m must be >= 0");
@@ -26,7 +27,8 @@ bool unknown(const NavGrid& g, int x, int y) { return !floor_known(g, x, y); }
 
 bool is_frontier_cell(const NavGrid& g, int x, int y) {
   if (!g.is_ground(x, y)) return false;
-  return unknown(g, x + 1, y) || unknown(g, x - 1, y) || unknown(g, x, y + 1) || unknown(g, x, y - 1);
+  return unknown(g, x + 1, y) || unknown(g, x - 1, y) || unknown(g, x, y + 1) ||
+         unknown(g, x, y - 1);
 }
 
 FrontierResult find_frontiers(const NavGrid& g, const PathField& field, const FrontierSettings& s,
@@ -55,7 +57,9 @@ FrontierResult find_frontiers(const NavGrid& g, const PathField& field, const Fr
     // Distance (in cells) to the frontier around obstacles (Dijkstra over the box, up to R): the
     // goal must see the frontier, not stand behind a wall from it.
     std::vector<float> dist(static_cast<std::size_t>(bw) * bh, 1e9f);
-    auto at = [&](int x, int y) -> float& { return dist[static_cast<std::size_t>(y - lo.y()) * bw + (x - lo.x())]; };
+    auto at = [&](int x, int y) -> float& {
+      return dist[static_cast<std::size_t>(y - lo.y()) * bw + (x - lo.x())];
+    };
     using Item = std::pair<float, Eigen::Vector2i>;
     auto later = [](const Item& p, const Item& q) { return p.first > q.first; };
     std::priority_queue<Item, std::vector<Item>, decltype(later)> open(later);
@@ -67,8 +71,8 @@ FrontierResult find_frontiers(const NavGrid& g, const PathField& field, const Fr
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const int nx = c.x() + dx, ny = c.y() + dy;
-          if ((dx == 0 && dy == 0) || nx < lo.x() || ny < lo.y() || nx > hi.x() || ny > hi.y() || !g.contains(nx, ny) ||
-              g.has_low_obstacle(nx, ny))
+          if ((dx == 0 && dy == 0) || nx < lo.x() || ny < lo.y() || nx > hi.x() || ny > hi.y() ||
+              !g.contains(nx, ny) || g.has_low_obstacle(nx, ny))
             continue;
           const float nd = d + ((dx != 0 && dy != 0) ? 1.41421356f : 1.f);
           if (nd > static_cast<float>(R) || nd >= at(nx, ny)) continue;
@@ -79,11 +83,13 @@ FrontierResult find_frontiers(const NavGrid& g, const PathField& field, const Fr
     double best = 1e300;
     for (int yy = std::max(0, lo.y()); yy <= std::min(H - 1, hi.y()); ++yy)
       for (int xx = std::max(0, lo.x()); xx <= std::min(W - 1, hi.x()); ++xx) {
-        if (at(xx, yy) > static_cast<float>(R) || !g.is_drivable(xx, yy) || !field.reachable(xx, yy) ||
-            !footprint_known(g, xx, yy, g.settings().robot_radius_m))
+        if (at(xx, yy) > static_cast<float>(R) || !g.is_drivable(xx, yy) ||
+            !field.reachable(xx, yy) || !footprint_known(g, xx, yy, g.settings().robot_radius_m))
           continue;
         const double d = (g.cell_center(xx, yy) - f.centroid).squaredNorm();
-        if (d < best) best = d, f.goal = g.cell_center(xx, yy), f.path_m = field.distance(xx, yy), f.reachable = true;
+        if (d < best)
+          best = d, f.goal = g.cell_center(xx, yy), f.path_m = field.distance(xx, yy),
+          f.reachable = true;
       }
     if (!f.reachable) {
       out.frontiers.push_back(std::move(f));
@@ -100,16 +106,18 @@ FrontierResult find_frontiers(const NavGrid& g, const PathField& field, const Fr
           if (unknown(g, c.x() + dx, c.y() + dy)) dir += Vec2(dx, dy);
     }
     f.heading = dir.squaredNorm() > 0 ? std::atan2(dir.y(), dir.x()) : 0.0;
-    f.blacklisted = std::any_of(blacklist.begin(), blacklist.end(),
-                                [&](const Vec2& b) { return (b - f.goal).norm() < s.blacklist_radius_m; });
+    f.blacklisted = std::any_of(blacklist.begin(), blacklist.end(), [&](const Vec2& b) {
+      return (b - f.goal).norm() < s.blacklist_radius_m;
+    });
     out.blacklisted += f.blacklisted;
     out.frontiers.push_back(std::move(f));
   }
-  std::stable_sort(out.frontiers.begin(), out.frontiers.end(), [](const Frontier& a, const Frontier& b) {
-    const bool ua = a.reachable && !a.blacklisted, ub = b.reachable && !b.blacklisted;
-    if (ua != ub) return ua;
-    return ua && a.cost < b.cost;
-  });
+  std::stable_sort(
+      out.frontiers.begin(), out.frontiers.end(), [](const Frontier& a, const Frontier& b) {
+        const bool ua = a.reachable && !a.blacklisted, ub = b.reachable && !b.blacklisted;
+        if (ua != ub) return ua;
+        return ua && a.cost < b.cost;
+      });
   return out;
 }
 

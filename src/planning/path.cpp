@@ -37,11 +37,13 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
     // drivable cells: the way out. Step cells on the robot's own level count as ground then (it
     // may stand on a step's edge band, seen as a step only once it got there), never those across
     // the step. Drivable cells lead only to drivable cells.
-    const bool escaping = !g.is_drivable(x, y) && d < static_cast<float>(g.settings().robot_radius_m);
+    const bool escaping =
+        !g.is_drivable(x, y) && d < static_cast<float>(g.settings().robot_radius_m);
     auto passable = [&](int cx, int cy) {
       if (g.is_drivable(cx, cy)) return true;
       if (!escaping || !g.is_ground(cx, cy) || g.has_low_obstacle(cx, cy)) return false;
-      return !g.is_step(cx, cy) || (start_floor && std::abs(g.min_z(cx, cy) - start_z) <= g.settings().step_max_m);
+      return !g.is_step(cx, cy) ||
+             (start_floor && std::abs(g.min_z(cx, cy) - start_z) <= g.settings().step_max_m);
     };
     for (int k = 0; k < 8; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
@@ -60,7 +62,8 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
 }
 
 bool floor_known(const NavGrid& g, int ix, int iy) {
-  return g.is_ground(ix, iy) || g.has_low_obstacle(ix, iy) || g.is_step(ix, iy) || g.is_void(ix, iy);
+  return g.is_ground(ix, iy) || g.has_low_obstacle(ix, iy) || g.is_step(ix, iy) ||
+         g.is_void(ix, iy);
 }
 
 bool footprint_known(const NavGrid& g, int ix, int iy, double radius_m) {
@@ -108,7 +111,8 @@ bool line_is_free(const NavGrid& g, const Eigen::Vector2i& a, const Eigen::Vecto
   return true;
 }
 
-std::vector<Eigen::Vector2i> straight_segments(const NavGrid& g, const std::vector<Eigen::Vector2i>& path) {
+std::vector<Eigen::Vector2i> straight_segments(const NavGrid& g,
+                                               const std::vector<Eigen::Vector2i>& path) {
   std::vector<Eigen::Vector2i> out;
   if (path.empty()) return out;
   out.push_back(path.front());
@@ -137,8 +141,9 @@ PathResult plan_path(const NavGrid& g, const PathField& field, const Vec2& goal)
     return r;
   }
   if (!g.is_drivable(c->x(), c->y())) {
-    r.reason = g.is_explored(c->x(), c->y()) ? "the goal cell is not drivable (obstacle, step or too close to one)"
-                                            : "the goal cell is unexplored";
+    r.reason = g.is_explored(c->x(), c->y())
+                   ? "the goal cell is not drivable (obstacle, step or too close to one)"
+                   : "the goal cell is unexplored";
     return r;
   }
   if (!field.reachable(c->x(), c->y())) {
@@ -148,8 +153,10 @@ PathResult plan_path(const NavGrid& g, const PathField& field, const Vec2& goal)
   const auto cells = field.cells_to(c->x(), c->y());
   r.reachable = true;
   r.length_m = field.distance(c->x(), c->y());
-  for (const auto& p : straight_segments(g, cells)) r.waypoints.push_back(g.cell_center(p.x(), p.y()));
-  for (std::size_t i = 1; i < r.waypoints.size(); ++i) r.segments_length_m += (r.waypoints[i] - r.waypoints[i - 1]).norm();
+  for (const auto& p : straight_segments(g, cells))
+    r.waypoints.push_back(g.cell_center(p.x(), p.y()));
+  for (std::size_t i = 1; i < r.waypoints.size(); ++i)
+    r.segments_length_m += (r.waypoints[i] - r.waypoints[i - 1]).norm();
   return r;
 }
 

@@ -7,8 +7,8 @@
 
 namespace gridnbv {
 
-ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const NbvDecision& d, const Pose2& robot,
-                     const NbvSettings& s, int k) {
+ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const NbvDecision& d,
+                     const Pose2& robot, const NbvSettings& s, int k) {
   ImageRgb img = render_grid(g, doors, k);
   auto px = [&](const Vec2& p, int& x, int& y) {
     x = static_cast<int>(std::floor((p.x() - g.origin().x()) / g.cell_m() * k));
@@ -48,9 +48,12 @@ ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const
   }
   const int lx = g.width() * k + 10;
   int ly = 10 + 16 * 10 + 10;
-  const std::pair<const char*, Rgb> extra[] = {{"quality (bright: high)", {200, 200, 200}}, {"robot", {30, 60, 255}},
-                                              {"next view", {230, 0, 0}}, {"path", {220, 0, 220}},
-                                              {"beam to wall", {0, 170, 0}}, {"beam to unknown", {255, 140, 0}}};
+  const std::pair<const char*, Rgb> extra[] = {{"quality (bright: high)", {200, 200, 200}},
+                                               {"robot", {30, 60, 255}},
+                                               {"next view", {230, 0, 0}},
+                                               {"path", {220, 0, 220}},
+                                               {"beam to wall", {0, 170, 0}},
+                                               {"beam to unknown", {255, 140, 0}}};
   for (const auto& [name, c] : extra) {
     img.rect(lx, ly, lx + 11, ly + 11, c);
     img.text(lx + 18, ly + 2, name, {0, 0, 0});

@@ -15,7 +15,8 @@ namespace gridnbv {
 void VolumetricSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("volumetric", m); };
   if (!(resolution_m >= 0.02 && resolution_m <= 1.0)) bad("resolution_m must lie in [0.02, 1]");
-  if (!(max_range_m > resolution_m && max_range_m <= 100)) bad("max_range_m must lie in (resolution_m, 100]");
+  if (!(max_range_m > resolution_m && max_range_m <= 100))
+    bad("max_range_m must lie in (resolution_m, 100]");
   if (!(ray_step_deg >= 0.5 && ray_step_deg <= 45)) bad("ray_step_deg must lie in [0.5, 45]");
   if (candidates < 1 || max_candidates < candidates) bad("need 1 <= candidates <= max_candidates");
   if (max_candidates > 100000) bad("max_candidates must be <= 100000");
@@ -39,7 +40,8 @@ VolumetricMap::VolumetricMap(const VolumetricSettings& s, double floor_z_m, doub
   const int rings = std::max(1, static_cast<int>(std::lround(std::numbers::pi / step)));
   for (int r = 0; r < rings; ++r) {
     const double el = -std::numbers::pi / 2 + (r + 0.5) * std::numbers::pi / rings;
-    const int n = std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi * std::cos(el) / step)));
+    const int n =
+        std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi * std::cos(el) / step)));
     for (int k = 0; k < n; ++k) {
       const double az = (k + 0.5) * 2 * std::numbers::pi / n;
       rays_.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
@@ -62,11 +64,13 @@ void VolumetricMap::insert(const PointCloud& cloud, const Iso3& T) {
     (cloud.is_return(i) ? hits : misses).push_back(p.x(), p.y(), p.z());
   }
   const Vec3 o = T.translation();
-  const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()));
+  const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()),
+                                static_cast<float>(o.z()));
   // Returns: free along the ray, occupied at the end (one ray per end voxel: discretize).
   impl_->tree.insertPointCloud(hits, origin, s_.max_range_m, false, true);
   // No-returns lie at max range: cut just short of it, they clear free space only.
-  if (misses.size() > 0) impl_->tree.insertPointCloud(misses, origin, 0.999 * s_.max_range_m, false, true);
+  if (misses.size() > 0)
+    impl_->tree.insertPointCloud(misses, origin, 0.999 * s_.max_range_m, false, true);
 }
 
 double VolumetricMap::gain(const Vec3& o, double* best_heading) const {
@@ -76,14 +80,16 @@ double VolumetricMap::gain(const Vec3& o, double* best_heading) const {
   constexpr int kBins = 36;
   std::array<double, kBins> by_azimuth{};
   octomap::KeyRay ray;
-  const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()));
+  const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()),
+                                static_cast<float>(o.z()));
   for (const Vec3& d : rays_) {
     double t = s_.max_range_m;
     if (d.z() > 1e-9) t = std::min(t, (zhi - o.z()) / d.z());
     if (d.z() < -1e-9) t = std::min(t, (zlo - o.z()) / d.z());
     if (t <= 0) continue;
     const Vec3 e = o + d * t;
-    const octomap::point3d end(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
+    const octomap::point3d end(static_cast<float>(e.x()), static_cast<float>(e.y()),
+                               static_cast<float>(e.z()));
     if (!tree.computeRayKeys(origin, end, ray)) continue;  // leaves the tree's key range
     ray.addKey(tree.coordToKey(end));
     for (const auto& k : ray) {
@@ -92,7 +98,9 @@ double VolumetricMap::gain(const Vec3& o, double* best_heading) const {
       if (n || !counted.insert(k).second) continue;
       const octomap::point3d c = tree.keyToCoord(k);
       const double az = std::atan2(c.y() - o.y(), c.x() - o.x());
-      by_azimuth[static_cast<std::size_t>(std::clamp(static_cast<int>((az + std::numbers::pi) / (2 * std::numbers::pi) * kBins), 0, kBins - 1))] += 1;
+      by_azimuth[static_cast<std::size_t>(
+          std::clamp(static_cast<int>((az + std::numbers::pi) / (2 * std::numbers::pi) * kBins), 0,
+                     kBins - 1))] += 1;
     }
   }
   if (best_heading) {
@@ -101,7 +109,8 @@ double VolumetricMap::gain(const Vec3& o, double* best_heading) const {
     double most = -1;
     for (int b = 0; b < kBins; ++b) {
       double sum = 0;
-      for (int k = -4; k <= 4; ++k) sum += by_azimuth[static_cast<std::size_t>((b + k + kBins) % kBins)];
+      for (int k = -4; k <= 4; ++k)
+        sum += by_azimuth[static_cast<std::size_t>((b + k + kBins) % kBins)];
       if (sum > most) most = sum, best = b;
     }
     *best_heading = -std::numbers::pi + (best + 0.5) * 2 * std::numbers::pi / kBins;
@@ -128,7 +137,8 @@ VolumetricDecision VolumetricMap::decide(const NavGrid& grid, const Pose2& robot
       // A view whose footprint is not all seen may touch a wall found on arrival: drawn again
       // (a few times; the last draw stands).
       for (int tries = 0; tries < 20; ++tries) {
-        c.cell = floor[static_cast<std::size_t>(rng.uniform() * static_cast<double>(floor.size())) % floor.size()];
+        c.cell = floor[static_cast<std::size_t>(rng.uniform() * static_cast<double>(floor.size())) %
+                       floor.size()];
         if (footprint_known(grid, c.cell.x(), c.cell.y(), grid.settings().robot_radius_m)) break;
       }
       c.position = grid.cell_center(c.cell.x(), c.cell.y());
@@ -145,13 +155,16 @@ VolumetricDecision VolumetricMap::decide(const NavGrid& grid, const Pose2& robot
     out.rated.insert(out.rated.end(), batch.begin(), batch.end());
   }
   // Views below the minimum gain never win, however near.
-  std::stable_sort(out.rated.begin(), out.rated.end(), [&](const VolumetricCandidate& a, const VolumetricCandidate& b) {
-    const bool wa = a.gain_voxels >= s_.min_gain_voxels, wb = b.gain_voxels >= s_.min_gain_voxels;
-    if (wa != wb) return wa;
-    return a.score > b.score;
-  });
+  std::stable_sort(out.rated.begin(), out.rated.end(),
+                   [&](const VolumetricCandidate& a, const VolumetricCandidate& b) {
+                     const bool wa = a.gain_voxels >= s_.min_gain_voxels,
+                                wb = b.gain_voxels >= s_.min_gain_voxels;
+                     if (wa != wb) return wa;
+                     return a.score > b.score;
+                   });
   if (!worth) {
-    out.path.reason = "no sampled view sees " + std::to_string(static_cast<int>(s_.min_gain_voxels)) + " unknown voxels (" +
+    out.path.reason = "no sampled view sees " +
+                      std::to_string(static_cast<int>(s_.min_gain_voxels)) + " unknown voxels (" +
                       std::to_string(out.sampled) + " rated)";
     return out;
   }

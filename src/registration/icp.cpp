@@ -1,40 +1,48 @@
 #include "gridnbv/registration/icp.hpp"
 
-#include <nanoflann.hpp>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <nanoflann.hpp>
 
 #include "gridnbv/core/error.hpp"
 
 namespace gridnbv {
 
 void IcpSettings::validate() const {
-  auto bad = [](const std::string& k, const std::string& w) { throw Error("config", "registration." + k + ": " + w); };
-  if (method != "point_to_plane" && method != "point_to_point") bad("method", "must be point_to_plane or point_to_point");
+  auto bad = [](const std::string& k, const std::string& w) {
+    throw Error("config", "registration." + k + ": " + w);
+  };
+  if (method != "point_to_plane" && method != "point_to_point")
+    bad("method", "must be point_to_plane or point_to_point");
   if (association != "projective" && association != "nearest" && association != "refine_projective")
     bad("association", "must be nearest, projective or refine_projective");
-  if (!(target_resolution_m >= 0.005 && target_resolution_m <= 2)) bad("target_resolution_m", "must lie in [0.005, 2]");
-  if (!(source_resolution_m >= 0.005 && source_resolution_m <= 2)) bad("source_resolution_m", "must lie in [0.005, 2]");
+  if (!(target_resolution_m >= 0.005 && target_resolution_m <= 2))
+    bad("target_resolution_m", "must lie in [0.005, 2]");
+  if (!(source_resolution_m >= 0.005 && source_resolution_m <= 2))
+    bad("source_resolution_m", "must lie in [0.005, 2]");
   if (!(silhouette_jump_m > 0)) bad("silhouette_jump_m", "must be > 0");
   if (silhouette_iterations < 0) bad("silhouette_iterations", "must be >= 0");
-  if (coarse_sample_stride < 1 || coarse_sample_stride > 100) bad("coarse_sample_stride", "must lie in [1, 100]");
+  if (coarse_sample_stride < 1 || coarse_sample_stride > 100)
+    bad("coarse_sample_stride", "must lie in [1, 100]");
   if (max_iterations < 1 || max_iterations > 1000) bad("max_iterations", "must lie in [1, 1000]");
   if (!(min_correspondence_m > 0 && min_correspondence_m <= max_correspondence_m))
     bad("min_correspondence_m", "must be > 0 and <= max_correspondence_m");
   if (!(shrink > 0 && shrink <= 1)) bad("shrink", "must lie in (0, 1]");
   if (!(normal_radius_m > 0)) bad("normal_radius_m", "must be > 0");
-  if (!(normal_planarity > 0 && normal_planarity <= 1)) bad("normal_planarity", "must lie in (0, 1]");
-  if (!(converged_translation_m > 0) || !(converged_rotation_deg > 0)) bad("converged_translation_m", "convergence thresholds must be > 0");
+  if (!(normal_planarity > 0 && normal_planarity <= 1))
+    bad("normal_planarity", "must lie in (0, 1]");
+  if (!(converged_translation_m > 0) || !(converged_rotation_deg > 0))
+    bad("converged_translation_m", "convergence thresholds must be > 0");
   if (min_inliers < 3) bad("min_inliers", "must be >= 3");
   if (!(min_overlap >= 0 && min_overlap <= 1)) bad("min_overlap", "must lie in [0, 1]");
   if (!(max_rms_m > 0)) bad("max_rms_m", "must be > 0");
   if (!(max_correction_m > 0) || !(max_correction_deg > 0)) bad("max_correction_m", "must be > 0");
   if (!(weak_constraint >= 0 && weak_constraint < 1)) bad("weak_constraint", "must lie in [0, 1)");
-  if (!(back_face_margin >= 0 && back_face_margin <= 1)) bad("back_face_margin", "must lie in [0, 1]");
+  if (!(back_face_margin >= 0 && back_face_margin <= 1))
+    bad("back_face_margin", "must lie in [0, 1]");
   if (!(back_face_below_m > 0)) bad("back_face_below_m", "must be > 0");
 }
 
@@ -48,9 +56,13 @@ struct PointsAdaptor {
   std::size_t kdtree_get_point_count() const { return n; }
   float kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
   template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
+  bool kdtree_get_bbox(B&) const {
+    return false;
+  }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>, PointsAdaptor, 3, std::uint32_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
+                                        PointsAdaptor, 3, std::uint32_t>;
 
 std::uint64_t cube_key(const Vec3f& p, float inv_res) {
   constexpr std::int64_t kHalf = 1 << 20;
@@ -67,10 +79,10 @@ std::uint64_t cube_key(const Vec3f& p, float inv_res) {
 }
 
 // The unit eigenvector of the smallest eigenvalue of a covariance C if it describes a plane (that
-// eigenvalue at most `planarity` of the middle one: not a line, not a blob), else zero. Without the trigonometry
-// of a closed-form eigen solver (a fifth of the cost of preparing a target): the columns of adj(C) are
-// C^-1 scaled, so the longest is the smallest eigenvector already improved by one inverse
-// iteration; a second one leaves an error of (l0 / l1)^3.
+// eigenvalue at most `planarity` of the middle one: not a line, not a blob), else zero. Without the
+// trigonometry of a closed-form eigen solver (a fifth of the cost of preparing a target): the
+// columns of adj(C) are C^-1 scaled, so the longest is the smallest eigenvector already improved by
+// one inverse iteration; a second one leaves an error of (l0 / l1)^3.
 Vec3f plane_normal(const Eigen::Matrix3f& C, float inv_planarity) {
   const Vec3f r0 = C.row(0).transpose(), r1 = C.row(1).transpose(), r2 = C.row(2).transpose();
   Eigen::Matrix3f adj;
@@ -86,11 +98,14 @@ Vec3f plane_normal(const Eigen::Matrix3f& C, float inv_planarity) {
   n /= std::sqrt(nn);
   const float l0 = n.dot(C * n);
   // The other two eigenvalues are those of C within the plane, spanned by u and v = n x u (both of
-  // length |u|, so every form below is scaled by |u|^2): the plane test l0 <= planarity * l1 without roots.
-  const Vec3f u = (std::abs(n.x()) < 0.9f ? Vec3f::UnitX() : Vec3f::UnitY()).cross(n), v = n.cross(u);
+  // length |u|, so every form below is scaled by |u|^2): the plane test l0 <= planarity * l1
+  // without roots.
+  const Vec3f u = (std::abs(n.x()) < 0.9f ? Vec3f::UnitX() : Vec3f::UnitY()).cross(n),
+              v = n.cross(u);
   const float uu = u.squaredNorm();
   const float a = u.dot(C * u), b = u.dot(C * v), d = v.dot(C * v);
-  const float m = 0.5f * (a + d) - inv_planarity * l0 * uu;  // l1 >= l0 / p  <=>  m >= sqrt(((a - d) / 2)^2 + b^2)
+  const float m = 0.5f * (a + d) -
+                  inv_planarity * l0 * uu;  // l1 >= l0 / p  <=>  m >= sqrt(((a - d) / 2)^2 + b^2)
   if (!(m > 0) || m * m < 0.25f * (a - d) * (a - d) + b * b) return Vec3f::Zero();
   return n;
 }
@@ -120,7 +135,9 @@ Vec3f fit_normal(const Vec3f* nb, int n, float inv_planarity) {
 struct ScanFeatures::Tree {
   PointsAdaptor adaptor;
   KdTree index;
-  explicit Tree(const std::vector<Vec3f>* p) : adaptor{p->data(), p->size()}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(32)) {}
+  explicit Tree(const std::vector<Vec3f>* p)
+      : adaptor{p->data(), p->size()},
+        index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(32)) {}
 };
 
 namespace {
@@ -137,7 +154,8 @@ struct CubeTable {
   }
   std::size_t slot(std::uint64_t k) const {
     const std::size_t mask = keys.size() - 1;
-    std::size_t h = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> (64 - bits));  // the top bits mix all of k
+    std::size_t h = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >>
+                                             (64 - bits));  // the top bits mix all of k
     while (keys[h] != kEmpty && keys[h] != k) h = (h + 1) & mask;
     return h;
   }
@@ -153,7 +171,8 @@ struct CubeTable {
 };
 }  // namespace
 
-std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, double res, std::vector<Vec3f>* centroids,
+std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, double res,
+                                            std::vector<Vec3f>* centroids,
                                             std::vector<std::uint32_t>* cube_of) {
   if (!(res > 0)) throw Error("thinning", "resolution must be > 0");
   if (cube_of) cube_of->resize(pts.size());
@@ -178,7 +197,8 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
     const Vec3f& p = pts[i];
     const std::uint64_t k = cube_key(p, inv);
     if (k != last_key) {  // neighbours in a depth image mostly share a cube: no lookup then
-      if (centroids && last_key != CubeTable::kEmpty) sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
+      if (centroids && last_key != CubeTable::kEmpty)
+        sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
       rx = ry = rz = rn = 0;
       std::size_t h = table.slot(k);
       if (table.keys[h] == CubeTable::kEmpty) {
@@ -198,10 +218,12 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
     rx += p.x(), ry += p.y(), rz += p.z(), rn += 1.0f;
     if (out) out[i] = last_cube;
   }
-  if (centroids && last_key != CubeTable::kEmpty) sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
+  if (centroids && last_key != CubeTable::kEmpty)
+    sums[last_cube] += Eigen::Vector4f(rx, ry, rz, rn);
   if (centroids) {
     centroids->resize(first.size());
-    for (std::size_t c = 0; c < first.size(); ++c) (*centroids)[c] = sums[c].head<3>() / sums[c].w();
+    for (std::size_t c = 0; c < first.size(); ++c)
+      (*centroids)[c] = sums[c].head<3>() / sums[c].w();
   }
   return first;  // in input order: deterministic
 }
@@ -209,11 +231,13 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
 std::vector<std::size_t> find_silhouettes(const PointCloud& c, double jump_m) {
   if (!c.has_line() || !c.has_beam() || !c.has_range()) return {};
   int lines = 0, beams = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) lines = std::max<int>(lines, c.line[i] + 1), beams = std::max<int>(beams, c.beam[i] + 1);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    lines = std::max<int>(lines, c.line[i] + 1), beams = std::max<int>(beams, c.beam[i] + 1);
   // (line, beam) -> index; -1 where the image has no beam. Scratch, reused per thread.
   thread_local std::vector<std::int32_t> at;
   at.assign(static_cast<std::size_t>(lines) * beams, -1);
-  for (std::size_t i = 0; i < c.size(); ++i) at[static_cast<std::size_t>(c.line[i]) * beams + c.beam[i]] = static_cast<std::int32_t>(i);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    at[static_cast<std::size_t>(c.line[i]) * beams + c.beam[i]] = static_cast<std::int32_t>(i);
   auto range_at = [&](int l, int b, bool& ret) -> float {
     const std::int32_t k = at[static_cast<std::size_t>(l) * beams + b];
     if (k < 0) {
@@ -247,7 +271,7 @@ std::vector<std::size_t> find_silhouettes(const PointCloud& c, double jump_m) {
 }
 
 ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role role) : role_(role) {
-  thread_local std::vector<Vec3f> returns;  // scratch, reused (see thin_to_resolution)
+  thread_local std::vector<Vec3f> returns;         // scratch, reused (see thin_to_resolution)
   thread_local std::vector<std::uint32_t> raw_of;  // index into cloud
   returns.clear();
   raw_of.clear();
@@ -266,19 +290,23 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
   } else {
     kept = thin_to_resolution(returns, s.target_resolution_m, &points_, &cube_of);
     if (role == Role::kBoth)  // a target only never registers itself: no sample
-      for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m)) sample_.push_back(points_[i]);
+      for (std::size_t i : thin_to_resolution(points_, s.source_resolution_m))
+        sample_.push_back(points_[i]);
   }
   structured_ = cloud.has_line() && cloud.has_beam() && cloud.has_range();
   if (structured_ && role != Role::kTarget) {
     std::vector<Vec3f> sil;
-    for (std::size_t i : find_silhouettes(cloud, s.silhouette_jump_m)) sil.push_back(cloud.points[i]);
-    for (std::size_t i : thin_to_resolution(sil, s.source_resolution_m)) silhouettes_.push_back(sil[i]);
+    for (std::size_t i : find_silhouettes(cloud, s.silhouette_jump_m))
+      sil.push_back(cloud.points[i]);
+    for (std::size_t i : thin_to_resolution(sil, s.source_resolution_m))
+      silhouettes_.push_back(sil[i]);
   }
   if (role == Role::kSource) return;
   int lines = 0, beams = 0;  // the image's size (structured clouds)
   if (structured_) {
     for (std::size_t i = 0; i < cloud.size(); ++i)
-      lines = std::max<int>(lines, cloud.line[i] + 1), beams = std::max<int>(beams, cloud.beam[i] + 1);
+      lines = std::max<int>(lines, cloud.line[i] + 1),
+      beams = std::max<int>(beams, cloud.beam[i] + 1);
     recover_projection(cloud, lines, beams, raw_of, cube_of);
   }
   tree_ = std::make_unique<Tree>(&points_);
@@ -293,7 +321,9 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
     thread_local std::vector<std::int32_t> at;
     at.assign(static_cast<std::size_t>(lines) * beams, -1);
     for (std::size_t i = 0; i < cloud.size(); ++i)
-      if (cloud.is_return(i)) at[static_cast<std::size_t>(cloud.line[i]) * beams + cloud.beam[i]] = static_cast<std::int32_t>(i);
+      if (cloud.is_return(i))
+        at[static_cast<std::size_t>(cloud.line[i]) * beams + cloud.beam[i]] =
+            static_cast<std::int32_t>(i);
     // A window two beams apart where the wider one spans no plane: a door jamb's 15 cm face seen
     // from a few metres, whose normal is the only fix along a corridor. (Adjacent beams, one
     // apart, give normals too noisy: 2 mm instead of 1.3 mm on bench_icp's pair.)
@@ -309,7 +339,8 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
             const int ll = l + dl, bb = b + db;
             if (ll < 0 || bb < 0 || ll >= lines || bb >= beams) continue;
             const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
-            if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) nb[n++] = cloud.points[static_cast<std::size_t>(j)];
+            if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2)
+              nb[n++] = cloud.points[static_cast<std::size_t>(j)];
           }
         nv = fit_normal(nb, n, inv_planarity);
       }
@@ -343,7 +374,10 @@ inline float fast_atan2(float y, float x) {
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
   if (!(mx > 0)) return 0.0f;
   const float a = mn / mx, s = a * a;
-  float r = a * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f - s * 0.01172120f)))));
+  float r =
+      a * (0.99997726f +
+           s * (-0.33262347f +
+                s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f - s * 0.01172120f)))));
   if (ay > ax) r = 0.5f * kPi - r;
   if (x < 0) r = kPi - r;
   return std::signbit(y) ? -r : r;
@@ -355,7 +389,8 @@ inline void rosi_angles(const Vec3f& q, float& phi, float& alpha) {
 }
 }  // namespace
 
-void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int beams, const std::vector<std::uint32_t>& raw_of,
+void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int beams,
+                                      const std::vector<std::uint32_t>& raw_of,
                                       const std::vector<std::uint32_t>& cube_of) {
   if (lines < 2 || beams < 2 || raw_of.size() < 100) return;
   // Least squares of phi on line and alpha on beam over a sample of the returns, then every sampled
@@ -367,7 +402,8 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int be
     const std::uint32_t i = raw_of[j];
     float phi, alpha;
     rosi_angles(cloud.points[i], phi, alpha);
-    // Off the axis (phi undefined there) and off the wrap of phi at 0 = pi (line 0's far half reads pi).
+    // Off the axis (phi undefined there) and off the wrap of phi at 0 = pi (line 0's far half reads
+    // pi).
     if (std::abs(alpha) < 0.02f || phi < 0.05f || phi > kPi - 0.05f) continue;
     const Eigen::Vector2d xl(1.0, cloud.line[i]), xb(1.0, cloud.beam[i]);
     Ap += xl * xl.transpose(), bp += xl * phi;
@@ -375,7 +411,13 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int be
   }
   if (std::abs(Ap.determinant()) < 1e-9 || std::abs(Aa.determinant()) < 1e-9) return;
   const Eigen::Vector2d cp = Ap.ldlt().solve(bp), ca = Aa.ldlt().solve(ba);
-  Projection m{true, lines, beams, static_cast<float>(cp(0)), static_cast<float>(cp(1)), static_cast<float>(ca(0)), static_cast<float>(ca(1))};
+  Projection m{true,
+               lines,
+               beams,
+               static_cast<float>(cp(0)),
+               static_cast<float>(cp(1)),
+               static_cast<float>(ca(0)),
+               static_cast<float>(ca(1))};
   if (!(m.phi_step > 1e-5f) || !(std::abs(m.alpha_step) > 1e-5f)) return;
   proj_ = m;
   std::size_t checked = 0, wrong = 0;
@@ -396,7 +438,8 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int be
   }
   pixel_point_.assign(static_cast<std::size_t>(lines) * beams, -1);
   for (std::size_t j = 0; j < raw_of.size(); ++j)
-    pixel_point_[static_cast<std::size_t>(cloud.line[raw_of[j]]) * beams + cloud.beam[raw_of[j]]] = static_cast<std::int32_t>(cube_of[j]);
+    pixel_point_[static_cast<std::size_t>(cloud.line[raw_of[j]]) * beams + cloud.beam[raw_of[j]]] =
+        static_cast<std::int32_t>(cube_of[j]);
 }
 
 int ScanFeatures::pixel_of(const Vec3f& q) const {
@@ -442,7 +485,8 @@ int ScanFeatures::nearest(const Vec3f& q, float max_dist, float* dist2, int hint
   // ... and beyond the hint (a little over its distance, so the hint itself is found again
   // whatever the rounding: the answer is the search's own).
   if (hint >= 0 && static_cast<std::size_t>(hint) < points_.size())
-    d2 = std::min(d2, (points_[static_cast<std::size_t>(hint)] - q).squaredNorm() * 1.0001f + 1e-12f);
+    d2 = std::min(d2,
+                  (points_[static_cast<std::size_t>(hint)] - q).squaredNorm() * 1.0001f + 1e-12f);
   tree_->index.findNeighbors(rs, q.data(), nanoflann::SearchParams(10));
   if (rs.size() == 0 || d2 > max_dist * max_dist) return -1;
   if (dist2) *dist2 = d2;
@@ -467,8 +511,8 @@ Iso3 exp_se3(const Vec6& x) {  // [v, w]: translation, then rotation vector (lef
 struct Pass {
   std::size_t matched = 0;  // source points with a target point within the threshold
   std::size_t inliers = 0;  // ... of which those used (point-to-plane: with a normal)
-  double sq = 0.0;   // sum of squared residuals
-  Mat6 H = Mat6::Zero();  // point-to-plane normal equations
+  double sq = 0.0;          // sum of squared residuals
+  Mat6 H = Mat6::Zero();    // point-to-plane normal equations
   Vec6 b = Vec6::Zero();
   std::vector<std::pair<Vec3, Vec3>> pairs;  // point-to-point: the pairs for the SVD
 };
@@ -482,8 +526,9 @@ constexpr float kNoBackFaceTest = 2.0f;  // a margin no view exceeds
 
 // `match` (one per point, -1 at first) holds each point's match of the last k-d pass: its hint.
 // `stride`: every n-th point only (IcpSettings::coarse_sample_stride).
-void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr, bool keep_pairs, Pass& p,
-               bool projective, float back_face, std::vector<int>& match, std::size_t stride = 1) {
+void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const Iso3& T, float thr,
+               bool keep_pairs, Pass& p, bool projective, float back_face, std::vector<int>& match,
+               std::size_t stride = 1) {
   const Eigen::Isometry3f Tf = T.cast<float>();
   const Vec3f origin = Tf.translation();  // the source's sensor in the target frame
   match.resize(pts.size(), -1);
@@ -505,7 +550,8 @@ void associate(const std::vector<Vec3f>& pts, const ScanFeatures& target, const 
     // Normals face their own sensor; no plane, no test.
     const Vec3f to_origin = origin - q;
     const float facing = n.dot(to_origin);  // < -margin * |to_origin|, without the square root
-    if (facing < 0.0f && facing * facing > back_face * back_face * to_origin.squaredNorm()) continue;
+    if (facing < 0.0f && facing * facing > back_face * back_face * to_origin.squaredNorm())
+      continue;
     ++p.matched;
     if (n.squaredNorm() > 0.5f) {
       const double r = n.dot(q - t);
@@ -544,12 +590,15 @@ Iso3 svd_step(const std::vector<std::pair<Vec3, Vec3>>& pairs) {
 
 }  // namespace
 
-IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target, const Iso3& T_init, const IcpSettings& s) {
+IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target, const Iso3& T_init,
+                         const IcpSettings& s) {
   IcpResult r;
   r.T_target_source = T_init;
-  if (!T_init.matrix().allFinite()) throw Error("registration", "the initial transform is not finite");
+  if (!T_init.matrix().allFinite())
+    throw Error("registration", "the initial transform is not finite");
   if (!target.is_target()) throw Error("registration", "the target was prepared as a source only");
-  if (source.sample().size() < static_cast<std::size_t>(s.min_inliers) || target.points().size() < static_cast<std::size_t>(s.min_inliers)) {
+  if (source.sample().size() < static_cast<std::size_t>(s.min_inliers) ||
+      target.points().size() < static_cast<std::size_t>(s.min_inliers)) {
     r.failure = "too few points (source " + std::to_string(source.sample().size()) + ", target " +
                 std::to_string(target.points().size()) + ")";
     return r;
@@ -561,7 +610,8 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   // the searches are. Switching at the floor alone left a start 10 deg off stuck 0.44 deg from
   // the truth with a third of the sample matched (the grid's rotational basin is narrower).
   const bool refine_projective = s.association == "refine_projective" && target.projective();
-  bool fine = false;  // an update at the floor was small: the whole sample (and refine_projective's grid) from now on
+  bool fine = false;  // an update at the floor was small: the whole sample (and refine_projective's
+                      // grid) from now on
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
   const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
   double thr = s.max_correspondence_m;
@@ -577,14 +627,16 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     const bool at_floor = thr <= s.min_correspondence_m * 1.0001;
     bool full_pass = false;  // the whole sample was associated
     Pass p;
-    const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin) : kNoBackFaceTest;
-    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf, sil_match);
+    const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin)
+                                                         : kNoBackFaceTest;
+    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf,
+              sil_match);
     have_last = false;
     if (!silhouettes_only) {  // detail: the silhouettes and the sample
       Pass ps;
       const std::size_t stride = fine ? 1 : static_cast<std::size_t>(s.coarse_sample_stride);
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps, projective || (refine_projective && fine), bf, sample_match,
-                stride);
+      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps,
+                projective || (refine_projective && fine), bf, sample_match, stride);
       p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
       p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
       full_pass = stride == 1;
@@ -616,16 +668,19 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     if (plane) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(p.H.topLeftCorner<3, 3>());
       for (int k = 0; k < 3; ++k)
-        if (es.eigenvalues()(2) > 0 && std::max(0.0, es.eigenvalues()(k)) / es.eigenvalues()(2) < s.weak_constraint)
+        if (es.eigenvalues()(2) > 0 &&
+            std::max(0.0, es.eigenvalues()(k)) / es.eigenvalues()(2) < s.weak_constraint)
           t_step -= es.eigenvectors().col(k) * es.eigenvectors().col(k).dot(t_step);
     }
     const double dt = t_step.norm();
     const double dr = Eigen::AngleAxisd(step.linear()).angle();
-    if (full_pass && at_floor && dt < s.converged_translation_m && dr < deg2rad(s.converged_rotation_deg)) {
+    if (full_pass && at_floor && dt < s.converged_translation_m &&
+        dr < deg2rad(s.converged_rotation_deg)) {
       r.converged = true;
       break;
     }
-    if (!silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg)) fine = true;
+    if (!silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg))
+      fine = true;
     thr = std::max(s.min_correspondence_m, thr * s.shrink);
   }
   r.T_target_source = T;
@@ -634,8 +689,9 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   if (r.converged && have_last)
     fin = std::move(last_sample);
   else
-    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin, projective || (refine_projective && fine),
-              static_cast<float>(s.back_face_margin), sample_match);
+    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin,
+              projective || (refine_projective && fine), static_cast<float>(s.back_face_margin),
+              sample_match);
   r.inliers = fin.inliers;
   r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
   r.rms_m = fin.inliers ? std::sqrt(fin.sq / static_cast<double>(fin.inliers)) : 0.0;
@@ -656,26 +712,35 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
     const Vec3 along = dir * dir.dot(T.translation() - T_init.translation());
     T.translation() -= along;
     ++r.weak_directions;
-    const Eigen::Matrix<double, 6, 1> u = (Eigen::Matrix<double, 6, 1>() << dir, Vec3::Zero()).finished();
-    const Eigen::Matrix<double, 6, 6> Pr = Eigen::Matrix<double, 6, 6>::Identity() - u * u.transpose();
+    const Eigen::Matrix<double, 6, 1> u =
+        (Eigen::Matrix<double, 6, 1>() << dir, Vec3::Zero()).finished();
+    const Eigen::Matrix<double, 6, 6> Pr =
+        Eigen::Matrix<double, 6, 6>::Identity() - u * u.transpose();
     r.information = Pr * r.information * Pr;
   }
   r.T_target_source = T;
   const Iso3 corr = T_init.inverse() * T;
-  const double corr_m = corr.translation().norm(), corr_deg = rad2deg(Eigen::AngleAxisd(corr.linear()).angle());
+  const double corr_m = corr.translation().norm(),
+               corr_deg = rad2deg(Eigen::AngleAxisd(corr.linear()).angle());
   char why[160] = "";
   if (!r.converged)
     std::snprintf(why, sizeof(why), "did not converge in %d iterations", r.iterations);
   else if (r.inliers < static_cast<std::size_t>(s.min_inliers))
-    std::snprintf(why, sizeof(why), "too few inliers (%zu < %d): no overlap", r.inliers, s.min_inliers);
+    std::snprintf(why, sizeof(why), "too few inliers (%zu < %d): no overlap", r.inliers,
+                  s.min_inliers);
   else if (r.overlap < s.min_overlap)
-    std::snprintf(why, sizeof(why), "too little overlap (%.0f%% < %.0f%%)", 100 * r.overlap, 100 * s.min_overlap);
+    std::snprintf(why, sizeof(why), "too little overlap (%.0f%% < %.0f%%)", 100 * r.overlap,
+                  100 * s.min_overlap);
   else if (r.rms_m > s.max_rms_m)
-    std::snprintf(why, sizeof(why), "residual too large (rms %.3f m > %.3f m)", r.rms_m, s.max_rms_m);
+    std::snprintf(why, sizeof(why), "residual too large (rms %.3f m > %.3f m)", r.rms_m,
+                  s.max_rms_m);
   else if (corr_m > s.max_correction_m || corr_deg > s.max_correction_deg)
-    std::snprintf(why, sizeof(why), "diverged (%.2f m, %.1f deg from the initial guess)", corr_m, corr_deg);
-  else if (r.weak_directions >= 2)  // the floor alone, or one wall: the heading rests on little more
-    std::snprintf(why, sizeof(why), "degenerate: %d of 3 translations unconstrained", r.weak_directions);
+    std::snprintf(why, sizeof(why), "diverged (%.2f m, %.1f deg from the initial guess)", corr_m,
+                  corr_deg);
+  else if (r.weak_directions >=
+           2)  // the floor alone, or one wall: the heading rests on little more
+    std::snprintf(why, sizeof(why), "degenerate: %d of 3 translations unconstrained",
+                  r.weak_directions);
   r.failure = why;
   r.accepted = r.failure.empty();
   return r;

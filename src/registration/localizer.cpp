@@ -11,9 +11,12 @@ namespace gridnbv {
 
 void LocalizerSettings::validate() const {
   icp.validate();
-  auto bad = [](const std::string& k, const std::string& w) { throw Error("config", "registration." + k + ": " + w); };
+  auto bad = [](const std::string& k, const std::string& w) {
+    throw Error("config", "registration." + k + ": " + w);
+  };
   if (max_references < 1 || max_references > 20) bad("max_references", "must lie in [1, 20]");
-  if (!(min_reference_overlap >= 0 && min_reference_overlap <= 1)) bad("min_reference_overlap", "must lie in [0, 1]");
+  if (!(min_reference_overlap >= 0 && min_reference_overlap <= 1))
+    bad("min_reference_overlap", "must lie in [0, 1]");
   if (!(footprint_cell_m > 0.05)) bad("footprint_cell_m", "must be > 0.05");
   if (!(odom_sigma_share > 0) || !(odom_yaw_sigma_deg_per_m > 0) || !(odom_yaw_sigma_share > 0))
     bad("odom_sigma_share", "odometry sigmas must be > 0");
@@ -22,11 +25,13 @@ void LocalizerSettings::validate() const {
   if (!(yaw_retry_deg >= 0 && yaw_retry_deg <= 90)) bad("yaw_retry_deg", "must lie in [0, 90]");
 }
 
-ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sensor) : s_(s), T_base_sensor_(T_base_sensor) {
+ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sensor)
+    : s_(s), T_base_sensor_(T_base_sensor) {
   s_.validate();
 }
 
-std::vector<std::uint64_t> ScanLocalizer::footprint(const ScanFeatures& f, const Pose2& base) const {
+std::vector<std::uint64_t> ScanLocalizer::footprint(const ScanFeatures& f,
+                                                    const Pose2& base) const {
   const Eigen::Isometry3f T = (to_iso3(base) * T_base_sensor_).cast<float>();
   const float inv = static_cast<float>(1.0 / s_.footprint_cell_m);
   std::vector<std::uint64_t> cells;
@@ -56,7 +61,8 @@ Eigen::Matrix3d planar_information(const IcpResult& r, double min_sigma_m, doubl
   // cm off), which more points on them do not average away, not the range noise the information
   // counts. sigma = min_sigma * 0.02 / share of the strongest, at least min_sigma: at a share of
   // 0.009, 2.2 cm (a corridor pair 6.7 cm off along x was trusted to 1.5 cm with the square root;
-  // 16 lab missions with 0.5 % odometry: walls median 99.3 % against 93.7 %, ATE 3.3 cm against 3.9).
+  // 16 lab missions with 0.5 % odometry: walls median 99.3 % against 93.7 %, ATE 3.3 cm
+  // against 3.9).
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(info.topLeftCorner<2, 2>());
   const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(0.0);
   Eigen::Matrix3d floor = Eigen::Matrix3d::Zero();
@@ -90,9 +96,10 @@ Pose2 planar(const Iso3& T) {
 // agrees within that too, and has no vote while well-registered references are there. Its edge
 // then corrects it (an image whose registrations all failed, left where odometry put it, was
 // refused by every later image and drew its walls a few cm off into the map for good).
-VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pose2& predicted, bool turned_guess,
-                               double sigma_m, double sigma_rad) {
-  if (!(sigma_m > 0) || !(sigma_rad > 0)) throw Error("localizer", "the prediction's uncertainty must be > 0");
+VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pose2& predicted,
+                               bool turned_guess, double sigma_m, double sigma_rad) {
+  if (!(sigma_m > 0) || !(sigma_rad > 0))
+    throw Error("localizer", "the prediction's uncertainty must be > 0");
   VoteOutcome out;
   out.kept.assign(v.size(), false);
   if (v.empty()) return out;
@@ -100,7 +107,8 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
     return std::hypot(a.world.x - b.world.x, a.world.y - b.world.y) < 0.05 + a.tol_m + b.tol_m &&
            std::abs(wrap_angle(a.world.yaw - b.world.yaw)) < deg2rad(1.0) + a.tol_rad + b.tol_rad;
   };
-  const bool any_anchored = std::any_of(v.begin(), v.end(), [](const RegistrationVote& c) { return c.tol_m == 0.0; });
+  const bool any_anchored =
+      std::any_of(v.begin(), v.end(), [](const RegistrationVote& c) { return c.tol_m == 0.0; });
   auto counts = [&](const RegistrationVote& c) { return !any_anchored || c.tol_m == 0.0; };
   // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong
   // one), in heading too: of two lone registrations 3.7 and 6.4 deg from the prediction, the
@@ -111,8 +119,9 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
     if (!counts(v[a])) continue;
     std::size_t n = 0;
     for (const auto& b : v) n += counts(b) && agree(v[a], b);
-    const double off = std::hypot(std::hypot(v[a].world.x - predicted.x, v[a].world.y - predicted.y) / sigma_m,
-                                  wrap_angle(v[a].world.yaw - predicted.yaw) / sigma_rad);
+    const double off =
+        std::hypot(std::hypot(v[a].world.x - predicted.x, v[a].world.y - predicted.y) / sigma_m,
+                   wrap_angle(v[a].world.yaw - predicted.yaw) / sigma_rad);
     if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
   }
   // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
@@ -125,7 +134,8 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
   // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump of
   // the hospital plan's robot, from a reference seen at 31 % match, won over the image before it).
   if (any_anchored && best_n == 1 &&
-      std::any_of(v.begin(), v.end(), [&](const RegistrationVote& c) { return c.tol_m > 0.0 && !agree(v[best], c); })) {
+      std::any_of(v.begin(), v.end(),
+                  [&](const RegistrationVote& c) { return c.tol_m > 0.0 && !agree(v[best], c); })) {
     out.refused_all = "one well-registered reference against one on odometry";
     return out;
   }
@@ -158,8 +168,12 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   {
     const double d = std::hypot(inc.x, inc.y);
     const double sxy = std::max(s_.min_sigma_m, s_.odom_sigma_share * d);
-    const double syaw = std::max(deg2rad(s_.min_sigma_deg), deg2rad(s_.odom_yaw_sigma_deg_per_m) * d + s_.odom_yaw_sigma_share * std::abs(inc.yaw));
-    PoseEdge e{k_prev, k, inc, Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(), false};
+    const double syaw =
+        std::max(deg2rad(s_.min_sigma_deg), deg2rad(s_.odom_yaw_sigma_deg_per_m) * d +
+                                                s_.odom_yaw_sigma_share * std::abs(inc.yaw));
+    PoseEdge e{k_prev, k, inc,
+               Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(),
+               false};
     graph_.add_edge(e);
   }
   // References: the earlier images sharing most of the new one's footprint (overlap on the grid).
@@ -171,15 +185,20 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     if (std::hypot(pj.x - predicted.x, pj.y - predicted.y) > reach) continue;
     // Footprints are cached, and refreshed when the graph has moved their image.
     auto& c = footprints_[static_cast<std::size_t>(j)];
-    if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m || std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
+    if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m ||
+        std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
       c = {footprint(features_[static_cast<std::size_t>(j)], pj), pj};
     const auto& other = c.cells;
     std::vector<std::uint64_t> both;
-    std::set_intersection(fp.begin(), fp.end(), other.begin(), other.end(), std::back_inserter(both));
-    const double share = fp.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(fp.size());
+    std::set_intersection(fp.begin(), fp.end(), other.begin(), other.end(),
+                          std::back_inserter(both));
+    const double share =
+        fp.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(fp.size());
     if (share >= s_.min_reference_overlap) ranked.emplace_back(share, j);
   }
-  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); });
+  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second > b.second);
+  });
   if (ranked.empty()) ++stats_.no_reference;
   // The odometry increment's uncertainty gates the registrations (3 sigma and a margin): ICP
   // caught in a wrong minimum (a room turned by a wall's angle) lands far outside it.
@@ -187,7 +206,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   // registration fixed (a corridor's images fix only part of the pose).
   const double d_inc = std::hypot(inc.x, inc.y);
   const double sig_m = drift_m_.back() + s_.odom_sigma_share * d_inc;
-  const double sig_rad = drift_rad_.back() + deg2rad(s_.odom_yaw_sigma_deg_per_m) * d_inc + s_.odom_yaw_sigma_share * std::abs(inc.yaw);
+  const double sig_rad = drift_rad_.back() + deg2rad(s_.odom_yaw_sigma_deg_per_m) * d_inc +
+                         s_.odom_yaw_sigma_share * std::abs(inc.yaw);
   const double gate_m = 3.0 * sig_m + 0.15;
   const double gate_rad = 3.0 * sig_rad + deg2rad(2.0);
   bool fixed = false;  // a registration without weak directions was accepted
@@ -197,7 +217,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     RegistrationVote vote;  // the new image's pose it implies, and the reference's drift
     Eigen::Matrix3d info;
     double rms;
-    bool full;              // no weak direction
+    bool full;  // no weak direction
   };
   std::vector<Candidate> cands;
   auto refuse = [&](const std::string& why, const std::string& note) {
@@ -251,8 +271,12 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       }
       const auto ju = static_cast<std::size_t>(j);
       const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see vote_registrations
-      cands.push_back({j, meas, {world, loose * drift_m_[ju], loose * drift_rad_[ju]},
-                       planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)), r.rms_m, r.weak_directions == 0});
+      cands.push_back({j,
+                       meas,
+                       {world, loose * drift_m_[ju], loose * drift_rad_[ju]},
+                       planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)),
+                       r.rms_m,
+                       r.weak_directions == 0});
     }
   };
   try_references(0.0);
@@ -263,8 +287,9 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       if (cands.empty()) try_references(sign * k * step), retried = true;
   std::vector<RegistrationVote> votes;
   for (const auto& c : cands) votes.push_back(c.vote);
-  const VoteOutcome vote = vote_registrations(votes, predicted, retried, std::max(s_.min_sigma_m, sig_m),
-                                              std::max(deg2rad(s_.min_sigma_deg), sig_rad));
+  const VoteOutcome vote =
+      vote_registrations(votes, predicted, retried, std::max(s_.min_sigma_m, sig_m),
+                         std::max(deg2rad(s_.min_sigma_deg), sig_rad));
   if (!vote.refused_all.empty()) out.detail += "; " + vote.refused_all + ": refused";
   for (std::size_t n = 0; n < cands.size(); ++n) {
     const Candidate& c = cands[n];
@@ -272,7 +297,8 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       if (!vote.refused_all.empty())
         refuse(vote.refused_all, "");
       else
-        refuse("disagrees with the other registrations", "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
+        refuse("disagrees with the other registrations",
+               "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
       continue;
     }
     graph_.add_edge({c.j, k, c.meas, c.info, true});
@@ -290,8 +316,9 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
   }
   const auto t2 = clock::now();
   for (int j = 0; j < k; ++j)
-    out.max_change_m = std::max(out.max_change_m, std::hypot(graph_.node(j).x - before[static_cast<std::size_t>(j)].x,
-                                                             graph_.node(j).y - before[static_cast<std::size_t>(j)].y));
+    out.max_change_m = std::max(
+        out.max_change_m, std::hypot(graph_.node(j).x - before[static_cast<std::size_t>(j)].x,
+                                     graph_.node(j).y - before[static_cast<std::size_t>(j)].y));
   out.rebuild = out.max_change_m > s_.rebuild_change_m;
   out.pose = graph_.node(k);
   out.icp_s = std::chrono::duration<double>(t1 - t0).count();

@@ -44,14 +44,16 @@ struct EdgeCost {
 }  // namespace
 
 int PoseGraph::add_node(const Pose2& p) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) throw Error("pose graph", "a node pose is not finite");
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
+    throw Error("pose graph", "a node pose is not finite");
   nodes_.push_back(p);
   return static_cast<int>(nodes_.size()) - 1;
 }
 
 void PoseGraph::add_edge(const PoseEdge& e) {
   const int n = static_cast<int>(nodes_.size());
-  if (e.i < 0 || e.j < 0 || e.i >= n || e.j >= n || e.i == e.j) throw Error("pose graph", "an edge names a missing node");
+  if (e.i < 0 || e.j < 0 || e.i >= n || e.j >= n || e.i == e.j)
+    throw Error("pose graph", "an edge names a missing node");
   if (!e.information.allFinite()) throw Error("pose graph", "an edge's information is not finite");
   edges_.push_back(e);
 }
@@ -67,12 +69,15 @@ PoseGraphResult PoseGraph::optimize(const PoseGraphSettings& s) {
   ceres::Problem problem;
   for (const auto& e : edges_) {
     // sqrt of the information: the whitened residual has unit covariance.
-    Eigen::Matrix3d info = 0.5 * (e.information + e.information.transpose()) + 1e-9 * Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d info =
+        0.5 * (e.information + e.information.transpose()) + 1e-9 * Eigen::Matrix3d::Identity();
     Eigen::LLT<Eigen::Matrix3d> llt(info);
     if (llt.info() != Eigen::Success) continue;  // not positive definite: the edge carries nothing
-    auto* cost = new ceres::AutoDiffCostFunction<EdgeCost, 3, 3, 3>(new EdgeCost{e.T_i_j, llt.matrixU()});
+    auto* cost =
+        new ceres::AutoDiffCostFunction<EdgeCost, 3, 3, 3>(new EdgeCost{e.T_i_j, llt.matrixU()});
     ceres::LossFunction* loss = s.huber_loss > 0 ? new ceres::HuberLoss(s.huber_loss) : nullptr;
-    problem.AddResidualBlock(cost, loss, x[static_cast<std::size_t>(e.i)].data(), x[static_cast<std::size_t>(e.j)].data());
+    problem.AddResidualBlock(cost, loss, x[static_cast<std::size_t>(e.i)].data(),
+                             x[static_cast<std::size_t>(e.j)].data());
   }
   if (problem.HasParameterBlock(x[0].data())) problem.SetParameterBlockConstant(x[0].data());
   ceres::Solver::Options o;

@@ -14,10 +14,12 @@ void RosiSettings::validate() const {
     bad("beams_per_line must lie in [1, 4096], got " + std::to_string(beams_per_line));
   if (!(fov_deg > 0 && fov_deg <= 360)) bad("fov_deg must lie in (0, 360]");
   if (!(max_range_m > 0) || !std::isfinite(max_range_m)) bad("max_range_m must be > 0 and finite");
-  if (!(min_range_m >= 0 && min_range_m < max_range_m)) bad("min_range_m must lie in [0, max_range_m)");
+  if (!(min_range_m >= 0 && min_range_m < max_range_m))
+    bad("min_range_m must lie in [0, max_range_m)");
   if (!(range_noise_sigma_m >= 0) || !std::isfinite(range_noise_sigma_m))
     bad("range_noise_sigma_m must be >= 0");
-  if (!(scan_duration_s >= 0) || !std::isfinite(scan_duration_s)) bad("scan_duration_s must be >= 0");
+  if (!(scan_duration_s >= 0) || !std::isfinite(scan_duration_s))
+    bad("scan_duration_s must be >= 0");
   for (double v : {mount_x_m, mount_y_m, mount_z_m, mount_roll_deg, mount_pitch_deg, mount_yaw_deg})
     if (!std::isfinite(v)) bad("mount values must be finite");
 }
@@ -39,8 +41,9 @@ RosiScanner::RosiScanner(const RosiSettings& s) : s_(s) {
     for (int j = 0; j < s_.beams_per_line; ++j) {
       const double alpha = -0.5 * fov + fov * j / s_.beams_per_line;  // angle in the scan plane
       const std::size_t k = static_cast<std::size_t>(i) * s_.beams_per_line + j;
-      dirs_[k] = Vec3(std::cos(alpha), std::sin(alpha) * std::cos(phi),
-                      std::sin(alpha) * std::sin(phi)).cast<float>();
+      dirs_[k] =
+          Vec3(std::cos(alpha), std::sin(alpha) * std::cos(phi), std::sin(alpha) * std::sin(phi))
+              .cast<float>();
       line_[k] = static_cast<std::uint16_t>(i);
       beam_[k] = static_cast<std::uint16_t>(j);
     }
@@ -58,8 +61,8 @@ DepthImage RosiScanner::scan(const RayCaster& world, const Iso3& T_world_sensor,
   return img;
 }
 
-void RosiScanner::scan_into(DepthImage& img, const RayCaster& world, const Iso3& T_world_sensor, std::uint64_t seed,
-                            double stamp_s) const {
+void RosiScanner::scan_into(DepthImage& img, const RayCaster& world, const Iso3& T_world_sensor,
+                            std::uint64_t seed, double stamp_s) const {
   const std::size_t n = dirs_.size();
   const Eigen::Matrix3f R = T_world_sensor.linear().cast<float>();
   const Vec3f origin = T_world_sensor.translation().cast<float>();

@@ -18,15 +18,22 @@ void SimSettings::validate() const {
     if (!(v >= 0 && std::isfinite(v))) bad("odometry errors must be >= 0 and finite");
 }
 
-SimulatedRobot::SimulatedRobot(const World& world, const RayCaster& caster, const RosiScanner& scanner, const Pose2& start,
-                               const SimSettings& s)
-    : world_(world), caster_(caster), scanner_(scanner), s_(s), truth_(start), odom_(start), rng_(mix_seed(s.seed, 0x51u)) {
+SimulatedRobot::SimulatedRobot(const World& world, const RayCaster& caster,
+                               const RosiScanner& scanner, const Pose2& start, const SimSettings& s)
+    : world_(world),
+      caster_(caster),
+      scanner_(scanner),
+      s_(s),
+      truth_(start),
+      odom_(start),
+      rng_(mix_seed(s.seed, 0x51u)) {
   s_.validate();
 }
 
 DepthImage SimulatedRobot::take_depth_image() {
   const std::uint64_t seed = mix_seed(s_.seed, ++scans_);
-  DepthImage img = scanner_.scan(caster_, scanner_.sensor_pose(truth_, world_.floor_z_m), seed, clock_);
+  DepthImage img =
+      scanner_.scan(caster_, scanner_.sensor_pose(truth_, world_.floor_z_m), seed, clock_);
   img.T_world_sensor = scanner_.sensor_pose(odom_, world_.floor_z_m);
   clock_ += scanner_.settings().scan_duration_s;
   return img;
@@ -40,7 +47,9 @@ bool SimulatedRobot::collides(const Vec2& p, std::string* why) const {
       const double a = 2 * std::numbers::pi * k / 16;
       const Vec3f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f);
       if (caster_.cast_one(o, d, static_cast<float>(s_.robot_radius_m)) <= s_.robot_radius_m) {
-        if (why) *why = "hit an obstacle at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+        if (why)
+          *why =
+              "hit an obstacle at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
         return true;
       }
     }
@@ -48,7 +57,9 @@ bool SimulatedRobot::collides(const Vec2& p, std::string* why) const {
   const Vec3f o(static_cast<float>(p.x()), static_cast<float>(p.y()), z0 + 0.3f);
   const float down = caster_.cast_one(o, Vec3f(0, 0, -1), 5.0f);
   if (!(std::abs(down - 0.3f) <= s_.step_tolerance_m)) {
-    if (why) *why = "drove off the floor (a step or hole) at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+    if (why)
+      *why = "drove off the floor (a step or hole) at (" + std::to_string(p.x()) + ", " +
+             std::to_string(p.y()) + ")";
     return true;
   }
   return false;

@@ -17,21 +17,24 @@ float horizontal_clearance(const RayCaster& rc, const Vec2& p, double z, float r
     const double a = k * std::numbers::pi / 8;
     dirs[k] = Vec3f(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.f);
   }
-  rc.cast(Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z)), dirs, 16, range, out);
+  rc.cast(Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z)), dirs,
+          16, range, out);
   float m = std::numeric_limits<float>::infinity();
   for (float r : out) m = std::min(m, r);
   return m;
 }
 
 bool floor_below(const RayCaster& rc, const World& w, const Vec2& p, double h) {
-  const float d = rc.cast_one(Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(w.floor_z_m + h)),
+  const float d = rc.cast_one(Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                    static_cast<float>(w.floor_z_m + h)),
                               Vec3f(0.f, 0.f, -1.f), static_cast<float>(h + 0.2));
   return std::isfinite(d) && std::abs(d - h) < 0.05;
 }
 
 }  // namespace
 
-std::optional<Pose2> interior_start(const World& w, const RayCaster& rc, const StartPoseSettings& s) {
+std::optional<Pose2> interior_start(const World& w, const RayCaster& rc,
+                                    const StartPoseSettings& s) {
   if (w.start) return w.start;
   const Bounds3 b = w.bounds();
   std::optional<Pose2> best;
@@ -46,8 +49,10 @@ std::optional<Pose2> interior_start(const World& w, const RayCaster& rc, const S
   return best;
 }
 
-std::vector<Pose2> draw_start_poses(const World& w, const RayCaster& rc, int count, std::uint64_t seed,
-                                    const std::function<bool(const Vec2&)>& allowed, const StartPoseSettings& s) {
+std::vector<Pose2> draw_start_poses(const World& w, const RayCaster& rc, int count,
+                                    std::uint64_t seed,
+                                    const std::function<bool(const Vec2&)>& allowed,
+                                    const StartPoseSettings& s) {
   const Bounds3 b = w.bounds();
   std::vector<Vec2> cells;
   const float clear = static_cast<float>(s.clearance_m);
@@ -57,7 +62,8 @@ std::vector<Pose2> draw_start_poses(const World& w, const RayCaster& rc, int cou
       if (allowed && !allowed(p)) continue;
       if (!floor_below(rc, w, p, s.probe_height_m)) continue;
       bool ok = true;
-      for (double z : {0.1, 0.5, 0.8, 0.95}) ok = ok && horizontal_clearance(rc, p, w.floor_z_m + z, clear) >= clear;
+      for (double z : {0.1, 0.5, 0.8, 0.95})
+        ok = ok && horizontal_clearance(rc, p, w.floor_z_m + z, clear) >= clear;
       if (ok) cells.push_back(p);
     }
   std::vector<Pose2> out;

@@ -25,7 +25,8 @@ double estimate_floor_area_m2(const World& w, const RayCaster& rc, double cell_m
       const float t = rc.cast_one(o, Vec3f(0, 0, -1), static_cast<float>(probe_h + 0.1), &tri);
       if (!(std::abs(t - probe_h) < 0.05) || tri < 0) continue;
       const auto& f = w.mesh.triangles[tri];
-      const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]]).cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
+      const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]])
+                          .cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
       if (n.z() <= 0) continue;  // the bottom of a solid: the probe is inside it
       int hits = 0;
       for (const auto& d : ring) hits += std::isfinite(rc.cast_one(o, d, reach));

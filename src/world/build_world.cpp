@@ -147,11 +147,11 @@ World build_world(const WorldSpec& spec) {
     const double len = (r.end - r.start).norm();
     const double hw = 0.5 * r.width_m;
     const Vec2 s = r.start, z0 = {r.z_start_m, r.z_end_m};
-    levels.push_back({{s - n * hw, r.end - n * hw, r.end + n * hw, s + n * hw},
-                      [s, d, len, z0](const Vec2& p) {
-                        const double t = std::clamp((p - s).dot(d) / len, 0.0, 1.0);
-                        return z0.x() + t * (z0.y() - z0.x());
-                      }});
+    levels.push_back(
+        {{s - n * hw, r.end - n * hw, r.end + n * hw, s + n * hw}, [s, d, len, z0](const Vec2& p) {
+           const double t = std::clamp((p - s).dot(d) / len, 0.0, 1.0);
+           return z0.x() + t * (z0.y() - z0.x());
+         }});
     z_low = std::min({z_low, r.z_start_m, r.z_end_m});
   }
 
@@ -179,12 +179,14 @@ World build_world(const WorldSpec& spec) {
       }
     }
     if (best == segs.size())
-      throw Error(spec.source.empty() ? spec.name : spec.source, "doors[" + std::to_string(di) + "] at (" + std::to_string(d.center.x()) +
-                                 ", " + std::to_string(d.center.y()) + ") lies on no wall");
+      throw Error(spec.source.empty() ? spec.name : spec.source,
+                  "doors[" + std::to_string(di) + "] at (" + std::to_string(d.center.x()) + ", " +
+                      std::to_string(d.center.y()) + ") lies on no wall");
     const Segment& s = segs[best];
     const double len = (s.b - s.a).norm();
     if (best_s - 0.5 * d.width_m < 0 || best_s + 0.5 * d.width_m > len)
-      throw Error(spec.source.empty() ? spec.name : spec.source, "doors[" + std::to_string(di) + "] is wider than its wall segment");
+      throw Error(spec.source.empty() ? spec.name : spec.source,
+                  "doors[" + std::to_string(di) + "] is wider than its wall segment");
     cuts[best].push_back({best_s - 0.5 * d.width_m, best_s + 0.5 * d.width_m, d.height_m});
     const Vec2 dir = (s.b - s.a).normalized();
     Door door;
@@ -220,7 +222,8 @@ World build_world(const WorldSpec& spec) {
 
   // Floor and ceiling over everything built so far.
   const Bounds3 bb = world.mesh.bounds();
-  if (bb.empty()) throw Error(spec.source.empty() ? spec.name : spec.source, "the world has no geometry");
+  if (bb.empty())
+    throw Error(spec.source.empty() ? spec.name : spec.source, "the world has no geometry");
   const Vec2 lo = bb.min.head<2>(), hi = bb.max.head<2>();
   add_floor(world.mesh, lo, hi, 0.0, levels);
   if (spec.ceiling_height_m > 0) {

@@ -30,7 +30,8 @@ WorldSpec clinic_spec() {
     s.doors.push_back({{door_x, cw}, 1.1, 2.1});
     s.doors.push_back({{door_x, 0.0}, 1.1, 2.1});
     const std::string n = std::to_string(i + 1);
-    s.rooms.push_back({"north " + n, "room", {{x0, cw}, {x1, cw}, {x1, cw + depth}, {x0, cw + depth}}});
+    s.rooms.push_back(
+        {"north " + n, "room", {{x0, cw}, {x1, cw}, {x1, cw + depth}, {x0, cw + depth}}});
     s.rooms.push_back({"south " + n, "room", {{x0, -depth}, {x1, -depth}, {x1, 0}, {x0, 0}}});
     // Two beds against the outer wall, a cupboard beside the door, and a wall cabinet above the
     // robot's height (an overhang).

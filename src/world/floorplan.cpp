@@ -1,7 +1,5 @@
 #include "gridnbv/world/floorplan.hpp"
 
-#include "gridnbv/core/raster_distance.hpp"
-
 #include <stb_image.h>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/raster_distance.hpp"
 #include "io/yaml_util.hpp"
 
 namespace gridnbv {
@@ -22,8 +21,9 @@ Vec2 OccupancyPlan::cell_center(double col, double row) const {
 
 OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s) {
   if (!(s.meters_per_pixel > 0) || !std::isfinite(s.meters_per_pixel))
-    throw Error(path, "a floor-plan bitmap needs its scale: meters_per_pixel must be > 0 "
-                      "(CLI: --meters-per-pixel)");
+    throw Error(path,
+                "a floor-plan bitmap needs its scale: meters_per_pixel must be > 0 "
+                "(CLI: --meters-per-pixel)");
   if (!(s.free_thresh < s.occupied_thresh))
     throw Error(path, "free_thresh must be below occupied_thresh");
   std::error_code ec;
@@ -59,13 +59,11 @@ OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& 
 OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s) {
   const yamlu::Reader r{yaml_path};
   const YAML::Node n = yamlu::load_file(yaml_path);
-  if (!n.IsMap() || !n["image"])
-    r.fail("", "not a ROS map_server map (no 'image' key)");
-  r.check_keys(n, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh",
-                   "mode"}, "");
+  if (!n.IsMap() || !n["image"]) r.fail("", "not a ROS map_server map (no 'image' key)");
+  r.check_keys(
+      n, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}, "");
   const std::string mode = r.get_string(n, "mode", "", "trinary");
-  if (mode != "trinary")
-    r.fail("mode", "only 'trinary' maps are supported, got '" + mode + "'");
+  if (mode != "trinary") r.fail("mode", "only 'trinary' maps are supported, got '" + mode + "'");
   s.meters_per_pixel = r.get_double(n, "resolution", "");
   if (s.meters_per_pixel <= 0) r.fail("resolution", "must be > 0");
   if (n["negate"]) {
@@ -150,12 +148,14 @@ std::vector<Gap> find_door_gaps(const OccupancyPlan& p, const FloorPlanSettings&
   const int w = p.width, h = p.height;
   const int min_px = static_cast<int>(std::ceil(s.door_min_width_m / p.resolution_m));
   const int max_px = static_cast<int>(std::floor(s.door_max_width_m / p.resolution_m));
-  const int max_depth = std::max(1, static_cast<int>(std::round(s.max_wall_thickness_m / p.resolution_m)));
+  const int max_depth =
+      std::max(1, static_cast<int>(std::round(s.max_wall_thickness_m / p.resolution_m)));
   std::vector<Gap> gaps;
   for (const bool horizontal : {true, false}) {
     const int n_lines = horizontal ? h : w, n_along = horizontal ? w : h;
     auto idx = [&](int line, int k) {
-      return horizontal ? static_cast<std::size_t>(line) * w + k : static_cast<std::size_t>(k) * w + line;
+      return horizontal ? static_cast<std::size_t>(line) * w + k
+                        : static_cast<std::size_t>(k) * w + line;
     };
     Mask cand(p.cells.size(), 0);
     std::vector<int> run(p.cells.size(), 0);
@@ -221,7 +221,6 @@ std::vector<Gap> find_door_gaps(const OccupancyPlan& p, const FloorPlanSettings&
   return gaps;
 }
 
-
 // Free cells connected to the plan's border through free cells are outside the building (unknown
 // cells of a SLAM map do not connect: they were never seen). Gaps in walls narrower
 // than `seal_m` (broken walls of SLAM maps) do not connect: the flood runs only through cells at
@@ -229,7 +228,8 @@ std::vector<Gap> find_door_gaps(const OccupancyPlan& p, const FloorPlanSettings&
 // closing of the walls, for this test only).
 Mask inside_mask(const OccupancyPlan& p, const std::vector<int>& wall_dist, double seal_m) {
   const int w = p.width, h = p.height;
-  const int r3 = static_cast<int>(std::round(1.5 * seal_m / p.resolution_m));  // seal_m / 2 in thirds
+  const int r3 =
+      static_cast<int>(std::round(1.5 * seal_m / p.resolution_m));  // seal_m / 2 in thirds
   Mask flood(p.cells.size(), 0);
   std::deque<std::size_t> q;
   auto seed = [&](int c, int r, bool on_border) {
@@ -262,7 +262,8 @@ Mask inside_mask(const OccupancyPlan& p, const std::vector<int>& wall_dist, doub
 
 }  // namespace
 
-World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s, const std::string& name) {
+World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
+                       const std::string& name) {
   if (input.width <= 0 || input.height <= 0) throw Error(name, "empty plan");
   if (!(s.wall_height_m > 0)) throw Error(name, "wall_height_m must be > 0");
   if (!(s.door_height_m > 0 && s.door_height_m <= s.wall_height_m))
@@ -280,13 +281,14 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s, c
     Iso3 T = Iso3::Identity();
     T.translation() = Vec3(c.x(), c.y(), 0.5 * (z0 + z1));
     T.linear() = Eigen::AngleAxisd(p.origin_yaw, Vec3::UnitZ()).toRotationMatrix();
-    world.mesh.add_box(T, Vec3(0.5 * (rc.c1 - rc.c0 + 1) * res, 0.5 * (rc.r1 - rc.r0 + 1) * res,
-                               0.5 * (z1 - z0)));
+    world.mesh.add_box(
+        T, Vec3(0.5 * (rc.c1 - rc.c0 + 1) * res, 0.5 * (rc.r1 - rc.r0 + 1) * res, 0.5 * (z1 - z0)));
   };
 
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
-  for (const Rect& rc : rectangles_of(walls, p.width, p.height)) add_cells(rc, 0.0, s.wall_height_m);
+  for (const Rect& rc : rectangles_of(walls, p.width, p.height))
+    add_cells(rc, 0.0, s.wall_height_m);
 
   for (const Gap& g : find_door_gaps(p, s)) {
     const Vec2 c = p.cell_center(0.5 * (g.box.c0 + g.box.c1), 0.5 * (g.box.r0 + g.box.r1));
@@ -318,7 +320,8 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s, c
   }
 
   Mask walls_only(p.cells.size());
-  for (std::size_t i = 0; i < walls_only.size(); ++i) walls_only[i] = p.cells[i] == OccupancyPlan::kOccupied;
+  for (std::size_t i = 0; i < walls_only.size(); ++i)
+    walls_only[i] = p.cells[i] == OccupancyPlan::kOccupied;
   const auto dist = chamfer_distance(walls_only, p.width, p.height);
   const Mask inside = inside_mask(p, dist, s.seal_gaps_below_m);
   const auto n_inside = std::count(inside.begin(), inside.end(), 1);
@@ -328,13 +331,15 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s, c
   for (std::size_t i = 0; i < inside.size(); ++i)
     if (p.cells[i] == OccupancyPlan::kOccupied) world.inside.inside[i] = 1;
   if (n_inside == 0) {
-    world.notes.push_back("no free space is enclosed by walls: the plan has no inside, so no start");
+    world.notes.push_back(
+        "no free space is enclosed by walls: the plan has no inside, so no start");
   } else {
     std::size_t best = 0;
     int best_d = -1;
     for (std::size_t i = 0; i < inside.size(); ++i)
       if (inside[i] && dist[i] > best_d) best_d = dist[i], best = i;
-    const Vec2 sp = p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
+    const Vec2 sp =
+        p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
     world.start = Pose2{sp.x(), sp.y(), 0.0};
     world.notes.push_back("start chosen by rule: the inside cell farthest from any wall");
   }

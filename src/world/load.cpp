@@ -51,8 +51,9 @@ World load_world(const std::string& spec, const WorldLoadSettings& s) {
     while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {
     }
     if (c != '<')
-      throw Error(spec, "not an SDF (XML) world; Player/Stage .world files are not read: load "
-                        "their bitmap with --meters-per-pixel instead");
+      throw Error(spec,
+                  "not an SDF (XML) world; Player/Stage .world files are not read: load "
+                  "their bitmap with --meters-per-pixel instead");
     return with_floor_area(load_sdf_world(spec, s.mesh));
   }
   return with_floor_area(load_mesh_world(spec, s.mesh));

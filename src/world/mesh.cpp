@@ -14,7 +14,8 @@ double TriangleMesh::surface_area() const {
   double a = 0.0;
   for (const auto& t : triangles) {
     const Vec3 p0 = vertices[t[0]].cast<double>();
-    a += 0.5 * (vertices[t[1]].cast<double>() - p0).cross(vertices[t[2]].cast<double>() - p0).norm();
+    a +=
+        0.5 * (vertices[t[1]].cast<double>() - p0).cross(vertices[t[2]].cast<double>() - p0).norm();
   }
   return a;
 }
@@ -78,7 +79,8 @@ void TriangleMesh::append(const TriangleMesh& other, const Eigen::Affine3d& T) {
   for (const auto& v : other.vertices) vertices.push_back(Tf * v);
   const bool flip = T.linear().determinant() < 0;
   for (const auto& t : other.triangles)
-    triangles.emplace_back(t[0] + off, flip ? t[2] + off : t[1] + off, flip ? t[1] + off : t[2] + off);
+    triangles.emplace_back(t[0] + off, flip ? t[2] + off : t[1] + off,
+                           flip ? t[1] + off : t[2] + off);
 }
 
 }  // namespace gridnbv

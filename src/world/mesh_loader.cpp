@@ -19,10 +19,11 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                aiProcess_FindInvalidData);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                  aiProcess_SortByPType | aiProcess_FindInvalidData);
   if (!scene || !scene->mRootNode)
     throw Error(path, std::string("cannot read mesh: ") + importer.GetErrorString());
   TriangleMesh mesh;

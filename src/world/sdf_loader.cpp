@@ -24,7 +24,8 @@ class SdfReader {
  public:
   SdfReader(std::string path, const MeshLoadSettings& s) : path_(std::move(path)), s_(s) {
     for (const auto& p : s.model_paths) roots_.emplace_back(p);
-    for (const char* env : {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"})
+    for (const char* env :
+         {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"})
       if (const char* v = std::getenv(env)) {
         std::stringstream ss(v);
         std::string item;
@@ -87,11 +88,13 @@ class SdfReader {
                               const std::string& file) const {
     const XMLElement* e = parent->FirstChildElement(tag);
     std::vector<double> out;
-    if (!e || !e->GetText()) fail(file, std::string("<") + parent->Name() + "> needs <" + tag + ">");
+    if (!e || !e->GetText())
+      fail(file, std::string("<") + parent->Name() + "> needs <" + tag + ">");
     std::stringstream ss(e->GetText());
     double x;
     while (ss >> x) out.push_back(x);
-    if (out.size() != n || std::any_of(out.begin(), out.end(), [](double d) { return !std::isfinite(d); }))
+    if (out.size() != n ||
+        std::any_of(out.begin(), out.end(), [](double d) { return !std::isfinite(d); }))
       fail(file, std::string("<") + tag + "> needs " + std::to_string(n) + " numbers");
     return out;
   }
@@ -123,8 +126,10 @@ class SdfReader {
     const std::string uri = u->GetText();
     if (remote(uri)) {
       std::string lower = uri;
-      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-      if (lower.find("ground plane") != std::string::npos || lower.find("ground_plane") != std::string::npos) {
+      std::transform(lower.begin(), lower.end(), lower.begin(),
+                     [](unsigned char c) { return std::tolower(c); });
+      if (lower.find("ground plane") != std::string::npos ||
+          lower.find("ground_plane") != std::string::npos) {
         ground_plane_ = true;
         world_.notes.push_back("fuel model '" + uri + "': replaced by a floor at z = 0");
       } else {
@@ -144,8 +149,8 @@ class SdfReader {
     if (!model) fail(sdf_file.string(), "no <sdf><model>");
     // An <include>'s own pose replaces the included model's pose.
     const bool has_pose = inc->FirstChildElement("pose") != nullptr;
-    read_model(model, has_pose ? T_parent * pose_of(inc, file) : T_parent, sdf_file.string(), depth + 1,
-               !has_pose);
+    read_model(model, has_pose ? T_parent * pose_of(inc, file) : T_parent, sdf_file.string(),
+               depth + 1, !has_pose);
   }
 
   void read_model(const XMLElement* model, const Eigen::Affine3d& T_parent, const std::string& file,
@@ -162,7 +167,8 @@ class SdfReader {
 
   void read_link(const XMLElement* link, const Eigen::Affine3d& T_model, const std::string& file) {
     const Eigen::Affine3d T_link = T_model * pose_of(link, file);
-    for (auto* c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+    for (auto* c = link->FirstChildElement("collision"); c;
+         c = c->NextSiblingElement("collision")) {
       const Eigen::Affine3d T = T_link * pose_of(c, file);
       const XMLElement* g = c->FirstChildElement("geometry");
       if (!g) fail(file, "<collision> without <geometry>");
@@ -176,7 +182,8 @@ class SdfReader {
       const auto v = numbers(box, "size", 3, file);
       world_.mesh.add_box(Ti, Vec3(v[0], v[1], v[2]) * 0.5);
     } else if (const auto* cyl = g->FirstChildElement("cylinder")) {
-      world_.mesh.add_cylinder(Ti, numbers(cyl, "radius", 1, file)[0], numbers(cyl, "length", 1, file)[0]);
+      world_.mesh.add_cylinder(Ti, numbers(cyl, "radius", 1, file)[0],
+                               numbers(cyl, "length", 1, file)[0]);
     } else if (const auto* sph = g->FirstChildElement("sphere")) {
       // A sphere as a short cylinder stack is enough for a laser at centimetre accuracy.
       const double r = numbers(sph, "radius", 1, file)[0];

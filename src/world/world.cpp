@@ -31,7 +31,8 @@ bool InsideMask::contains(const Vec2& p) const {
   const Vec2 local = Eigen::Rotation2Dd(-origin_yaw) * (p - origin);
   const int col = static_cast<int>(std::floor(local.x() / resolution_m));
   const int row = height - 1 - static_cast<int>(std::floor(local.y() / resolution_m));
-  return col >= 0 && row >= 0 && col < width && row < height && inside[static_cast<std::size_t>(row) * width + col];
+  return col >= 0 && row >= 0 && col < width && row < height &&
+         inside[static_cast<std::size_t>(row) * width + col];
 }
 
 const Room* World::room_at(const Vec2& p) const {

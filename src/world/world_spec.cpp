@@ -25,8 +25,8 @@ WallSpec parse_wall(const Reader& r, const YAML::Node& n, const std::string& whe
   if (w.thickness_m <= 0) r.fail(where + ".thickness_m", "must be > 0");
   for (std::size_t i = 1; i < w.points.size(); ++i)
     if ((w.points[i] - w.points[i - 1]).norm() < 1e-6)
-      r.fail(where + ".points", "points " + std::to_string(i - 1) + " and " + std::to_string(i) +
-                                    " coincide");
+      r.fail(where + ".points",
+             "points " + std::to_string(i - 1) + " and " + std::to_string(i) + " coincide");
   return w;
 }
 

@@ -1,7 +1,8 @@
 // The benchmark suite of issue 8: suite files, figures read off coverage curves, tables, starts.
+#include "gridnbv/benchmark/suite.hpp"
+
 #include <gtest/gtest.h>
 
-#include "gridnbv/benchmark/suite.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/sim/start_poses.hpp"
 #include "gridnbv/world/load.hpp"
@@ -59,10 +60,14 @@ TEST(Suite, BadFilesNameTheKey) {
   check("gridnbv_suite: 1\nworlds: [{world: 'builtin:lab'}]\nplanners: [astar]\n", "planners[0]");
   check("gridnbv_suite: 2\nworlds: [{world: 'builtin:lab'}]\n", "gridnbv_suite");
   check("gridnbv_suite: 1\n", "worlds");
-  check("gridnbv_suite: 1\nworlds: [{world: 'builtin:lab', name: a}, {world: 'builtin:clinic', name: a}]\n", "used twice");
+  check(
+      "gridnbv_suite: 1\nworlds: [{world: 'builtin:lab', name: a}, {world: 'builtin:clinic', name: "
+      "a}]\n",
+      "used twice");
   check("gridnbv_suite: 1\nworlds: [{world: 'builtin:lab', seeds: 2}]\n", "seeds");
   check("gridnbv_suite: 1\nseeds: 0\nworlds: [{world: 'builtin:lab'}]\n", "seeds");
-  check("gridnbv_suite: 1\nworlds: [{world: 'builtin:lab', config: {explorer: {max_steps: -1}}}]\n", "max_steps");
+  check("gridnbv_suite: 1\nworlds: [{world: 'builtin:lab', config: {explorer: {max_steps: -1}}}]\n",
+        "max_steps");
   EXPECT_NE(error_of(tmp.file("missing.yaml")).find("missing.yaml"), std::string::npos);
 }
 
@@ -72,10 +77,11 @@ nlohmann::json summary_with_curve() {
   s["scans"] = 4;
   s["coverage"] = {{"floor", 0.97}, {"walls", 0.9}};
   s["planning"] = {{"per_decision_ms", 12.5}};
-  s["coverage_curve"] = nlohmann::json::array({{{"scan", 1}, {"time_s", 5.0}, {"path_m", 0.0}, {"floor", 0.5}, {"walls", 0.4}},
-                                               {{"scan", 2}, {"time_s", 20.0}, {"path_m", 3.0}, {"floor", 0.92}, {"walls", 0.8}},
-                                               {{"scan", 3}, {"time_s", 30.0}, {"path_m", 5.5}, {"floor", 0.93}, {"walls", 0.85}},
-                                               {{"scan", 4}, {"time_s", 42.0}, {"path_m", 8.0}, {"floor", 0.97}, {"walls", 0.9}}});
+  s["coverage_curve"] = nlohmann::json::array(
+      {{{"scan", 1}, {"time_s", 5.0}, {"path_m", 0.0}, {"floor", 0.5}, {"walls", 0.4}},
+       {{"scan", 2}, {"time_s", 20.0}, {"path_m", 3.0}, {"floor", 0.92}, {"walls", 0.8}},
+       {{"scan", 3}, {"time_s", 30.0}, {"path_m", 5.5}, {"floor", 0.93}, {"walls", 0.85}},
+       {{"scan", 4}, {"time_s", 42.0}, {"path_m", 8.0}, {"floor", 0.97}, {"walls", 0.9}}});
   return s;
 }
 
@@ -96,11 +102,13 @@ TEST(Suite, EveryRunIsARowAndTheTableComparesToStrand) {
   for (const char* p : {"strand", "frontier"}) {
     RunRecord r;
     r.world = "w", r.planner = p, r.seed = 1, r.status = "ok", r.summary = summary_with_curve();
-    if (std::string(p) == "frontier") r.summary["coverage_curve"][3]["scan"] = 8, r.summary["scans"] = 8;
+    if (std::string(p) == "frontier")
+      r.summary["coverage_curve"][3]["scan"] = 8, r.summary["scans"] = 8;
     runs.push_back(r);
   }
   RunRecord failed;
-  failed.world = "w", failed.planner = "frontier", failed.seed = 2, failed.status = "failed", failed.reason = "gridnbv: error: x, y";
+  failed.world = "w", failed.planner = "frontier", failed.seed = 2, failed.status = "failed",
+  failed.reason = "gridnbv: error: x, y";
   runs.push_back(failed);
   const std::string csv = results_csv(runs);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3 rows
@@ -108,18 +116,22 @@ TEST(Suite, EveryRunIsARowAndTheTableComparesToStrand) {
   EXPECT_NE(csv.find("planning.per_decision_ms"), std::string::npos);
   EXPECT_NE(csv.find("\"gridnbv: error: x, y\""), std::string::npos);  // quoted: it holds a comma
   const std::string md = world_table_markdown("w", {"strand", "frontier"}, runs);
-  EXPECT_NE(md.find("| runs: ok / finished / all | 1 / 1 / 1 | 1 / 1 / 2 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| scans to 95 % floor | 4 [4, 4] | 8 [8, 8] (2.00x) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| runs: ok / finished / all | 1 / 1 / 1 | 1 / 1 / 2 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| scans to 95 % floor | 4 [4, 4] | 8 [8, 8] (2.00x) |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("strand / frontier = 0.50 (goal <= 0.8): met"), std::string::npos) << md;
   const std::string curves = curves_csv(runs);
-  EXPECT_EQ(std::count(curves.begin(), curves.end(), '\n'), 9);  // header + 4 + 4 (the failed run has none)
+  EXPECT_EQ(std::count(curves.begin(), curves.end(), '\n'),
+            9);  // header + 4 + 4 (the failed run has none)
 }
 
 TEST(StartPoses, ReproducibleDifferentAndAllowed) {
   const World w = load_world("builtin:lab");
   const RayCaster rc(w.mesh);
   auto in_room_a = [](const Vec2& p) { return p.x() > 0 && p.x() < 7 && p.y() > 2.2; };
-  const auto a = draw_start_poses(w, rc, 3, 1, in_room_a), b = draw_start_poses(w, rc, 3, 1, in_room_a);
+  const auto a = draw_start_poses(w, rc, 3, 1, in_room_a),
+             b = draw_start_poses(w, rc, 3, 1, in_room_a);
   const auto c = draw_start_poses(w, rc, 1, 2, in_room_a);
   ASSERT_EQ(a.size(), 3u);
   for (std::size_t i = 0; i < a.size(); ++i) {

@@ -39,7 +39,8 @@ TEST(Cli, WorldInfoAsJson) {
 
 TEST(Cli, ScanWritesACloudAndExportsTheWorld) {
   test::TempDir tmp;
-  CliRun r = run_cli("scan --world builtin:lab --pose 1,1,0 --out " + tmp.file("s.pcd") + " --top-view " + tmp.file("s.png"));
+  CliRun r = run_cli("scan --world builtin:lab --pose 1,1,0 --out " + tmp.file("s.pcd") +
+                     " --top-view " + tmp.file("s.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(read_cloud(tmp.file("s.pcd")).cloud.size(), 64800u);
   EXPECT_TRUE(std::filesystem::exists(tmp.file("s.png")));
@@ -52,9 +53,11 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   test::TempDir tmp;
   test::write_text(tmp.file("bad.yaml"), "scanner:\n  lines: -3\n");
   for (const std::string& args :
-       {std::string("world --world nowhere.yaml"), std::string("scan --world builtin:lab --pose 1,x"),
-        std::string("scan --world builtin:lab --out x.xyz"), "scan --config " + tmp.file("bad.yaml"),
-        std::string("world --world builtin:moon"), std::string("scan --frame robot")}) {
+       {std::string("world --world nowhere.yaml"),
+        std::string("scan --world builtin:lab --pose 1,x"),
+        std::string("scan --world builtin:lab --out x.xyz"),
+        "scan --config " + tmp.file("bad.yaml"), std::string("world --world builtin:moon"),
+        std::string("scan --frame robot")}) {
     const CliRun r = run_cli(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
@@ -65,11 +68,18 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
 
 TEST(Cli, GridFromRecordedCloudsWithPoses) {
   test::TempDir tmp;
-  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 10,1,0 --frame sensor --out " + tmp.file("a.ply")).code, 0);
-  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 10,1,180 --frame sensor --out " + tmp.file("b.pcd")).code, 0);
-  test::write_text(tmp.file("poses.csv"), "x,y,z,roll_deg,pitch_deg,yaw_deg\n10,1,0.8,0,0,0\n10,1,0.8,0,0,180\n");
-  const CliRun r = run_cli("grid --cloud " + tmp.file("a.ply") + " " + tmp.file("b.pcd") + " --poses " +
-                           tmp.file("poses.csv") + " --out " + tmp.file("g"));
+  ASSERT_EQ(
+      run_cli("scan --world builtin:lab --pose 10,1,0 --frame sensor --out " + tmp.file("a.ply"))
+          .code,
+      0);
+  ASSERT_EQ(
+      run_cli("scan --world builtin:lab --pose 10,1,180 --frame sensor --out " + tmp.file("b.pcd"))
+          .code,
+      0);
+  test::write_text(tmp.file("poses.csv"),
+                   "x,y,z,roll_deg,pitch_deg,yaw_deg\n10,1,0.8,0,0,0\n10,1,0.8,0,0,180\n");
+  const CliRun r = run_cli("grid --cloud " + tmp.file("a.ply") + " " + tmp.file("b.pcd") +
+                           " --poses " + tmp.file("poses.csv") + " --out " + tmp.file("g"));
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* f : {"g/grid.gnbv", "g/grid.png", "g/map.pgm", "g/map.yaml", "g/grid.json"})
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
@@ -79,7 +89,8 @@ TEST(Cli, GridFromRecordedCloudsWithPoses) {
   EXPECT_EQ(run_cli("world --world " + tmp.file("g/map.yaml") + " --info").code, 0);
   // Bad pose files are errors naming the file.
   test::write_text(tmp.file("bad.csv"), "1,2,3\n");
-  const CliRun bad = run_cli("grid --cloud " + tmp.file("a.ply") + " --poses " + tmp.file("bad.csv") + " --out " + tmp.file("h"));
+  const CliRun bad = run_cli("grid --cloud " + tmp.file("a.ply") + " --poses " +
+                             tmp.file("bad.csv") + " --out " + tmp.file("h"));
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.out.find("bad.csv"), std::string::npos) << bad.out;
 }
@@ -87,8 +98,12 @@ TEST(Cli, GridFromRecordedCloudsWithPoses) {
 TEST(Cli, PlanOnARecordedGrid) {
   test::TempDir tmp;
   test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 1\n");
-  ASSERT_EQ(run_cli("explore --quiet --config " + tmp.file("short.yaml") + " --out " + tmp.file("d")).code, 0);
-  CliRun r = run_cli("plan --grid " + tmp.file("d") + " --pose 1.5,4,0 --top 3 --png " + tmp.file("p.png"));
+  ASSERT_EQ(
+      run_cli("explore --quiet --config " + tmp.file("short.yaml") + " --out " + tmp.file("d"))
+          .code,
+      0);
+  CliRun r = run_cli("plan --grid " + tmp.file("d") + " --pose 1.5,4,0 --top 3 --png " +
+                     tmp.file("p.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["views"].size(), 3u);
@@ -105,29 +120,34 @@ TEST(Cli, PlanOnARecordedGrid) {
 TEST(Cli, ExploreWritesEveryProduct) {
   test::TempDir tmp;
   test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 3\n");
-  const CliRun r = run_cli("explore --world builtin:lab --config " + tmp.file("short.yaml") + " --out " + tmp.file("e"));
+  const CliRun r = run_cli("explore --world builtin:lab --config " + tmp.file("short.yaml") +
+                           " --out " + tmp.file("e"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("step "), std::string::npos);  // progress lines
-  for (const char* f : {"e/summary.json", "e/model.ply", "e/map.pgm", "e/map.yaml", "e/trajectory.csv", "e/events.jsonl",
-                        "e/explore.gif", "e/grid.gnbv", "e/coverage.png", "e/steps/001.png"})
+  for (const char* f :
+       {"e/summary.json", "e/model.ply", "e/map.pgm", "e/map.yaml", "e/trajectory.csv",
+        "e/events.jsonl", "e/explore.gif", "e/grid.gnbv", "e/coverage.png", "e/steps/001.png"})
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
   const auto s = nlohmann::json::parse(std::ifstream(tmp.file("e/summary.json")));
-  for (const char* k : {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans", "path_length_m",
-                        "mission_time_s", "compute_s", "coverage", "regions", "doors_found", "collisions", "coverage_curve",
-                        "model_error"})
+  for (const char* k : {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans",
+                        "path_length_m", "mission_time_s", "compute_s", "coverage", "regions",
+                        "doors_found", "collisions", "coverage_curve", "model_error"})
     EXPECT_TRUE(s.contains(k)) << k;
   for (const char* k : {"mean_m", "std_m", "p95_m"}) EXPECT_TRUE(s["model_error"].contains(k)) << k;
-  EXPECT_LT(s["model_error"]["std_m"].get<double>(), 0.05);  // ground-truth poses: the scanner's noise
+  EXPECT_LT(s["model_error"]["std_m"].get<double>(),
+            0.05);  // ground-truth poses: the scanner's noise
   EXPECT_TRUE(std::filesystem::exists(tmp.file("e/model_error.png")));
 
   // gridnbv evaluate on that model: Table I's experiment, sigma growing with the offset.
-  const CliRun ev = run_cli("evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --offsets 0,0.03,0.09,0.15,0.21 --json --out " +
+  const CliRun ev = run_cli("evaluate --model " + tmp.file("e/model.ply") +
+                            " --world builtin:lab --offsets 0,0.03,0.09,0.15,0.21 --json --out " +
                             tmp.file("ev"));
   ASSERT_EQ(ev.code, 0) << ev.out;
   const auto j = nlohmann::json::parse(ev.out);
   ASSERT_EQ(j["offsets"].size(), 5u);
   for (std::size_t i = 1; i < 5; ++i)
-    EXPECT_GT(j["offsets"][i]["std_m"].get<double>(), j["offsets"][i - 1]["std_m"].get<double>()) << i;
+    EXPECT_GT(j["offsets"][i]["std_m"].get<double>(), j["offsets"][i - 1]["std_m"].get<double>())
+        << i;
   EXPECT_NEAR(j["offsets"][0]["std_m"].get<double>(), j["std_m"].get<double>(), 1e-9);
   EXPECT_FALSE(j["regions"].empty());
   EXPECT_TRUE(std::filesystem::exists(tmp.file("ev/histogram.png")));
@@ -137,17 +157,19 @@ TEST(Cli, ExploreWritesEveryProduct) {
   mm.points.resize(std::min<std::size_t>(mm.size(), 5000));
   for (auto& p : mm.points) p *= 1000.0f;
   write_cloud(tmp.file("mm.ply"), mm);
-  for (const std::string& args : {"evaluate --model " + tmp.file("none.ply") + " --world builtin:lab",
-                                  "evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --offsets 0,x",
-                                  "evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --resolution -1",
-                                  "evaluate --model " + tmp.file("mm.ply") + " --world builtin:lab"}) {
+  for (const std::string& args :
+       {"evaluate --model " + tmp.file("none.ply") + " --world builtin:lab",
+        "evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --offsets 0,x",
+        "evaluate --model " + tmp.file("e/model.ply") + " --world builtin:lab --resolution -1",
+        "evaluate --model " + tmp.file("mm.ply") + " --world builtin:lab"}) {
     const CliRun b = run_cli(args + " --out " + tmp.file("ev2"));
     EXPECT_NE(b.code, 0) << args;
     EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 1) << args << ": " << b.out;
   }
   EXPECT_FALSE(s["finished"].get<bool>());  // three steps are not enough: the step limit ended it
   EXPECT_EQ(s["coverage_curve"].size(), s["scans"].get<std::size_t>());
-  for (const auto& reg : s["regions"]) EXPECT_TRUE(reg.contains("type") && reg.contains("area_m2") && reg.contains("scans"));
+  for (const auto& reg : s["regions"])
+    EXPECT_TRUE(reg.contains("type") && reg.contains("area_m2") && reg.contains("scans"));
   EXPECT_TRUE(s["coverage"].contains("floor") && s["coverage"].contains("walls"));
   // A start inside a wall is refused.
   const CliRun bad = run_cli("explore --world builtin:lab --start 0,0,0 --out " + tmp.file("f"));
@@ -157,9 +179,16 @@ TEST(Cli, ExploreWritesEveryProduct) {
 
 TEST(Cli, RegisterTwoScans) {
   test::TempDir tmp;
-  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 1.5,4,0 --frame sensor --out " + tmp.file("a.pcd")).code, 0);
-  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 1.7,4.1,8 --frame sensor --out " + tmp.file("b.ply")).code, 0);
-  const CliRun r = run_cli("register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --init 0.1,0,0,5");
+  ASSERT_EQ(
+      run_cli("scan --world builtin:lab --pose 1.5,4,0 --frame sensor --out " + tmp.file("a.pcd"))
+          .code,
+      0);
+  ASSERT_EQ(
+      run_cli("scan --world builtin:lab --pose 1.7,4.1,8 --frame sensor --out " + tmp.file("b.ply"))
+          .code,
+      0);
+  const CliRun r = run_cli("register --source " + tmp.file("b.ply") + " --target " +
+                           tmp.file("a.pcd") + " --init 0.1,0,0,5");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["accepted"].get<bool>()) << j["failure"];
@@ -167,9 +196,11 @@ TEST(Cli, RegisterTwoScans) {
   EXPECT_NEAR(j["translation_m"][1].get<double>(), 0.1, 0.01);
   EXPECT_NEAR(j["yaw_pitch_roll_deg"][0].get<double>(), 8.0, 0.1);
   EXPECT_EQ(j["information"].size(), 6u);
-  for (const std::string& args : {"register --source " + tmp.file("none.ply") + " --target " + tmp.file("a.pcd"),
-                                  "register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --init 1,2",
-                                  "register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --method magic"}) {
+  for (const std::string& args :
+       {"register --source " + tmp.file("none.ply") + " --target " + tmp.file("a.pcd"),
+        "register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") + " --init 1,2",
+        "register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") +
+            " --method magic"}) {
     const CliRun b = run_cli(args);
     EXPECT_NE(b.code, 0) << args;
     EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 1) << args << ": " << b.out;
@@ -196,10 +227,14 @@ TEST(Cli, BenchmarkWritesARowForEveryRun) {
   test::TempDir tmp;
   test::write_text(tmp.file("rooms.yaml"), test::kTwoRoomsYaml);
   test::write_text(tmp.file("broken.yaml"), "gridnbv_world: 1\nwalls: [{points: [[0, 0]]}]\n");
-  test::write_text(tmp.file("suite.yaml"), "gridnbv_suite: 1\nname: tiny\nplanners: [frontier]\nseeds: 2\nworlds:\n  - {name: rooms, world: " +
-                                               tmp.file("rooms.yaml") + "}\n  - {name: broken, world: " + tmp.file("broken.yaml") +
-                                               "}\n  - {name: absent, world: 'data:nothing/here.png'}\n");
-  const CliRun r = run_cli("benchmark --suite " + tmp.file("suite.yaml") + " --jobs 2 --no-plots --out " + tmp.file("b"));
+  test::write_text(tmp.file("suite.yaml"),
+                   "gridnbv_suite: 1\nname: tiny\nplanners: [frontier]\nseeds: 2\nworlds:\n  - "
+                   "{name: rooms, world: " +
+                       tmp.file("rooms.yaml") +
+                       "}\n  - {name: broken, world: " + tmp.file("broken.yaml") +
+                       "}\n  - {name: absent, world: 'data:nothing/here.png'}\n");
+  const CliRun r = run_cli("benchmark --suite " + tmp.file("suite.yaml") +
+                           " --jobs 2 --no-plots --out " + tmp.file("b"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("world absent skipped"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("2/2 runs"), std::string::npos) << r.out;  // the progress line
@@ -217,9 +252,11 @@ TEST(Cli, BenchmarkWritesARowForEveryRun) {
   const std::string rep((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_NE(rep.find("| runs: ok / finished / all | 2 / 2 / 2 |"), std::string::npos) << rep;
   // Bad input: one line, non-zero exit.
-  for (const std::string& args : {"benchmark --suite " + tmp.file("none.yaml") + " --out " + tmp.file("c"),
-                                  "benchmark --suite " + tmp.file("suite.yaml") + " --planners frontier,astar --out " + tmp.file("c"),
-                                  "explore --world builtin:lab --planner astar --out " + tmp.file("c")}) {
+  for (const std::string& args :
+       {"benchmark --suite " + tmp.file("none.yaml") + " --out " + tmp.file("c"),
+        "benchmark --suite " + tmp.file("suite.yaml") + " --planners frontier,astar --out " +
+            tmp.file("c"),
+        "explore --world builtin:lab --planner astar --out " + tmp.file("c")}) {
     const CliRun b = run_cli(args);
     EXPECT_NE(b.code, 0) << args;
     EXPECT_LE(std::count(b.out.begin(), b.out.end(), '\n'), 2) << args << ": " << b.out;

@@ -1,9 +1,10 @@
+#include "gridnbv/config/config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "gridnbv/config/config.hpp"
 #include "gridnbv/core/error.hpp"
 
 namespace gridnbv {
@@ -38,12 +39,14 @@ TEST(Config, OdometryModelFollowsTheSimulatedRobot) {
   EXPECT_DOUBLE_EQ(d.registration.odom_sigma_share, d.sim.odom_distance_sigma);
   EXPECT_DOUBLE_EQ(d.registration.odom_yaw_sigma_deg_per_m, d.sim.odom_yaw_drift_deg_per_m);
   EXPECT_DOUBLE_EQ(d.registration.odom_yaw_sigma_share, d.sim.odom_yaw_sigma_per_rad);
-  const Config c = parse_config("sim: {odom_distance_sigma: 0.05, odom_yaw_drift_deg_per_m: 2, odom_yaw_sigma_per_rad: 0}\n"
-                                "registration: {odom_yaw_sigma_deg_per_m: 3}\n",
-                                "c.yaml");
-  EXPECT_DOUBLE_EQ(c.registration.odom_sigma_share, 0.05);      // followed
+  const Config c = parse_config(
+      "sim: {odom_distance_sigma: 0.05, odom_yaw_drift_deg_per_m: 2, odom_yaw_sigma_per_rad: 0}\n"
+      "registration: {odom_yaw_sigma_deg_per_m: 3}\n",
+      "c.yaml");
+  EXPECT_DOUBLE_EQ(c.registration.odom_sigma_share, 0.05);       // followed
   EXPECT_DOUBLE_EQ(c.registration.odom_yaw_sigma_deg_per_m, 3);  // set by the file
-  EXPECT_DOUBLE_EQ(c.registration.odom_yaw_sigma_share, 1e-3);   // followed, at its floor (sim: perfect turns)
+  EXPECT_DOUBLE_EQ(c.registration.odom_yaw_sigma_share,
+                   1e-3);  // followed, at its floor (sim: perfect turns)
 }
 
 TEST(Config, UnknownKeysAndBadValuesAreErrors) {

@@ -1,4 +1,6 @@
 // Model evaluation (Sec. V-A): signed distances with known answers, statistics, merging, bad input.
+#include "gridnbv/eval/model_error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 #include <set>
 
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/world/load.hpp"
 
 namespace gridnbv {
@@ -27,12 +28,13 @@ TEST(SurfaceDistance, KnownSignedDistancesOfABox) {
     double d;
   };
   const double s2 = std::sqrt(2.0), s3 = std::sqrt(3.0);
-  for (const Case& c : {Case{{2, 0, 0}, 1.0}, Case{{0, 0, 1.3f}, 0.3}, Case{{0, -1.25f, 0.2f}, 0.25},
-                        Case{{0.5f, 0, 0}, -0.5}, Case{{0, 0, 0}, -1.0}, Case{{0.9f, 0.9f, 0}, -0.1},
-                        Case{{0.2f, -0.3f, -0.95f}, -0.05},
-                        Case{{2, 2, 0}, s2},      // beyond an edge: both faces agree it is outside
-                        Case{{2, 2, 2}, s3},      // beyond a corner
-                        Case{{1, 0.3f, 0.1f}, 0.0}})
+  for (const Case& c :
+       {Case{{2, 0, 0}, 1.0}, Case{{0, 0, 1.3f}, 0.3}, Case{{0, -1.25f, 0.2f}, 0.25},
+        Case{{0.5f, 0, 0}, -0.5}, Case{{0, 0, 0}, -1.0}, Case{{0.9f, 0.9f, 0}, -0.1},
+        Case{{0.2f, -0.3f, -0.95f}, -0.05},
+        Case{{2, 2, 0}, s2},  // beyond an edge: both faces agree it is outside
+        Case{{2, 2, 2}, s3},  // beyond a corner
+        Case{{1, 0.3f, 0.1f}, 0.0}})
     EXPECT_NEAR(sd.signed_distance(c.p), c.d, 1e-5) << c.p.transpose();
   // The batch gives the same as one by one.
   const std::vector<Vec3f> pts = {{2, 0, 0}, {0.5f, 0, 0}, {2, 2, 2}};
@@ -44,15 +46,16 @@ TEST(SurfaceDistance, KnownSignedDistancesOfABox) {
 }
 
 TEST(SurfaceDistance, InsideARoomIsPositive) {
-  // A room is the inside of walls: its walls' faces point into it, so points in the room are in front.
+  // A room is the inside of walls: its walls' faces point into it, so points in the room are in
+  // front.
   const World lab = load_world("builtin:lab");
   const SurfaceDistance sd(lab.mesh);
   EXPECT_GT(sd.signed_distance(Vec3f(2.0f, 4.0f, 1.0f)), 0.5);
 }
 
 TEST(ModelError, StatisticsUseTheCorrectedSigma) {
-  // mu = 1, delta^2 = 3, sigma = sqrt(delta^2 - mu^2) = sqrt(2) (the paper's delta^2 - mu agrees only because
-  // mu = 1 here; with mu = 2 the two differ, checked below).
+  // mu = 1, delta^2 = 3, sigma = sqrt(delta^2 - mu^2) = sqrt(2) (the paper's delta^2 - mu agrees
+  // only because mu = 1 here; with mu = 2 the two differ, checked below).
   ErrorStats s = error_stats({-1.0f, 1.0f, 1.0f, 3.0f}, 0.05);
   EXPECT_NEAR(s.mean_m, 1.0, 1e-9);
   EXPECT_NEAR(s.rms_m, std::sqrt(3.0), 1e-6);
@@ -70,7 +73,8 @@ TEST(ModelError, StatisticsUseTheCorrectedSigma) {
 PointCloud face_points(float shift) {
   PointCloud c;
   for (int i = 0; i < 30; ++i)
-    for (int j = 0; j < 30; ++j) c.points.emplace_back(1.0f + shift, -0.8f + 0.055f * i, -0.8f + 0.055f * j);
+    for (int j = 0; j < 30; ++j)
+      c.points.emplace_back(1.0f + shift, -0.8f + 0.055f * i, -0.8f + 0.055f * j);
   return c;
 }
 
@@ -104,7 +108,8 @@ TEST(ModelError, MergedSetHasThePromisedResolution) {
   std::set<std::tuple<int, int, int>> cubes;
   for (const auto& p : m.points) {
     EXPECT_LT(p.x(), 2.0f);
-    cubes.insert({static_cast<int>(std::floor(p.x() / res)), static_cast<int>(std::floor(p.y() / res)),
+    cubes.insert({static_cast<int>(std::floor(p.x() / res)),
+                  static_cast<int>(std::floor(p.y() / res)),
                   static_cast<int>(std::floor(p.z() / res))});
   }
   EXPECT_EQ(cubes.size(), m.size());  // one point per cube
@@ -124,9 +129,10 @@ TEST(ModelError, LargeModelsMergeSlabBySlab) {
   const PointCloud m = merge_model({c}, 0.02);
   EXPECT_EQ(m.size(), 300u * 100u);
   for (std::size_t i = 1; i < m.size(); ++i) {
-    const bool ordered = std::floor(m.points[i - 1].x() / 0.02f) < std::floor(m.points[i].x() / 0.02f) ||
-                         (std::floor(m.points[i - 1].x() / 0.02f) == std::floor(m.points[i].x() / 0.02f) &&
-                          m.points[i - 1].y() < m.points[i].y());
+    const bool ordered =
+        std::floor(m.points[i - 1].x() / 0.02f) < std::floor(m.points[i].x() / 0.02f) ||
+        (std::floor(m.points[i - 1].x() / 0.02f) == std::floor(m.points[i].x() / 0.02f) &&
+         m.points[i - 1].y() < m.points[i].y());
     ASSERT_TRUE(ordered) << i;
   }
 }

@@ -1,8 +1,9 @@
+#include "gridnbv/exploration/explorer.hpp"
+
 #include <gtest/gtest.h>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/coverage.hpp"
-#include "gridnbv/exploration/explorer.hpp"
 #include "gridnbv/io/image.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
 #include "gridnbv/world/floorplan.hpp"
@@ -20,7 +21,8 @@ struct Mission {
   RayCaster rc;
   RosiScanner sc;
   Config c;
-  explicit Mission(World w, Config cfg = {}) : world(std::move(w)), rc(world.mesh), sc(cfg.scanner), c(cfg) {}
+  explicit Mission(World w, Config cfg = {})
+      : world(std::move(w)), rc(world.mesh), sc(cfg.scanner), c(cfg) {}
 };
 
 // Registration as the pose source, odometry 5 % of distance and 2 deg per metre (issue 6): the
@@ -40,7 +42,8 @@ TEST(Explorer, RegistrationKeepsThePosesOnNoisyOdometry) {
   ASSERT_EQ(r.final_poses.size(), r.truth.size());
   double worst = 0.0;
   for (std::size_t i = 0; i < r.truth.size(); ++i)
-    worst = std::max(worst, std::hypot(r.final_poses[i].x - r.truth[i].x, r.final_poses[i].y - r.truth[i].y));
+    worst = std::max(
+        worst, std::hypot(r.final_poses[i].x - r.truth[i].x, r.final_poses[i].y - r.truth[i].y));
   EXPECT_LT(worst, 0.05);
   EXPECT_GT(r.localization.loop_edges, 0);
   EXPECT_GT(r.localization.accepted, r.scans - 1);  // about one registration or more per image
@@ -54,7 +57,8 @@ TEST(Explorer, LookBackImageIsTakenOnTheSpotTurnedAround) {
   for (const double drift : {1e-6, 0.0}) {
     Config c;
     c.explorer.pose_source = "registration";
-    c.explorer.look_back_drift_m = drift;  // 1e-6: after every image a registration did not fix whole
+    c.explorer.look_back_drift_m =
+        drift;  // 1e-6: after every image a registration did not fix whole
     c.sim.odom_distance_sigma = 0.05;
     c.sim.odom_yaw_drift_deg_per_m = 2.0;
     follow_odometry(c.registration, c.sim);
@@ -80,13 +84,15 @@ start: {x: 1.5, y: 1.0, yaw_deg: 0}
       ++looks;
       ASSERT_GE(scans, 1);
       ASSERT_LT(static_cast<std::size_t>(scans), r.truth.size());
-      const Pose2 a = r.truth[static_cast<std::size_t>(scans) - 1], b = r.truth[static_cast<std::size_t>(scans)];
+      const Pose2 a = r.truth[static_cast<std::size_t>(scans) - 1],
+                  b = r.truth[static_cast<std::size_t>(scans)];
       EXPECT_LT(std::hypot(b.x - a.x, b.y - a.y), 1e-6) << r.events[e].detail;
       EXPECT_NEAR(std::abs(wrap_angle(b.yaw - a.yaw)), M_PI, deg2rad(15.0)) << r.events[e].detail;
     }
     double se = 0.0;
     for (std::size_t i = 0; i < r.truth.size(); ++i)
-      se += std::pow(std::hypot(r.final_poses[i].x - r.truth[i].x, r.final_poses[i].y - r.truth[i].y), 2);
+      se += std::pow(
+          std::hypot(r.final_poses[i].x - r.truth[i].x, r.final_poses[i].y - r.truth[i].y), 2);
     ate.push_back(std::sqrt(se / static_cast<double>(r.truth.size())));
     if (drift > 0)
       EXPECT_GE(looks, 1);
@@ -118,14 +124,14 @@ TEST(Explorer, TwoRoomsEndToEnd) {
   EXPECT_EQ(r.regions[0].type, "room");
   EXPECT_EQ(r.regions[1].type, "room");
   EXPECT_GT(r.regions[1].spot.x(), 4.0);  // the second ring is in the second room
-  for (const auto& reg : r.regions) {      // 4 m x 4 m rooms less their walls
+  for (const auto& reg : r.regions) {     // 4 m x 4 m rooms less their walls
     EXPECT_GT(reg.area_m2, 10.0);
     EXPECT_LT(reg.area_m2, 16.5);
   }
   EXPECT_GE(cov.floor_coverage(ex.grid()), 0.9);
   EXPECT_EQ(r.scans, static_cast<int>(r.trajectory.size()));
   EXPECT_GT(r.mission_time_s, r.scans * m.c.scanner.scan_duration_s);  // scanning plus travel
-  EXPECT_FALSE(r.leftovers.empty());  // every door is explained
+  EXPECT_FALSE(r.leftovers.empty());                                   // every door is explained
 }
 
 TEST(Explorer, SameSeedSameMission) {
@@ -140,7 +146,8 @@ TEST(Explorer, SameSeedSameMission) {
   EXPECT_EQ(a.path_length_m, b.path_length_m);
   EXPECT_EQ(a.finish_reason, b.finish_reason);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
-  for (std::size_t i = 0; i < a.trajectory.size(); ++i) EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i)
+    EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);
 }
 
 TEST(Explorer, StepLimitEndsTheMission) {
@@ -247,9 +254,9 @@ TEST(Coverage, ReferenceOfTheLab) {
   EXPECT_GT(cov.reachable_floor_m2(), 140.0);
   EXPECT_LT(cov.reachable_floor_m2(), 170.0);
   EXPECT_TRUE(cov.reachable({10.0, 1.0}));
-  EXPECT_FALSE(cov.reachable({3.5, 5.25}));   // under the obstacle
-  EXPECT_FALSE(cov.reachable({19.0, 1.0}));   // below the step
-  EXPECT_FALSE(cov.reachable({25.0, 1.0}));   // outside
+  EXPECT_FALSE(cov.reachable({3.5, 5.25}));  // under the obstacle
+  EXPECT_FALSE(cov.reachable({19.0, 1.0}));  // below the step
+  EXPECT_FALSE(cov.reachable({25.0, 1.0}));  // outside
   EXPECT_GT(cov.wall_samples(), 10000u);
 }
 
@@ -309,8 +316,12 @@ void baseline_explores_two_rooms(const std::string& planner, Mode mode) {
   EXPECT_TRUE(crossed) << planner;
 }
 
-TEST(Explorer, FrontierBaselineExploresTheTwoRooms) { baseline_explores_two_rooms("frontier", Mode::kFrontier); }
-TEST(Explorer, VolumetricBaselineExploresTheTwoRooms) { baseline_explores_two_rooms("volumetric", Mode::kVolumetric); }
+TEST(Explorer, FrontierBaselineExploresTheTwoRooms) {
+  baseline_explores_two_rooms("frontier", Mode::kFrontier);
+}
+TEST(Explorer, VolumetricBaselineExploresTheTwoRooms) {
+  baseline_explores_two_rooms("volumetric", Mode::kVolumetric);
+}
 
 TEST(Explorer, UnknownPlannerIsAnError) {
   Config c;

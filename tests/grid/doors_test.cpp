@@ -1,8 +1,9 @@
+#include "gridnbv/grid/doors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "gridnbv/grid/doors.hpp"
 #include "gridnbv/grid/grid_export.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/sensor/rosi.hpp"
@@ -15,10 +16,11 @@ namespace {
 
 // FastRoomScan (Sec. IV): n depth images 360/n degrees apart at one spot, ground-truth poses.
 std::vector<DepthImage> fast_room_scan(const RayCaster& rc, const RosiScanner& sc, const Vec2& p,
-                                      std::uint64_t seed, int n = 4) {
+                                       std::uint64_t seed, int n = 4) {
   std::vector<DepthImage> out;
   for (int k = 0; k < n; ++k)
-    out.push_back(sc.scan(rc, sc.sensor_pose({p.x(), p.y(), 2 * std::numbers::pi * k / n}), seed + k));
+    out.push_back(
+        sc.scan(rc, sc.sensor_pose({p.x(), p.y(), 2 * std::numbers::pi * k / n}), seed + k));
   return out;
 }
 
@@ -60,7 +62,8 @@ doors:
   - {center: [5, 4], width_m: 0.9, height_m: 2.6}    # an opening without lintel
   - {center: [8, 4], width_m: 0.35, height_m: 2.0}   # too narrow for the robot
   - {center: [10.5, 4], width_m: 2.2, height_m: 2.0} # too wide: a passage
-)", "doors.yaml"));
+)",
+                                               "doors.yaml"));
   const NavGrid g = grid_of(w, {{3, 2}, {9, 2}, {3, 6}, {9, 6}});
   const auto doors = find_doors(g);
   ASSERT_EQ(doors.size(), 2u) << "found " << doors.size();
@@ -89,7 +92,8 @@ TEST(Doors, BuiltinLabEveryDoorWithin10cmAndNoFalseDoor) {
   const World lab = load_world("builtin:lab");
   // The same with other noise: detection must not hinge on one draw.
   for (const std::uint64_t seed : {1u, 1000u, 77777u}) {
-    const auto d = find_doors(grid_of(lab, {{1.5, 4.0}, {10.0, 4.0}, {16.5, 5.0}, {10.0, 1.0}}, nullptr, seed));
+    const auto d = find_doors(
+        grid_of(lab, {{1.5, 4.0}, {10.0, 4.0}, {16.5, 5.0}, {10.0, 1.0}}, nullptr, seed));
     EXPECT_EQ(d.size(), 3u) << "seed " << seed;
     EXPECT_EQ(false_doors(lab.doors, d, 0.1), 0) << "seed " << seed;
   }
@@ -108,13 +112,18 @@ TEST(Doors, BuiltinLabEveryDoorWithin10cmAndNoFalseDoor) {
   const char* expect[] = {"room", "room", "room", "floor"};
   for (std::size_t i = 0; i < rings.size(); ++i) {
     const auto r = classify_region_type(rings[i]);
-    EXPECT_STREQ(to_string(r.type), expect[i]) << "ring " << i << ": no-return share " << r.no_return_share;
+    EXPECT_STREQ(to_string(r.type), expect[i])
+        << "ring " << i << ": no-return share " << r.no_return_share;
   }
 
   // Regions bounded by walls and doors: the three rooms and the corridor.
   const RegionMap m = segment_regions(g, doors);
-  auto region_at = [&](double x, double y) { const auto c = g.cell_of({x, y}); return m.at(c->x(), c->y()); };
-  const int a = region_at(1.5, 3.0), b = region_at(10.0, 3.5), c = region_at(16.5, 4.0), corr = region_at(10.0, 1.0);
+  auto region_at = [&](double x, double y) {
+    const auto c = g.cell_of({x, y});
+    return m.at(c->x(), c->y());
+  };
+  const int a = region_at(1.5, 3.0), b = region_at(10.0, 3.5), c = region_at(16.5, 4.0),
+            corr = region_at(10.0, 1.0);
   EXPECT_GE(a, 0);
   EXPECT_GE(corr, 0);
   EXPECT_NE(a, b);

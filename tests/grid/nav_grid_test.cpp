@@ -1,3 +1,5 @@
+#include "gridnbv/grid/nav_grid.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,14 +8,14 @@
 #include <numbers>
 
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/grid/nav_grid.hpp"
 #include "test_util.hpp"
 
 namespace gridnbv {
 namespace {
 
 // Points at the centres of a rectangle of 5 cm cells [x0, x1) x [y0, y1), at each height in zs.
-void fill(PointCloud& c, double x0, double y0, double x1, double y1, std::initializer_list<double> zs) {
+void fill(PointCloud& c, double x0, double y0, double x1, double y1,
+          std::initializer_list<double> zs) {
   for (double x = x0 + 0.025; x < x1; x += 0.05)
     for (double y = y0 + 0.025; y < y1; y += 0.05)
       for (double z : zs) c.points.emplace_back(x, y, z);
@@ -30,17 +32,21 @@ Eigen::Vector2i at(const NavGrid& g, double x, double y) { return *g.cell_of({x,
 
 TEST(NavGrid, DirectAndIndirectAttributesPerHeightBand) {
   PointCloud c;
-  fill(c, 0, 0, 4, 4, {0.0});                  // floor
-  fill(c, 1.0, 1.0, 1.05, 1.05, {0.5});        // a low obstacle (the robot would hit it)
-  fill(c, 2.0, 1.0, 2.05, 1.05, {1.5});        // a high obstacle only (an overhang)
-  fill(c, 3.0, 1.0, 3.05, 1.05, {0.5, 1.5});   // low and high: a wall
-  fill(c, 2.0, 3.0, 2.05, 3.05, {2.6});        // the ceiling: explored, no obstacle
-  fill(c, 5.0, 5.0, 5.05, 5.05, {2.6});        // ceiling only, no floor seen
+  fill(c, 0, 0, 4, 4, {0.0});                 // floor
+  fill(c, 1.0, 1.0, 1.05, 1.05, {0.5});       // a low obstacle (the robot would hit it)
+  fill(c, 2.0, 1.0, 2.05, 1.05, {1.5});       // a high obstacle only (an overhang)
+  fill(c, 3.0, 1.0, 3.05, 1.05, {0.5, 1.5});  // low and high: a wall
+  fill(c, 2.0, 3.0, 2.05, 3.05, {2.6});       // the ceiling: explored, no obstacle
+  fill(c, 5.0, 5.0, 5.05, 5.05, {2.6});       // ceiling only, no floor seen
   NavGrid g;
   const InsertStats st = g.insert(c);
   EXPECT_EQ(st.points, c.size());
-  auto flags = [&](double x, double y) { const auto p = at(g, x, y); return g.cell(p.x(), p.y()).flags; };
-  EXPECT_EQ(flags(0.5, 0.5) & (kExplored | kGround | kLowObstacle | kHighObstacle), kExplored | kGround);
+  auto flags = [&](double x, double y) {
+    const auto p = at(g, x, y);
+    return g.cell(p.x(), p.y()).flags;
+  };
+  EXPECT_EQ(flags(0.5, 0.5) & (kExplored | kGround | kLowObstacle | kHighObstacle),
+            kExplored | kGround);
   EXPECT_TRUE(flags(1.01, 1.01) & kLowObstacle);
   EXPECT_FALSE(flags(1.01, 1.01) & (kHighObstacle | kGround | kWall));
   EXPECT_TRUE(flags(2.01, 1.01) & kHighObstacle);
@@ -66,9 +72,9 @@ TEST(NavGrid, NearObstacleInflatesLowObstaclesByTheRobotRadius) {
   const auto o = at(g, 2.025, 2.025);
   EXPECT_FALSE(g.is_near_obstacle(o.x(), o.y()));  // the obstacle itself
   EXPECT_TRUE(g.has_low_obstacle(o.x(), o.y()));
-  EXPECT_TRUE(g.is_near_obstacle(o.x() + 6, o.y()));   // 0.30 m
-  EXPECT_TRUE(g.is_near_obstacle(o.x() + 4, o.y() + 4));  // 0.28 m
-  EXPECT_FALSE(g.is_near_obstacle(o.x() + 7, o.y()));  // 0.35 m
+  EXPECT_TRUE(g.is_near_obstacle(o.x() + 6, o.y()));       // 0.30 m
+  EXPECT_TRUE(g.is_near_obstacle(o.x() + 4, o.y() + 4));   // 0.28 m
+  EXPECT_FALSE(g.is_near_obstacle(o.x() + 7, o.y()));      // 0.35 m
   EXPECT_FALSE(g.is_near_obstacle(o.x() + 5, o.y() + 5));  // 0.35 m
   EXPECT_FALSE(g.is_drivable(o.x() + 3, o.y()));
   EXPECT_TRUE(g.is_drivable(o.x() + 8, o.y()));
@@ -79,11 +85,17 @@ TEST(NavGrid, StepsDownAndUpAreNotDrivable) {
   fill(c, 0, 0, 2, 2, {0.0});
   fill(c, 2, 0, 4, 2, {-0.15});  // a step down at x = 2
   fill(c, 0, 2, 4, 4, {0.0});
-  fill(c, 0, 4, 4, 6, {0.12});   // a step up at y = 4
+  fill(c, 0, 4, 4, 6, {0.12});  // a step up at y = 4
   NavGrid g;
   g.insert(c);
-  auto step = [&](double x, double y) { const auto p = at(g, x, y); return g.is_step(p.x(), p.y()); };
-  auto drivable = [&](double x, double y) { const auto p = at(g, x, y); return g.is_drivable(p.x(), p.y()); };
+  auto step = [&](double x, double y) {
+    const auto p = at(g, x, y);
+    return g.is_step(p.x(), p.y());
+  };
+  auto drivable = [&](double x, double y) {
+    const auto p = at(g, x, y);
+    return g.is_drivable(p.x(), p.y());
+  };
   EXPECT_TRUE(step(1.99, 1.0));
   EXPECT_TRUE(step(2.01, 1.0));
   EXPECT_FALSE(step(1.5, 1.0));
@@ -234,12 +246,14 @@ TEST(NavGrid, SaveLoadRoundTripAndBadFiles) {
   const NavGrid h = NavGrid::load(tmp.file("g.gnbv"));
   EXPECT_EQ(h.settings().robot_radius_m, 0.25);
   ASSERT_EQ(h.cells().size(), g.cells().size());
-  EXPECT_EQ(0, std::memcmp(h.cells().data(), g.cells().data(), g.cells().size() * sizeof(GridCell)));
+  EXPECT_EQ(0,
+            std::memcmp(h.cells().data(), g.cells().data(), g.cells().size() * sizeof(GridCell)));
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width(); ++x) ASSERT_EQ(h.near_count(x, y), g.near_count(x, y));
   test::write_text(tmp.file("x.gnbv"), "not a grid");
   EXPECT_THROW(NavGrid::load(tmp.file("x.gnbv")), Error);
-  std::filesystem::resize_file(tmp.file("g.gnbv"), std::filesystem::file_size(tmp.file("g.gnbv")) - 5);
+  std::filesystem::resize_file(tmp.file("g.gnbv"),
+                               std::filesystem::file_size(tmp.file("g.gnbv")) - 5);
   EXPECT_THROW(NavGrid::load(tmp.file("g.gnbv")), Error);
   EXPECT_THROW(NavGrid::load(tmp.file("none.gnbv")), Error);
 }

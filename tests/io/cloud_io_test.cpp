@@ -1,3 +1,5 @@
+#include "gridnbv/io/cloud_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -6,7 +8,6 @@
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 #include "test_util.hpp"
@@ -26,7 +27,8 @@ PointCloud lab_scan() {
 
 void expect_equal(const PointCloud& a, const PointCloud& b, float tol) {
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_LE((a.points[i] - b.points[i]).norm(), tol) << i;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_LE((a.points[i] - b.points[i]).norm(), tol) << i;
   EXPECT_EQ(a.line, b.line);
   EXPECT_EQ(a.beam, b.beam);
   EXPECT_EQ(a.returned, b.returned);
@@ -39,21 +41,26 @@ TEST(CloudIo, RoundTripsEveryFormatWithAllFields) {
   test::TempDir tmp;
   const PointCloud c = lab_scan();
   ASSERT_GT(c.size() - c.count_returns(), 0u);  // no-returns are kept
-  for (const auto& [file, fmt] : std::vector<std::pair<std::string, std::string>>{
-           {"a.ply", "ascii"}, {"b.ply", "binary"}, {"c.pcd", "ascii"}, {"d.pcd", "binary"},
-           {"e.pcd", "binary_compressed"}}) {
+  for (const auto& [file, fmt] :
+       std::vector<std::pair<std::string, std::string>>{{"a.ply", "ascii"},
+                                                        {"b.ply", "binary"},
+                                                        {"c.pcd", "ascii"},
+                                                        {"d.pcd", "binary"},
+                                                        {"e.pcd", "binary_compressed"}}) {
     write_cloud(tmp.file(file), c, fmt);
     const CloudReadResult r = read_cloud(tmp.file(file));
     expect_equal(c, r.cloud, fmt == "ascii" ? 1e-5f : 0.0f);
     EXPECT_TRUE(r.ignored_fields.empty()) << file;
   }
   // Compression pays on a depth image.
-  EXPECT_LT(std::filesystem::file_size(tmp.file("e.pcd")), std::filesystem::file_size(tmp.file("d.pcd")));
+  EXPECT_LT(std::filesystem::file_size(tmp.file("e.pcd")),
+            std::filesystem::file_size(tmp.file("d.pcd")));
 }
 
 TEST(CloudIo, LzfRoundTripAndCorruption) {
   std::vector<unsigned char> in(100000);
-  for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<unsigned char>((i * 7) % 13 + (i / 1000));
+  for (std::size_t i = 0; i < in.size(); ++i)
+    in[i] = static_cast<unsigned char>((i * 7) % 13 + (i / 1000));
   const auto comp = lzf_compress(in.data(), in.size());
   std::vector<unsigned char> out(in.size());
   ASSERT_TRUE(lzf_decompress(comp.data(), comp.size(), out.data(), out.size()));
@@ -79,31 +86,39 @@ void expect_bad(const std::string& path, const std::string& needle) {
 TEST(CloudIo, BadPlyInputs) {
   test::TempDir tmp;
   expect_bad(tmp.file("missing.ply"), "no such file");
-  const std::string hdr = "ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
-                          "property float y\nproperty float z\nend_header\n";
+  const std::string hdr =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
   test::write_text(tmp.file("trunc.ply"), hdr + std::string(50, '\0'));
   expect_bad(tmp.file("trunc.ply"), "the file holds");
-  test::write_text(tmp.file("huge.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\n"
-                                         "property float x\nproperty float y\nproperty float z\nend_header\n");
+  test::write_text(tmp.file("huge.ply"),
+                   "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\n"
+                   "property float x\nproperty float y\nproperty float z\nend_header\n");
   expect_bad(tmp.file("huge.ply"), "promises");
-  test::write_text(tmp.file("nohdr.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
+  test::write_text(tmp.file("nohdr.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
   expect_bad(tmp.file("nohdr.ply"), "end_header");
   test::write_text(tmp.file("magic.ply"), "PLY?\n");
   expect_bad(tmp.file("magic.ply"), "not a PLY");
-  test::write_text(tmp.file("type.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                         "property float y\nproperty quad z\nend_header\n1 2 3\n");
+  test::write_text(tmp.file("type.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                   "property float y\nproperty quad z\nend_header\n1 2 3\n");
   expect_bad(tmp.file("type.ply"), "unknown property type 'quad'");
-  test::write_text(tmp.file("nan.ply"), "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
-                                        "property float y\nproperty float z\nend_header\n1 2 3\nnan 2 3\n");
+  test::write_text(tmp.file("nan.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                   "property float y\nproperty float z\nend_header\n1 2 3\nnan 2 3\n");
   expect_bad(tmp.file("nan.ply"), "point 1 has a non-finite coordinate");
-  test::write_text(tmp.file("text.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                         "property float y\nproperty float z\nend_header\n1 two 3\n");
+  test::write_text(tmp.file("text.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                   "property float y\nproperty float z\nend_header\n1 two 3\n");
   expect_bad(tmp.file("text.ply"), "not a number");
-  test::write_text(tmp.file("noxyz.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                          "end_header\n1\n");
+  test::write_text(tmp.file("noxyz.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                   "end_header\n1\n");
   expect_bad(tmp.file("noxyz.ply"), "no x, y and z");
-  test::write_text(tmp.file("short.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                          "property float y\nproperty float z\nend_header\n1 2 3\n");
+  test::write_text(tmp.file("short.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                   "property float y\nproperty float z\nend_header\n1 2 3\n");
   expect_bad(tmp.file("short.ply"), "promises");
   // A binary NaN.
   std::string bin = hdr;
@@ -117,20 +132,28 @@ TEST(CloudIo, BadPlyInputs) {
 TEST(CloudIo, BadPcdInputs) {
   test::TempDir tmp;
   expect_bad(tmp.file("missing.pcd"), "no such file");
-  const std::string hdr = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 10\nHEIGHT 1\nPOINTS 10\n";
+  const std::string hdr =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 10\nHEIGHT 1\nPOINTS "
+      "10\n";
   test::write_text(tmp.file("trunc.pcd"), hdr + "DATA binary\n" + std::string(60, '\0'));
   expect_bad(tmp.file("trunc.pcd"), "the file holds");
   test::write_text(tmp.file("ascii.pcd"), hdr + "DATA ascii\n1 2 3\n4 5 6\n");
   expect_bad(tmp.file("ascii.pcd"), "promises");
-  test::write_text(tmp.file("type.pcd"), "FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  test::write_text(tmp.file("type.pcd"),
+                   "FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   expect_bad(tmp.file("type.pcd"), "unknown field type 'Q'");
-  test::write_text(tmp.file("size.pcd"), "FIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  test::write_text(tmp.file("size.pcd"),
+                   "FIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   expect_bad(tmp.file("size.pcd"), "unknown type F3");
-  test::write_text(tmp.file("count.pcd"), "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n");
+  test::write_text(
+      tmp.file("count.pcd"),
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n");
   expect_bad(tmp.file("count.pcd"), "differs from POINTS");
   test::write_text(tmp.file("nodata.pcd"), "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\n");
   expect_bad(tmp.file("nodata.pcd"), "no DATA line");
-  test::write_text(tmp.file("nan.pcd"), "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\nnan 1 2\n");
+  test::write_text(
+      tmp.file("nan.pcd"),
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\nnan 1 2\n");
   expect_bad(tmp.file("nan.pcd"), "non-finite");
   test::write_text(tmp.file("fmt.pcd"), hdr + "DATA zip\n");
   expect_bad(tmp.file("fmt.pcd"), "unknown DATA format");

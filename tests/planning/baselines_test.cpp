@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "grid_fixtures.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/planning/frontier.hpp"
 #include "gridnbv/planning/volumetric.hpp"
-#include "grid_fixtures.hpp"
 
 namespace gridnbv {
 namespace {
@@ -94,7 +94,8 @@ TEST(Volumetric, GainCountsUnknownVoxelsAndStopsAtSurfaces) {
   PointCloud box;
   for (double a = -1.0; a <= 1.0; a += 0.02)
     for (double b = -1.0; b <= 1.0; b += 0.02)
-      for (const Vec3& p : {Vec3(a, b, -1.0), Vec3(a, b, 1.0), Vec3(a, -1.0, b), Vec3(a, 1.0, b), Vec3(-1.0, a, b), Vec3(1.0, a, b)})
+      for (const Vec3& p : {Vec3(a, b, -1.0), Vec3(a, b, 1.0), Vec3(a, -1.0, b), Vec3(a, 1.0, b),
+                            Vec3(-1.0, a, b), Vec3(1.0, a, b)})
         box.points.emplace_back(p.cast<float>());
   Iso3 T = Iso3::Identity();
   T.translation() = Vec3(0, 0, 0.8);
@@ -113,7 +114,8 @@ TEST(Volumetric, HeadingFacesTheUnknownSide) {
   // Known free space and a wall to the west (x < 0); the east is unknown.
   PointCloud west;
   for (double y = -3; y <= 3; y += 0.05)
-    for (double z = -0.7; z <= 1.9; z += 0.05) west.points.emplace_back(-2.0f, static_cast<float>(y), static_cast<float>(z));
+    for (double z = -0.7; z <= 1.9; z += 0.05)
+      west.points.emplace_back(-2.0f, static_cast<float>(y), static_cast<float>(z));
   Iso3 T = Iso3::Identity();
   T.translation() = Vec3(0, 0, 0.8);
   map.insert(west, T);
@@ -132,7 +134,8 @@ TEST(Volumetric, DecisionPicksTheBestReachableViewOrSaysWhyNot) {
   const VolumetricDecision d = map.decide(g, {1.0, 1.0, 0.0}, rng);
   ASSERT_NE(d.best(), nullptr) << d.path.reason;
   EXPECT_EQ(d.sampled, 20u);  // the first batch already has a worthwhile view
-  for (std::size_t i = 1; i < d.rated.size(); ++i) EXPECT_GE(d.rated[i - 1].score, d.rated[i].score);
+  for (std::size_t i = 1; i < d.rated.size(); ++i)
+    EXPECT_GE(d.rated[i - 1].score, d.rated[i].score);
   const auto& b = *d.best();
   EXPECT_NEAR(b.score, b.gain_voxels * std::exp(-s.lambda_per_m * b.path_m), 1e-6 * b.score);
   EXPECT_NEAR((d.path.waypoints.back() - b.position).norm(), 0.0, 1e-9);

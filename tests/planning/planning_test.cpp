@@ -3,12 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "grid_fixtures.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/planning/nbv.hpp"
 #include "gridnbv/planning/path.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
-#include "grid_fixtures.hpp"
 
 namespace gridnbv {
 namespace {
@@ -22,7 +22,7 @@ Eigen::Vector2i cell(const NavGrid& g, double x, double y) { return *g.cell_of({
 TEST(Planning, PiecewiseLinearWeightAtAndBetweenBreakpoints) {
   NbvSettings s;
   s.distance_weight = {{0.5, 0.0}, {1.0, 1.0}, {3.0, 1.0}, {7.0, 0.2}};
-  EXPECT_DOUBLE_EQ(s.weight_at(0.0), 0.0);   // before the first: constant
+  EXPECT_DOUBLE_EQ(s.weight_at(0.0), 0.0);  // before the first: constant
   EXPECT_DOUBLE_EQ(s.weight_at(0.5), 0.0);
   EXPECT_DOUBLE_EQ(s.weight_at(0.75), 0.5);
   EXPECT_DOUBLE_EQ(s.weight_at(1.0), 1.0);
@@ -121,7 +121,8 @@ TEST(Planning, ShortestPathGoesAroundAWallInCollisionFreeSegments) {
                              cell(g, p.waypoints[i].x(), p.waypoints[i].y())));
   // No cell of the grid path is forbidden.
   const auto goal = cell(g, 5.0, 1.0);
-  for (const auto& q : f.cells_to(goal.x(), goal.y())) EXPECT_TRUE(g.is_drivable(q.x(), q.y()) || q == cell(g, 1.0, 1.0));
+  for (const auto& q : f.cells_to(goal.x(), goal.y()))
+    EXPECT_TRUE(g.is_drivable(q.x(), q.y()) || q == cell(g, 1.0, 1.0));
   // Straight segments are no longer than the grid path.
   EXPECT_LE(p.segments_length_m, p.length_m + 1e-9);
 }
@@ -171,7 +172,9 @@ NavGrid fast_room_scan_grid(const std::string& world, const std::vector<Pose2>& 
   NavGrid g;
   std::uint64_t seed = 1;
   for (const auto& p : spots)
-    for (int k = 0; k < 4; ++k) g.insert(sc.scan(rc, sc.sensor_pose({p.x, p.y, p.yaw + k * std::numbers::pi / 2}), seed++).world_cloud());
+    for (int k = 0; k < 4; ++k)
+      g.insert(sc.scan(rc, sc.sensor_pose({p.x, p.y, p.yaw + k * std::numbers::pi / 2}), seed++)
+                   .world_cloud());
   return g;
 }
 
@@ -200,7 +203,8 @@ TEST(Planning, FastPathRanksExactlyAsTheReference) {
   s.headings = 12;
   s.beam_step_deg = 2.5;
   s.fov_deg = 150;
-  expect_same_ranking(rate_views(clinic, f, RegionType::kFloor, s), rate_views_reference(clinic, f, RegionType::kFloor, s));
+  expect_same_ranking(rate_views(clinic, f, RegionType::kFloor, s),
+                      rate_views_reference(clinic, f, RegionType::kFloor, s));
 }
 
 TEST(Planning, SameResultOnAnyNumberOfThreads) {
@@ -209,7 +213,8 @@ TEST(Planning, SameResultOnAnyNumberOfThreads) {
   NbvSettings one, two;
   one.threads = 1;
   two.threads = 2;
-  expect_same_ranking(rate_views(lab, f, RegionType::kRoom, one), rate_views(lab, f, RegionType::kRoom, two));
+  expect_same_ranking(rate_views(lab, f, RegionType::kRoom, one),
+                      rate_views(lab, f, RegionType::kRoom, two));
 }
 
 }  // namespace

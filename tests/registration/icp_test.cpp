@@ -22,7 +22,8 @@ TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
       const ScanFeatures src(p.source, s), dst(p.target, s);
       ASSERT_TRUE(dst.projective());  // a simulated RoSi image: its geometry is recovered
       const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
-      ASSERT_TRUE(r.accepted) << association << ", " << dist << " m, " << yaw << " deg: " << r.failure;
+      ASSERT_TRUE(r.accepted) << association << ", " << dist << " m, " << yaw
+                              << " deg: " << r.failure;
       const auto [t, a] = bench::pose_error(r.T_target_source, p.T_target_source);
       EXPECT_LT(t, 0.005) << association << ", " << dist << " m, " << yaw << " deg";
       EXPECT_LT(a, 0.1) << association << ", " << dist << " m, " << yaw << " deg";
@@ -39,14 +40,16 @@ TEST(Icp, ACoarserSampleWhileFarKeepsTheAccuracyAndTheFinalFigures) {
   all.coarse_sample_stride = 1;
   coarse.coarse_sample_stride = 4;
   const ScanFeatures src(p.source, all), dst(p.target, all);
-  const IcpResult a = register_scans(src, dst, Iso3::Identity(), all), c = register_scans(src, dst, Iso3::Identity(), coarse);
+  const IcpResult a = register_scans(src, dst, Iso3::Identity(), all),
+                  c = register_scans(src, dst, Iso3::Identity(), coarse);
   ASSERT_TRUE(a.accepted) << a.failure;
   ASSERT_TRUE(c.accepted) << c.failure;
   const auto [t, r] = bench::pose_error(c.T_target_source, a.T_target_source);
   EXPECT_LT(t, 0.0005);
   EXPECT_LT(r, 0.01);
   EXPECT_NEAR(c.overlap, a.overlap, 0.01);
-  EXPECT_NEAR(static_cast<double>(c.inliers), static_cast<double>(a.inliers), 0.01 * static_cast<double>(a.inliers));
+  EXPECT_NEAR(static_cast<double>(c.inliers), static_cast<double>(a.inliers),
+              0.01 * static_cast<double>(a.inliers));
   EXPECT_GT(c.overlap, 0.5);
 }
 
@@ -65,7 +68,8 @@ TEST(Icp, ProjectiveLookupFindsThePixelsPoint) {
     if (k < 0) continue;
     ++found;
     EXPECT_LE(std::sqrt(d2), 0.18f);
-    EXPECT_NEAR((f.points()[static_cast<std::size_t>(k)] - p.target.points[i]).norm(), std::sqrt(d2), 1e-5);
+    EXPECT_NEAR((f.points()[static_cast<std::size_t>(k)] - p.target.points[i]).norm(),
+                std::sqrt(d2), 1e-5);
   }
   EXPECT_EQ(found, returns);
   EXPECT_EQ(f.projected(Vec3f(-3.0f, 0.0f, 0.0f), 1.0f), -1);  // behind the scanner: no pixel
@@ -96,7 +100,8 @@ TEST(Icp, SilhouettesOfAConstructedDepthImage) {
   std::set<std::pair<int, int>> got;
   for (std::size_t i : find_silhouettes(c, 0.3)) got.insert({c.line[i], c.beam[i]});
   std::set<std::pair<int, int>> want;
-  for (int k = 5; k <= 9; ++k) want.insert({5, k}), want.insert({9, k}), want.insert({k, 5}), want.insert({k, 9});
+  for (int k = 5; k <= 9; ++k)
+    want.insert({5, k}), want.insert({9, k}), want.insert({k, 5}), want.insert({k, 9});
   // The returns beside the no-returns are edges too (line 0, beam 14; line 1, beams 15..19).
   want.insert({0, 14});
   for (int b = 15; b < 20; ++b) want.insert({1, b});
@@ -112,7 +117,8 @@ TEST(Icp, ThinningGrowsItsTableAndMapsEveryPoint) {
   // starts at a quarter of the points and must grow twice.
   std::vector<Vec3f> pts;
   for (int pass = 0; pass < 2; ++pass)
-    for (int i = 0; i < 10000; ++i) pts.emplace_back(0.1f * (i % 100) + 0.01f + 0.05f * pass, 0.1f * (i / 100) + 0.05f, -0.05f);
+    for (int i = 0; i < 10000; ++i)
+      pts.emplace_back(0.1f * (i % 100) + 0.01f + 0.05f * pass, 0.1f * (i / 100) + 0.05f, -0.05f);
   std::vector<Vec3f> centroids;
   std::vector<std::uint32_t> cube_of;
   const auto kept = thin_to_resolution(pts, 0.1, &centroids, &cube_of);
@@ -128,7 +134,8 @@ TEST(Icp, ThinningGrowsItsTableAndMapsEveryPoint) {
 
 TEST(Icp, ThinningGivesOnePointPerCube) {
   std::vector<Vec3f> pts;
-  for (int i = 0; i < 1000; ++i) pts.emplace_back(0.001f * i, 0.0f, 0.0f);  // 1 m of points 1 mm apart
+  for (int i = 0; i < 1000; ++i)
+    pts.emplace_back(0.001f * i, 0.0f, 0.0f);  // 1 m of points 1 mm apart
   std::vector<Vec3f> centroids;
   const auto kept = thin_to_resolution(pts, 0.1, &centroids);
   EXPECT_EQ(kept.size(), 10u);
@@ -153,9 +160,9 @@ TEST(Icp, NonOverlappingPairIsRefused) {
 TEST(Icp, FeaturelessCorridorKeepsTheGuessAlongIt) {
   // A 40 m corridor, 2 m wide, 2.5 m high: nothing fixes the motion along x.
   World w;
-  w.mesh.add_aabb({-20, -1.2, -0.1}, {20, 1.2, 0.0});   // floor
-  w.mesh.add_aabb({-20, -1.2, 2.5}, {20, 1.2, 2.6});    // ceiling
-  w.mesh.add_aabb({-20, -1.2, 0.0}, {20, -1.0, 2.5});   // walls
+  w.mesh.add_aabb({-20, -1.2, -0.1}, {20, 1.2, 0.0});  // floor
+  w.mesh.add_aabb({-20, -1.2, 2.5}, {20, 1.2, 2.6});   // ceiling
+  w.mesh.add_aabb({-20, -1.2, 0.0}, {20, -1.0, 2.5});  // walls
   w.mesh.add_aabb({-20, 1.0, 0.0}, {20, 1.2, 2.5});
   const RayCaster rc(w.mesh);
   const RosiScanner sc;
@@ -167,7 +174,7 @@ TEST(Icp, FeaturelessCorridorKeepsTheGuessAlongIt) {
   guess.translation().x() = 0.2;  // odometry says 0.2 m, the truth is 0.3 m
   const IcpResult r = register_scans(fb, fa, guess, s);
   EXPECT_GE(r.weak_directions, 1);
-  EXPECT_NEAR(r.T_target_source.translation().x(), 0.2, 0.01);  // along the corridor: the guess
+  EXPECT_NEAR(r.T_target_source.translation().x(), 0.2, 0.01);   // along the corridor: the guess
   EXPECT_NEAR(r.T_target_source.translation().y(), 0.05, 0.01);  // across it: the data
   EXPECT_LT(r.information(0, 0), 1e-4 * r.information(1, 1)) << r.information;
 }
@@ -180,7 +187,8 @@ TEST(Icp, TheTwoFacesOfAThinWallAreNotMatched) {
   const World w = load_world("builtin:lab");
   const RayCaster rc(w.mesh);
   const RosiScanner sc;
-  const Iso3 Ta = sc.sensor_pose({9.26, 1.02, 0.0}), Tb = sc.sensor_pose({17.32, 1.29, deg2rad(179.0)});
+  const Iso3 Ta = sc.sensor_pose({9.26, 1.02, 0.0}),
+             Tb = sc.sensor_pose({17.32, 1.29, deg2rad(179.0)});
   const IcpSettings s;
   const ScanFeatures fa(sc.scan(rc, Ta, 7).cloud, s), fb(sc.scan(rc, Tb, 8).cloud, s);
   const Iso3 truth = Ta.inverse() * Tb;
@@ -218,20 +226,24 @@ TEST(PoseGraph, RingClosureCutsTheEndToStartError) {
   // A FastRoomScan ring of 4 images at one spot, 90 deg apart; odometry overturns each turn by
   // 2 deg and slips 2 cm. The closing edge (last image to the first, by registration) is exact.
   PoseGraph g;
-  const Pose2 truth[4] = {{0, 0, 0}, {0, 0, deg2rad(90)}, {0, 0, deg2rad(180)}, {0, 0, deg2rad(-90)}};
+  const Pose2 truth[4] = {
+      {0, 0, 0}, {0, 0, deg2rad(90)}, {0, 0, deg2rad(180)}, {0, 0, deg2rad(-90)}};
   Pose2 odo = truth[0];
   g.add_node(odo);
   for (int k = 1; k < 4; ++k) {
     const Pose2 inc{0.02, 0.0, deg2rad(92)};
     odo = compose(odo, inc);
     g.add_node(odo);
-    g.add_edge({k - 1, k, inc, Eigen::Vector3d(100, 100, 1 / std::pow(deg2rad(3), 2)).asDiagonal(), false});
+    g.add_edge({k - 1, k, inc, Eigen::Vector3d(100, 100, 1 / std::pow(deg2rad(3), 2)).asDiagonal(),
+                false});
   }
   const auto err = [&](int k) {
-    return std::abs(wrap_angle(g.node(k).yaw - truth[k].yaw)) + std::hypot(g.node(k).x - truth[k].x, g.node(k).y - truth[k].y);
+    return std::abs(wrap_angle(g.node(k).yaw - truth[k].yaw)) +
+           std::hypot(g.node(k).x - truth[k].x, g.node(k).y - truth[k].y);
   };
   const double before = err(3);
-  g.add_edge({3, 0, relative_pose(truth[3], truth[0]), Eigen::Vector3d(1e4, 1e4, 1e5).asDiagonal(), true});
+  g.add_edge(
+      {3, 0, relative_pose(truth[3], truth[0]), Eigen::Vector3d(1e4, 1e4, 1e5).asDiagonal(), true});
   const PoseGraphResult r = g.optimize();
   EXPECT_TRUE(r.converged);
   EXPECT_LT(err(3), 0.1 * before);
@@ -305,14 +317,18 @@ TEST(Localizer, RegistrationsVoteOnTheNewImagesPose) {
     return s;
   };
   // Two well-registered references agree, a third 20 cm off is outvoted.
-  VoteOutcome o = vote_registrations({{{5.01, 1.0, 0.0}}, {{5.02, 1.0, 0.0}}, {{5.2, 1.0, 0.0}}}, pred, false, kSm, kSr);
+  VoteOutcome o = vote_registrations({{{5.01, 1.0, 0.0}}, {{5.02, 1.0, 0.0}}, {{5.2, 1.0, 0.0}}},
+                                     pred, false, kSm, kSr);
   EXPECT_EQ(kept(o), "110");
   EXPECT_TRUE(o.refused_all.empty());
   // A tie between two lone ones: the one nearer the prediction.
-  EXPECT_EQ(kept(vote_registrations({{{5.3, 1.0, 0.0}}, {{5.1, 1.0, 0.0}}}, pred, false, kSm, kSr)), "01");
+  EXPECT_EQ(kept(vote_registrations({{{5.3, 1.0, 0.0}}, {{5.1, 1.0, 0.0}}}, pred, false, kSm, kSr)),
+            "01");
   // ... in heading too, each in units of the prediction's uncertainty: 6.4 deg off loses to
   // 3.7 deg off though it is 14 mm nearer (seed 58 of the lab at 5 %).
-  EXPECT_EQ(kept(vote_registrations({{{5.006, 1.0, deg2rad(6.4)}}, {{5.02, 1.0, deg2rad(3.7)}}}, pred, false, kSm, kSr)), "01");
+  EXPECT_EQ(kept(vote_registrations({{{5.006, 1.0, deg2rad(6.4)}}, {{5.02, 1.0, deg2rad(3.7)}}},
+                                    pred, false, kSm, kSr)),
+            "01");
   EXPECT_THROW(vote_registrations({}, pred, false, 0.0, kSr), Error);
   // A reference on odometry alone, 20 cm off but within its drift (3 sigma 25 cm), agrees with a
   // well-registered one and is kept (its edge then corrects it).
@@ -324,16 +340,27 @@ TEST(Localizer, RegistrationsVoteOnTheNewImagesPose) {
   EXPECT_EQ(kept(o), "00");
   EXPECT_FALSE(o.refused_all.empty());
   // Two well-registered ones agreeing outvote it.
-  EXPECT_EQ(kept(vote_registrations({{{5.54, 1.0, 0.0}}, {{5.55, 1.0, 0.0}}, {{5.0, 1.0, 0.0}, 0.1, 0.1}}, pred, false, kSm, kSr)), "110");
+  EXPECT_EQ(
+      kept(vote_registrations({{{5.54, 1.0, 0.0}}, {{5.55, 1.0, 0.0}}, {{5.0, 1.0, 0.0}, 0.1, 0.1}},
+                              pred, false, kSm, kSr)),
+      "110");
   // Only odometry-only references: they vote among themselves.
-  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}, 0.01, 0.01}, {{5.5, 1.0, 0.0}, 0.01, 0.01}, {{5.51, 1.0, 0.0}, 0.01, 0.01}}, pred, false, kSm, kSr)), "011");
+  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}, 0.01, 0.01},
+                                     {{5.5, 1.0, 0.0}, 0.01, 0.01},
+                                     {{5.51, 1.0, 0.0}, 0.01, 0.01}},
+                                    pred, false, kSm, kSr)),
+            "011");
   // From a turned guess one registration alone is not enough, two agreeing are.
   o = vote_registrations({{{5.0, 1.0, 0.2}}}, pred, true, kSm, kSr);
   EXPECT_EQ(kept(o), "0");
   EXPECT_FALSE(o.refused_all.empty());
-  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.2}}, {{5.01, 1.0, 0.2}}}, pred, true, kSm, kSr)), "11");
+  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.2}}, {{5.01, 1.0, 0.2}}}, pred, true, kSm, kSr)),
+            "11");
   // Headings count too: 2 deg apart do not agree.
-  EXPECT_EQ(kept(vote_registrations({{{5.0, 1.0, 0.0}}, {{5.0, 1.0, deg2rad(2.0)}}, {{5.0, 1.0, deg2rad(0.5)}}}, pred, false, kSm, kSr)), "101");
+  EXPECT_EQ(kept(vote_registrations(
+                {{{5.0, 1.0, 0.0}}, {{5.0, 1.0, deg2rad(2.0)}}, {{5.0, 1.0, deg2rad(0.5)}}}, pred,
+                false, kSm, kSr)),
+            "101");
   EXPECT_TRUE(vote_registrations({}, pred, true, kSm, kSr).kept.empty());
 }
 

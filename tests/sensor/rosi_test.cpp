@@ -1,10 +1,11 @@
+#include "gridnbv/sensor/rosi.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/world_spec.hpp"
 
@@ -14,9 +15,9 @@ namespace {
 // A closed 4 m x 6 m x 2.5 m shoebox as bare faces (no wall thickness): ranges are analytic.
 TriangleMesh shoebox(double sx, double sy, double sz) {
   TriangleMesh m;
-  m.add_aabb(Vec3(0, 0, -1), Vec3(sx, sy, 0));        // floor slab
-  m.add_aabb(Vec3(0, 0, sz), Vec3(sx, sy, sz + 1));   // ceiling slab
-  m.add_aabb(Vec3(-1, 0, 0), Vec3(0, sy, sz));        // walls
+  m.add_aabb(Vec3(0, 0, -1), Vec3(sx, sy, 0));       // floor slab
+  m.add_aabb(Vec3(0, 0, sz), Vec3(sx, sy, sz + 1));  // ceiling slab
+  m.add_aabb(Vec3(-1, 0, 0), Vec3(0, sy, sz));       // walls
   m.add_aabb(Vec3(sx, 0, 0), Vec3(sx + 1, sy, sz));
   m.add_aabb(Vec3(-1, -1, -1), Vec3(sx + 1, 0, sz + 1));
   m.add_aabb(Vec3(-1, sy, -1), Vec3(sx + 1, sy + 1, sz + 1));

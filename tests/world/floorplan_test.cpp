@@ -1,10 +1,11 @@
+#include "gridnbv/world/floorplan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/image.hpp"
-#include "gridnbv/world/floorplan.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"
@@ -38,7 +39,8 @@ TEST(FloorPlan, WallsLieWithinOneCellOfTheBitmap) {
   const World w = load_world(tmp.file("plan.png"), {s, {}});
   const RayCaster rc(w.mesh);
   // Image row r spans y in [(59 - r) * 0.05, (60 - r) * 0.05]; column c spans x in [c, c+1] * 0.05.
-  // From (1.0, 1.5) at 1 m height: the left wall's inner face is x = 0.10, the inner wall's x = 2.45.
+  // From (1.0, 1.5) at 1 m height: the left wall's inner face is x = 0.10, the inner wall's x
+  // = 2.45.
   const Vec3f o(1.0f, 0.5f, 1.0f);
   EXPECT_NEAR(o.x() - rc.cast_one(o, Vec3f(-1, 0, 0), 20), 0.10, 0.05);
   EXPECT_NEAR(o.x() + rc.cast_one(o, Vec3f(1, 0, 0), 20), 2.45, 0.05);
@@ -97,7 +99,8 @@ TEST(FloorPlan, InsideStartAndAreaByRule) {
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
   const World w = load_world(tmp.file("plan.png"), {s, {}});
-  // Inside: all free cells (the plan is closed). 96 x 56 interior minus the inner wall and diagonal.
+  // Inside: all free cells (the plan is closed). 96 x 56 interior minus the inner wall and
+  // diagonal.
   EXPECT_GT(w.floor_area_m2, 12.0);
   EXPECT_LT(w.floor_area_m2, 96 * 56 * 0.0025);
   ASSERT_TRUE(w.start);
@@ -114,7 +117,8 @@ TEST(FloorPlan, RosMapUsesOriginResolutionAndNegate) {
   // A 40 x 20 P5 PGM: a closed box, free inside (254), walls 0.
   std::string pgm = "P5\n40 20\n255\n";
   for (int r = 0; r < 20; ++r)
-    for (int c = 0; c < 40; ++c) pgm.push_back(static_cast<char>(r == 0 || r == 19 || c == 0 || c == 39 ? 0 : 254));
+    for (int c = 0; c < 40; ++c)
+      pgm.push_back(static_cast<char>(r == 0 || r == 19 || c == 0 || c == 39 ? 0 : 254));
   test::write_text(tmp.file("m.pgm"), pgm);
   test::write_text(tmp.file("m.yaml"),
                    "image: m.pgm\nresolution: 0.1\norigin: [-2.0, -1.0, 0.0]\nnegate: 0\n"
@@ -129,7 +133,8 @@ TEST(FloorPlan, RosMapUsesOriginResolutionAndNegate) {
   const RayCaster rc(w.mesh);
   EXPECT_NEAR(rc.cast_one(Vec3f(0, 0, 1), Vec3f(1, 0, 0), 20), 1.9, 1e-4);
   // negate: the same image means the opposite.
-  test::write_text(tmp.file("n.yaml"), "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n");
+  test::write_text(tmp.file("n.yaml"),
+                   "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n");
   const World n = load_world(tmp.file("n.yaml"));
   EXPECT_TRUE(std::isnan(n.floor_area_m2) || n.floor_area_m2 < 1.0);
 }

@@ -1,9 +1,10 @@
+#include "gridnbv/world/mesh_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/mesh_io.hpp"
 #include "gridnbv/world/load.hpp"
-#include "gridnbv/world/mesh_loader.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"
 
@@ -33,9 +34,10 @@ TEST(MeshLoader, ObjWithUnitScaleAndUpAxis) {
 
 TEST(MeshLoader, StlAndOurOwnPlyExportRoundTrip) {
   test::TempDir tmp;
-  test::write_text(tmp.file("t.stl"),
-                   "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                   "endloop\nendfacet\nendsolid t\n");
+  test::write_text(
+      tmp.file("t.stl"),
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+      "endloop\nendfacet\nendsolid t\n");
   EXPECT_EQ(load_mesh_file(tmp.file("t.stl"), {}).num_triangles(), 1u);
   const World lab = load_world("builtin:lab");
   write_mesh(tmp.file("lab.ply"), lab.mesh);
@@ -43,14 +45,16 @@ TEST(MeshLoader, StlAndOurOwnPlyExportRoundTrip) {
   for (const char* f : {"lab.ply", "lab.obj"}) {
     const World w = load_world(tmp.file(f));
     EXPECT_EQ(w.mesh.num_triangles(), lab.mesh.num_triangles()) << f;
-    EXPECT_NEAR(w.mesh.surface_area(), lab.mesh.surface_area(), 1e-3 * lab.mesh.surface_area()) << f;
+    EXPECT_NEAR(w.mesh.surface_area(), lab.mesh.surface_area(), 1e-3 * lab.mesh.surface_area())
+        << f;
   }
 }
 
 TEST(MeshLoader, BadFilesGiveErrors) {
   test::TempDir tmp;
   EXPECT_THROW(load_world(tmp.file("none.obj")), Error);
-  test::write_text(tmp.file("bad.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n");
+  test::write_text(tmp.file("bad.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n");
   EXPECT_THROW(load_world(tmp.file("bad.ply")), Error);
   test::write_text(tmp.file("empty.obj"), "# nothing\n");
   EXPECT_THROW(load_world(tmp.file("empty.obj")), Error);
@@ -100,8 +104,10 @@ TEST(SdfLoader, BoxesCylindersNestedModelsAndIncludes) {
 
 TEST(SdfLoader, ErrorsNameTheFile) {
   test::TempDir tmp;
-  test::write_text(tmp.file("a.world"), "<sdf><world><model name='m'><link name='l'><collision name='c'>"
-                                        "<geometry><box><size>1 1</size></box></geometry></collision></link></model></world></sdf>");
+  test::write_text(
+      tmp.file("a.world"),
+      "<sdf><world><model name='m'><link name='l'><collision name='c'>"
+      "<geometry><box><size>1 1</size></box></geometry></collision></link></model></world></sdf>");
   try {
     load_world(tmp.file("a.world"));
     ADD_FAILURE();
@@ -109,11 +115,13 @@ TEST(SdfLoader, ErrorsNameTheFile) {
     EXPECT_NE(std::string(e.what()).find("a.world"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("size"), std::string::npos);
   }
-  test::write_text(tmp.file("b.world"), "<sdf><world><include><uri>model://nowhere</uri></include></world></sdf>");
+  test::write_text(tmp.file("b.world"),
+                   "<sdf><world><include><uri>model://nowhere</uri></include></world></sdf>");
   EXPECT_THROW(load_world(tmp.file("b.world")), Error);
   test::write_text(tmp.file("c.world"), "<sdf><world>");
   EXPECT_THROW(load_world(tmp.file("c.world")), Error);
-  test::write_text(tmp.file("stage.world"), "include \"pioneer.inc\"\nfloorplan ( bitmap \"a.png\" )\n");
+  test::write_text(tmp.file("stage.world"),
+                   "include \"pioneer.inc\"\nfloorplan ( bitmap \"a.png\" )\n");
   EXPECT_THROW(load_world(tmp.file("stage.world")), Error);
 }
 
@@ -139,7 +147,8 @@ TEST(SdfRealData, AwsSmallHouse) {
   // A scanner in the living room sees walls all around: most beams return.
   int hits = 0;
   for (int k = 0; k < 36; ++k)
-    hits += std::isfinite(rc.cast_one(Vec3f(0, 0, 0.8f), Vec3f(std::cos(k * 0.1745f), std::sin(k * 0.1745f), 0), 15));
+    hits += std::isfinite(
+        rc.cast_one(Vec3f(0, 0, 0.8f), Vec3f(std::cos(k * 0.1745f), std::sin(k * 0.1745f), 0), 15));
   EXPECT_GT(hits, 30);
 }
 

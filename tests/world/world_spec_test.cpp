@@ -1,3 +1,5 @@
+#include "gridnbv/world/world_spec.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -8,7 +10,6 @@
 #include "gridnbv/world/builtin.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
-#include "gridnbv/world/world_spec.hpp"
 #include "test_util.hpp"
 
 namespace gridnbv {
@@ -77,11 +78,13 @@ TEST(WorldSpec, EverySurfaceFacesTheRoomItIsSeenFrom) {
   int checked = 0;
   for (int i = 0; i < 400; ++i) {
     const double a = 2 * std::numbers::pi * i / 400.0, e = std::sin(i * 0.37) * 1.4;
-    const Vec3f d = Vec3(std::cos(a) * std::cos(e), std::sin(a) * std::cos(e), std::sin(e)).cast<float>();
+    const Vec3f d =
+        Vec3(std::cos(a) * std::cos(e), std::sin(a) * std::cos(e), std::sin(e)).cast<float>();
     int tri = -1;
     if (std::isinf(rc.cast_one(Vec3f(2.5f, 3.5f, 1.2f), d, 20, &tri))) continue;
     const auto& t = w.mesh.triangles[tri];
-    const Vec3f n = (w.mesh.vertices[t[1]] - w.mesh.vertices[t[0]]).cross(w.mesh.vertices[t[2]] - w.mesh.vertices[t[0]]);
+    const Vec3f n = (w.mesh.vertices[t[1]] - w.mesh.vertices[t[0]])
+                        .cross(w.mesh.vertices[t[2]] - w.mesh.vertices[t[0]]);
     EXPECT_LT(n.dot(d), 0) << "ray " << i;
     ++checked;
   }
@@ -91,7 +94,9 @@ TEST(WorldSpec, EverySurfaceFacesTheRoomItIsSeenFrom) {
   box.add_box(iso3_from_xyzrpy(1, 2, 3, 0.1, 0.2, 0.3), Vec3(0.5, 1, 1.5));
   double vol = 0;
   for (const auto& t : box.triangles)
-    vol += box.vertices[t[0]].cast<double>().dot(box.vertices[t[1]].cast<double>().cross(box.vertices[t[2]].cast<double>())) / 6;
+    vol += box.vertices[t[0]].cast<double>().dot(
+               box.vertices[t[1]].cast<double>().cross(box.vertices[t[2]].cast<double>())) /
+           6;
   EXPECT_NEAR(vol, 6.0, 1e-4);
 }
 
@@ -110,7 +115,9 @@ TEST(WorldSpec, BadInputsNameTheKey) {
   fails_with("gridnbv_world: 1\nwals: []\n", "wals: unknown key");
   fails_with("gridnbv_world: 1\nwalls:\n  - {points: [[0,0],[1,0]], height_m: -1}\n", "height_m");
   fails_with("gridnbv_world: 1\nwalls:\n  - {points: [[0,0],[1,0]], colour: red}\n", "colour");
-  fails_with("gridnbv_world: 1\nwalls:\n  - {points: [[0,0],[4,0]]}\ndoors:\n  - {center: [2, 3]}\n", "lies on no wall");
+  fails_with(
+      "gridnbv_world: 1\nwalls:\n  - {points: [[0,0],[4,0]]}\ndoors:\n  - {center: [2, 3]}\n",
+      "lies on no wall");
   fails_with("gridnbv_world: 1\nwalls:\n  - {points: [[0,0],[x,0]]}\n", "expected a number");
   fails_with("gridnbv_world: 1\nwalls:\n  - {points: [[0,0],[.nan,0]]}\n", "finite");
   fails_with("gridnbv_world: 2\nwalls: []\n", "unsupported version");

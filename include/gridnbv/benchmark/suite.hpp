@@ -1,9 +1,8 @@
 #pragma once
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "gridnbv/core/types.hpp"
 
@@ -12,12 +11,12 @@ namespace gridnbv {
 // A benchmark suite (issue 8, docs/benchmark.md): worlds x planners x seeds, each run a simulated
 // mission with `gridnbv explore`.
 struct SuiteWorld {
-  std::string name;              // row label and folder name
-  std::string spec;              // --world; "data:REL" is resolved under the data folder
-  double meters_per_pixel = 0.0; // for bitmap plans
-  std::string config_yaml;       // the suite's and this world's config overrides, as YAML text
-  double timeout_s = 0.0;        // per run
-  bool available = true;         // false: its data file is absent (skipped with `missing`)
+  std::string name;               // row label and folder name
+  std::string spec;               // --world; "data:REL" is resolved under the data folder
+  double meters_per_pixel = 0.0;  // for bitmap plans
+  std::string config_yaml;        // the suite's and this world's config overrides, as YAML text
+  double timeout_s = 0.0;         // per run
+  bool available = true;          // false: its data file is absent (skipped with `missing`)
   std::string missing;
 };
 

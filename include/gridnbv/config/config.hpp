@@ -2,15 +2,15 @@
 #include <string>
 
 #include "gridnbv/eval/eval_settings.hpp"
+#include "gridnbv/exploration/explorer_settings.hpp"
 #include "gridnbv/grid/doors.hpp"
-#include "gridnbv/registration/localizer.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/planning/frontier.hpp"
 #include "gridnbv/planning/nbv.hpp"
 #include "gridnbv/planning/volumetric.hpp"
-#include "gridnbv/sim/sim_settings.hpp"
-#include "gridnbv/exploration/explorer_settings.hpp"
+#include "gridnbv/registration/localizer.hpp"
 #include "gridnbv/sensor/rosi.hpp"
+#include "gridnbv/sim/sim_settings.hpp"
 #include "gridnbv/world/load.hpp"
 
 namespace gridnbv {
@@ -40,7 +40,8 @@ struct Config {
   VolumetricSettings volumetric;
   SimSettings sim;
   EvalSettings evaluation;
-  LocalizerSettings registration = localizer_for(sim);  // odometry model: the sim's, unless a file sets it
+  LocalizerSettings registration =
+      localizer_for(sim);  // odometry model: the sim's, unless a file sets it
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
   // Throws Error for an impossible value.

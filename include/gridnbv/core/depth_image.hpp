@@ -9,9 +9,9 @@ namespace gridnbv {
 struct DepthImage {
   int lines = 0;
   int beams = 0;
-  PointCloud cloud;              // sensor frame, with line, beam, range_m and returned
+  PointCloud cloud;                        // sensor frame, with line, beam, range_m and returned
   Iso3 T_world_sensor = Iso3::Identity();  // pose the image was taken from (as estimated)
-  double stamp_s = 0.0;          // start of the acquisition
+  double stamp_s = 0.0;                    // start of the acquisition
   double duration_s = 0.0;
   double max_range_m = 0.0;
 

@@ -7,10 +7,10 @@
 
 namespace gridnbv {
 
-// A point set with optional per-point fields. Each optional vector is either empty (field absent) or
-// holds one value per point. The RoSi fields (line, beam, range_m, returned) let later stages find
-// silhouettes and thin the dense center (Sec. I); a no-return beam is kept as a point at max range
-// along its direction with returned = 0.
+// A point set with optional per-point fields. Each optional vector is either empty (field absent)
+// or holds one value per point. The RoSi fields (line, beam, range_m, returned) let later stages
+// find silhouettes and thin the dense center (Sec. I); a no-return beam is kept as a point at max
+// range along its direction with returned = 0.
 struct PointCloud {
   std::vector<Vec3f> points;
   std::vector<std::uint16_t> line;     // scan line (rotation step) of a depth image

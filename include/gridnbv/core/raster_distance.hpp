@@ -12,7 +12,8 @@ std::vector<int> chamfer_distance(const std::vector<std::uint8_t>& seed, int w, 
 // Distance from the seed cells measured through passable cells only (around walls, never across
 // them), up to `limit`; cells farther (or not reached) get a value above limit. A cell that is not
 // passable may be entered (it gets a distance) but the way does not go on from it.
-std::vector<int> geodesic_distance(const std::vector<std::uint8_t>& seed, const std::vector<std::uint8_t>& passable,
-                                   int w, int h, int limit);
+std::vector<int> geodesic_distance(const std::vector<std::uint8_t>& seed,
+                                   const std::vector<std::uint8_t>& passable, int w, int h,
+                                   int limit);
 
 }  // namespace gridnbv

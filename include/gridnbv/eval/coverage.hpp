@@ -21,22 +21,28 @@ struct CoverageSettings {
   double robot_radius_m = 0.25;
   double robot_height_m = 1.0;
   double floor_tolerance_m = 0.05;
-  double sample_m = 0.05;   // wall surface sampling
-  double match_m = 0.05;    // a sample is covered by a model point this close
+  double sample_m = 0.05;  // wall surface sampling
+  double match_m = 0.05;   // a sample is covered by a model point this close
 };
 
 class CoverageReference {
  public:
-  CoverageReference(const World& world, const RayCaster& caster, const Pose2& start, const CoverageSettings& s = {});
+  CoverageReference(const World& world, const RayCaster& caster, const Pose2& start,
+                    const CoverageSettings& s = {});
 
-  double reachable_floor_m2() const { return static_cast<double>(reachable_cells_) * s_.cell_m * s_.cell_m; }
+  double reachable_floor_m2() const {
+    return static_cast<double>(reachable_cells_) * s_.cell_m * s_.cell_m;
+  }
   std::size_t wall_samples() const { return samples_.size(); }
   // Share of the reachable floor the grid has explored.
   double floor_coverage(const NavGrid& grid) const;
-  // Marks the wall samples within match_m of these points (world frame); returns the share covered so far.
+  // Marks the wall samples within match_m of these points (world frame); returns the share covered
+  // so far.
   double add_model_points(const PointCloud& world_points);
   double wall_coverage() const {
-    return samples_.empty() ? 0.0 : static_cast<double>(covered_count_) / static_cast<double>(samples_.size());
+    return samples_.empty()
+               ? 0.0
+               : static_cast<double>(covered_count_) / static_cast<double>(samples_.size());
   }
   bool reachable(const Vec2& p) const;
   // The reachable floor seen from above, one pixel per 5 cm cell, x right and y up: explored in

@@ -8,10 +8,10 @@ struct EvalSettings {
   double within_m = 0.05;            // the share of points at most this far from the surface
   double histogram_range_m = 0.2;    // the histogram spans [-range, range]; beyond, end bins
   int histogram_bins = 80;
-  double error_clip_m = 0.1;         // the top view's colours saturate here
+  double error_clip_m = 0.1;  // the top view's colours saturate here
   double top_view_m_per_px = 0.05;
-  int threads = 0;                   // distance queries; 0: all
-  void validate() const;             // throws Error("evaluation", ...)
+  int threads = 0;        // distance queries; 0: all
+  void validate() const;  // throws Error("evaluation", ...)
 };
 
 }  // namespace gridnbv

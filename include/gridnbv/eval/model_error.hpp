@@ -18,11 +18,11 @@ PointCloud merge_model(const std::vector<PointCloud>& clouds, double resolution_
 
 struct ErrorStats {
   std::size_t points = 0;
-  double mean_m = 0.0;      // mu of Sec. V-A
-  double rms_m = 0.0;       // delta of Sec. V-A
-  double std_m = 0.0;       // sigma = sqrt(delta^2 - mu^2) (the paper prints delta^2 - mu)
-  double median_m = 0.0;    // of the signed distances
-  double p95_m = 0.0;       // 95th percentile of |distance|
+  double mean_m = 0.0;    // mu of Sec. V-A
+  double rms_m = 0.0;     // delta of Sec. V-A
+  double std_m = 0.0;     // sigma = sqrt(delta^2 - mu^2) (the paper prints delta^2 - mu)
+  double median_m = 0.0;  // of the signed distances
+  double p95_m = 0.0;     // 95th percentile of |distance|
   double max_abs_m = 0.0;
   double within_share = 0.0;  // |distance| <= within_m
 };
@@ -43,14 +43,16 @@ struct ModelErrorResult {
 // Signed distances of every point of `model` (world frame) to the world's surface and their
 // statistics. Throws Error(name, ...) for an empty model, a non-finite point, or one that does not
 // lie in the world's frame and units (most points outside the world's bounds).
-ModelErrorResult evaluate_model(const PointCloud& model, const World& world, const SurfaceDistance& surface,
-                                const EvalSettings& s, const std::string& name = "model");
+ModelErrorResult evaluate_model(const PointCloud& model, const World& world,
+                                const SurfaceDistance& surface, const EvalSettings& s,
+                                const std::string& name = "model");
 
 // Histogram of signed distances with mu, sigma and the scale written on it.
-ImageRgb render_error_histogram(const std::vector<float>& signed_m, const ErrorStats& st, const EvalSettings& s);
+ImageRgb render_error_histogram(const std::vector<float>& signed_m, const ErrorStats& st,
+                                const EvalSettings& s);
 // The model from above, each pixel coloured by its worst point's signed distance (blue: behind
 // the surface, white: on it, red: in front), rooms outlined.
-ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& signed_m, const World& world,
-                               const EvalSettings& s);
+ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& signed_m,
+                               const World& world, const EvalSettings& s);
 
 }  // namespace gridnbv

@@ -13,9 +13,17 @@ namespace gridnbv {
 
 // The exploration strategy of Sec. IV (Fig. 5) as a state machine; kFrontier and kVolumetric are
 // the baseline planners' single mode (issue 8).
-enum class Mode { kMakeFirstScan, kFastRoomScan, kExploreRoom, kExploreFloor, kFindNewRoom, kFinished, kFrontier, kVolumetric };
+enum class Mode {
+  kMakeFirstScan,
+  kFastRoomScan,
+  kExploreRoom,
+  kExploreFloor,
+  kFindNewRoom,
+  kFinished,
+  kFrontier,
+  kVolumetric
+};
 const char* to_string(Mode m);
-
 
 struct MissionEvent {
   int step = 0;
@@ -57,14 +65,15 @@ struct MissionResult {
   std::vector<RegionRecord> regions;
   std::vector<Leftover> leftovers;
   std::vector<MissionEvent> events;
-  std::vector<Pose2> trajectory;      // the estimate at every scan, when it was taken
+  std::vector<Pose2> trajectory;  // the estimate at every scan, when it was taken
   std::vector<double> trajectory_t;
-  std::vector<Pose2> final_poses;     // every scan's pose at the end (after the last graph update)
-  std::vector<Pose2> truth;           // every scan's true pose (simulation only; else empty)
-  LocalizerStats localization;        // registration statistics (pose_source registration)
+  std::vector<Pose2> final_poses;  // every scan's pose at the end (after the last graph update)
+  std::vector<Pose2> truth;        // every scan's true pose (simulation only; else empty)
+  LocalizerStats localization;     // registration statistics (pose_source registration)
   int map_rebuilds = 0;
-  int decisions = 0;        // next-view decisions taken (each a rating of the candidates)
-  double planning_s = 0.0;  // compute spent deciding (rating, frontier search, door search), not driving or mapping
+  int decisions = 0;  // next-view decisions taken (each a rating of the candidates)
+  double planning_s =
+      0.0;  // compute spent deciding (rating, frontier search, door search), not driving or mapping
 };
 
 // After every depth image: the grid, the new image (world frame, by the pose estimate), the
@@ -92,7 +101,8 @@ class Explorer {
   Pose2 estimate() const;
   double scan(Mode mode, const NbvDecision* d, const std::function<void(const StepView&)>& cb);
   void event(Mode mode, const std::string& type, const std::string& detail);
-  bool drive(const std::vector<Vec2>& waypoints, double heading, Mode mode, const std::function<void(const StepView&)>& cb);
+  bool drive(const std::vector<Vec2>& waypoints, double heading, Mode mode,
+             const std::function<void(const StepView&)>& cb);
   void fast_room_scan(bool first_taken, const std::function<void(const StepView&)>& cb);
   bool find_new_room(const std::function<void(const StepView&)>& cb);
   void explain_leftovers();
@@ -105,19 +115,21 @@ class Explorer {
   Config c_;
   ExplorerSettings s_;
   NavGrid grid_;
-  std::vector<PointCloud> sensor_clouds_;           // returns, sensor frame
-  std::vector<std::vector<Vec2>> crossings_base_;   // no-return floor crossings, base frame
-  std::vector<Pose2> poses_;                        // per image, the current estimate
-  std::vector<Vec2> unseen_marks_;                  // re-applied when the grid is rebuilt
+  std::vector<PointCloud> sensor_clouds_;          // returns, sensor frame
+  std::vector<std::vector<Vec2>> crossings_base_;  // no-return floor crossings, base frame
+  std::vector<Pose2> poses_;                       // per image, the current estimate
+  std::vector<Vec2> unseen_marks_;                 // re-applied when the grid is rebuilt
   PointCloud last_world_;
   std::unique_ptr<ScanLocalizer> localizer_;
-  std::unique_ptr<VolumetricMap> volume_;           // planner volumetric only
-  std::vector<PointCloud> sensor_misses_;           // its no-returns, sensor frame (for rebuilds)
+  std::unique_ptr<VolumetricMap> volume_;  // planner volumetric only
+  std::vector<PointCloud> sensor_misses_;  // its no-returns, sensor frame (for rebuilds)
   MissionResult r_;
   int step_ = 0;
   double since_scan_m_ = 0.0;
-  bool looking_back_ = false;  // taking the image turned around (ExplorerSettings::look_back_drift_m)
-  int stall_all_ = 0;  // depth images in a row, of any kind and anywhere, adding less than min_gain_m2
+  bool looking_back_ =
+      false;  // taking the image turned around (ExplorerSettings::look_back_drift_m)
+  int stall_all_ =
+      0;  // depth images in a row, of any kind and anywhere, adding less than min_gain_m2
   RegionType region_ = RegionType::kRoom;
   std::vector<Vec2> crossed_doors_;
   std::vector<Vec2> failed_doors_;

@@ -4,16 +4,16 @@
 namespace gridnbv {
 
 struct ExplorerSettings {
-  std::string planner = "strand";     // strand (the paper's, Sec. III-IV), or the baselines
-                                      // frontier (explore_lite) and volumetric (nbvplanner), issue 8
-  int fast_room_scan_images = 4;      // n images 360/n apart (Sec. IV)
-  double intermediate_scan_m = 8.0;   // a longer drive is cut by a scan on the way (relocalisation)
-  int max_steps = 400;                // every mission ends
-  int stall_views = 4;                // views in a row adding less than min_gain_m2: the region is done
+  std::string planner = "strand";    // strand (the paper's, Sec. III-IV), or the baselines
+                                     // frontier (explore_lite) and volumetric (nbvplanner), issue 8
+  int fast_room_scan_images = 4;     // n images 360/n apart (Sec. IV)
+  double intermediate_scan_m = 8.0;  // a longer drive is cut by a scan on the way (relocalisation)
+  int max_steps = 400;               // every mission ends
+  int stall_views = 4;  // views in a row adding less than min_gain_m2: the region is done
   double min_gain_m2 = 0.5;
-  int finish_stall_views = 12;        // depth images in a row adding less than min_gain_m2, in any
-                                      // region: with no new room left, the mission is done
-  double min_quality = 5.0;           // views rated lower are not worth the drive
+  int finish_stall_views = 12;  // depth images in a row adding less than min_gain_m2, in any
+                                // region: with no new room left, the mission is done
+  double min_quality = 5.0;     // views rated lower are not worth the drive
   std::string pose_source = "registration";  // registration (ICP + pose graph, Sec. I; the only
                                              // one a real robot has), odometry, or ground_truth
                                              // (simulation only: exploration without localisation
@@ -25,9 +25,9 @@ struct ExplorerSettings {
                                      // a corridor's view ahead fixes little along it) is followed
                                      // by one turned around on the spot, which sees the doors and
                                      // the end wall passed; 0: never
-  double door_clearance_m = 0.7;      // a door is approached and left this far from its centre
-  double min_view_spacing_m = 0.3;    // no view closer than this to an earlier one (strand)
-  void validate() const;              // throws Error("explorer", ...)
+  double door_clearance_m = 0.7;     // a door is approached and left this far from its centre
+  double min_view_spacing_m = 0.3;   // no view closer than this to an earlier one (strand)
+  void validate() const;             // throws Error("explorer", ...)
 };
 
 }  // namespace gridnbv

@@ -9,11 +9,11 @@ namespace gridnbv {
 // bordering isWall cells, grouped into an opening whose width lies between the robot's width and
 // door_max_width_m. Beyond the paper: openings without a lintel (a narrow gap between walls).
 struct DoorSettings {
-  double robot_width_m = 0.6;      // narrower openings are no doors for this robot
-  double door_max_width_m = 1.4;   // wider openings are passages
+  double robot_width_m = 0.6;         // narrower openings are no doors for this robot
+  double door_max_width_m = 1.4;      // wider openings are passages
   double max_wall_thickness_m = 0.4;  // an opening is at most this deep
-  double side_probe_m = 1.5;       // a side of a door is the half-disk of this radius beyond it
-  double side_explored_share = 0.8;  // ... and explored when this share of its cells is
+  double side_probe_m = 1.5;          // a side of a door is the half-disk of this radius beyond it
+  double side_explored_share = 0.8;   // ... and explored when this share of its cells is
   bool find_openings_without_lintel = true;
 
   void validate() const;

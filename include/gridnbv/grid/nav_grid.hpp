@@ -15,19 +15,20 @@ namespace gridnbv {
 // hidden is still a wall.
 struct GridSettings {
   double cell_m = 0.05;
-  double floor_z_m = 0.0;          // level of the floor the robot drives on
-  double floor_tolerance_m = 0.08;  // points up to this above the ground are the ground itself
-  double robot_height_m = 1.0;     // points below it are low obstacles (the robot would hit them)
-  double ceiling_cutoff_m = 2.4;   // points between robot height and this are high obstacles
-                                   // (lintels, overhangs); above it: the ceiling (no obstacle)
-  double robot_radius_m = 0.35;    // low obstacles are inflated by it (isNearObstacle): the
-                                   // footprint (0.25 m) plus a margin for odometry drift
-  double step_max_m = 0.05;        // ground cells differing more from a neighbour: a step
-  double slope_max_deg = 10.0;     // ramps steeper than this are not drivable
-  double slope_baseline_m = 0.25;  // the slope is measured over this distance (noise)
+  double floor_z_m = 0.0;            // level of the floor the robot drives on
+  double floor_tolerance_m = 0.08;   // points up to this above the ground are the ground itself
+  double robot_height_m = 1.0;       // points below it are low obstacles (the robot would hit them)
+  double ceiling_cutoff_m = 2.4;     // points between robot height and this are high obstacles
+                                     // (lintels, overhangs); above it: the ceiling (no obstacle)
+  double robot_radius_m = 0.35;      // low obstacles are inflated by it (isNearObstacle): the
+                                     // footprint (0.25 m) plus a margin for odometry drift
+  double step_max_m = 0.05;          // ground cells differing more from a neighbour: a step
+  double slope_max_deg = 10.0;       // ramps steeper than this are not drivable
+  double slope_baseline_m = 0.25;    // the slope is measured over this distance (noise)
   double ground_max_height_m = 0.3;  // highest ground level above the floor (ramps, steps up)
-  double grow_margin_m = 2.0;      // the grid grows by at least this beyond new points
-  std::uint64_t max_cells = 200'000'000;  // refuse to grow beyond (3.2 GB): a wild point is an error
+  double grow_margin_m = 2.0;        // the grid grows by at least this beyond new points
+  std::uint64_t max_cells =
+      200'000'000;  // refuse to grow beyond (3.2 GB): a wild point is an error
 
   void validate() const;  // throws Error("grid", ...)
 };
@@ -62,10 +63,10 @@ enum GridFlag : std::uint16_t {
 };
 
 struct InsertStats {
-  std::size_t points = 0;         // returned points inserted
-  std::size_t cells_touched = 0;  // cells that received points
+  std::size_t points = 0;                // returned points inserted
+  std::size_t cells_touched = 0;         // cells that received points
   std::size_t cells_newly_explored = 0;  // of those, the ones unexplored before
-  std::size_t cells_rechecked = 0;  // cells whose step/slope/interior flags were recomputed
+  std::size_t cells_rechecked = 0;       // cells whose step/slope/interior flags were recomputed
   bool grew = false;
 };
 
@@ -109,7 +110,9 @@ class NavGrid {
   // Low-obstacle and step cells within robot_radius_m of the cell.
   std::uint16_t near_count(int ix, int iy) const { return near_[index(ix, iy)]; }
 
-  bool has(int ix, int iy, GridFlag f) const { return contains(ix, iy) && (cell(ix, iy).flags & f); }
+  bool has(int ix, int iy, GridFlag f) const {
+    return contains(ix, iy) && (cell(ix, iy).flags & f);
+  }
   bool is_explored(int ix, int iy) const { return has(ix, iy, kExplored); }
   bool has_low_obstacle(int ix, int iy) const { return has(ix, iy, kLowObstacle); }
   bool has_high_obstacle(int ix, int iy) const { return has(ix, iy, kHighObstacle); }
@@ -127,7 +130,8 @@ class NavGrid {
   bool is_drivable(int ix, int iy) const {
     if (!contains(ix, iy)) return false;
     const GridCell& c = cell(ix, iy);
-    return (c.flags & (kGround | kStep | kInterior)) == (kGround | kInterior) && near_[index(ix, iy)] == 0;
+    return (c.flags & (kGround | kStep | kInterior)) == (kGround | kInterior) &&
+           near_[index(ix, iy)] == 0;
   }
   double min_z(int ix, int iy) const { return cell(ix, iy).z_min_mm * 1e-3; }
   double max_z(int ix, int iy) const { return cell(ix, iy).z_max_mm * 1e-3; }
@@ -164,7 +168,7 @@ class NavGrid {
     std::int16_t z_min_mm;
     std::uint16_t flags;
   };
-  std::vector<Before> before_;       // scratch, kept to save allocations
+  std::vector<Before> before_;  // scratch, kept to save allocations
 };
 
 }  // namespace gridnbv

@@ -23,10 +23,12 @@ struct RegionTypeResult {
   std::size_t beams = 0;
 };
 
-RegionTypeResult classify_region_type(std::span<const DepthImage> images, const RegionTypeSettings& s = {});
+RegionTypeResult classify_region_type(std::span<const DepthImage> images,
+                                      const RegionTypeSettings& s = {});
 
 // Beyond the paper: the explored grid cut into regions bounded by walls and doors, so the explorer
-// knows which region it is in. Cells: explored, not walls, not inside a door's opening; 4-connected.
+// knows which region it is in. Cells: explored, not walls, not inside a door's opening;
+// 4-connected.
 struct Region {
   int id = 0;
   std::size_t cells = 0;
@@ -43,7 +45,8 @@ struct RegionMap {
 };
 
 // Regions smaller than min_area_m2 are left unlabelled (specks behind furniture).
-RegionMap segment_regions(const NavGrid& grid, const std::vector<GridDoor>& doors, double min_area_m2 = 0.5);
+RegionMap segment_regions(const NavGrid& grid, const std::vector<GridDoor>& doors,
+                          double min_area_m2 = 0.5);
 
 // The region of cell (ix, iy), or else of the nearest labelled cell within max_cells (a robot
 // that stopped at the edge of a doorway stands on the door's barrier, unlabelled, but belongs to

@@ -12,15 +12,16 @@ namespace gridnbv {
 //   potential_scale * path distance to its goal - gain_scale * its size (cells * cell size),
 // the cheapest one is driven to, and goals that fail are blacklisted.
 struct FrontierSettings {
-  double potential_scale = 3.0;      // explore_lite's default
-  double gain_scale = 1.0;           // explore_lite's default
-  double min_frontier_size_m = 0.75; // smaller frontiers are ignored (explore_lite's default)
-  double goal_radius_m = 1.5;        // the goal is the reachable drivable cell nearest to the
-                                     // frontier's centroid within this distance of one of its cells
-                                     // (explored cells beside the unknown are rarely drivable: the
-                                     // robot looks at the frontier from a little way back)
-  double blacklist_radius_m = 0.5;   // a frontier whose goal lies this close to a failed goal is skipped
-  void validate() const;             // throws Error("frontier", ...)
+  double potential_scale = 3.0;       // explore_lite's default
+  double gain_scale = 1.0;            // explore_lite's default
+  double min_frontier_size_m = 0.75;  // smaller frontiers are ignored (explore_lite's default)
+  double goal_radius_m = 1.5;         // the goal is the reachable drivable cell nearest to the
+                               // frontier's centroid within this distance of one of its cells
+                               // (explored cells beside the unknown are rarely drivable: the
+                               // robot looks at the frontier from a little way back)
+  double blacklist_radius_m =
+      0.5;                // a frontier whose goal lies this close to a failed goal is skipped
+  void validate() const;  // throws Error("frontier", ...)
 };
 
 struct Frontier {
@@ -38,12 +39,14 @@ struct Frontier {
 struct FrontierResult {
   // Reachable, not blacklisted frontiers, cheapest first; then the others (cost order undefined).
   std::vector<Frontier> frontiers;
-  std::size_t candidates = 0;   // frontiers of at least min_frontier_size_m
+  std::size_t candidates = 0;  // frontiers of at least min_frontier_size_m
   std::size_t reachable = 0;
   std::size_t blacklisted = 0;
   // The cheapest usable frontier, or nullptr.
   const Frontier* best() const {
-    return !frontiers.empty() && frontiers.front().reachable && !frontiers.front().blacklisted ? &frontiers.front() : nullptr;
+    return !frontiers.empty() && frontiers.front().reachable && !frontiers.front().blacklisted
+               ? &frontiers.front()
+               : nullptr;
   }
 };
 
@@ -53,7 +56,7 @@ struct FrontierResult {
 bool is_frontier_cell(const NavGrid& grid, int ix, int iy);
 
 // Every frontier of the grid, rated from the field's start.
-FrontierResult find_frontiers(const NavGrid& grid, const PathField& field, const FrontierSettings& s = {},
-                              std::span<const Vec2> blacklist = {});
+FrontierResult find_frontiers(const NavGrid& grid, const PathField& field,
+                              const FrontierSettings& s = {}, std::span<const Vec2> blacklist = {});
 
 }  // namespace gridnbv

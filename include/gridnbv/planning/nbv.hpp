@@ -17,13 +17,15 @@ namespace gridnbv {
 // unexplored hits), w the piecewise-linear weight of Fig. 2; on a floor it is divided by
 // (1 + floor_travel_weight_per_m * path length) against oscillations.
 struct NbvSettings {
-  double candidate_step_m = 0.25;  // lattice of candidate positions (global, stable as the grid grows)
-  int headings = 8;                // K headings, 360/K apart
-  double fov_deg = 180.0;          // horizontal field of view of the simulated scan
-  double beam_step_deg = 1.5;      // angular step; 360/K must be a multiple of it
+  double candidate_step_m =
+      0.25;                    // lattice of candidate positions (global, stable as the grid grows)
+  int headings = 8;            // K headings, 360/K apart
+  double fov_deg = 180.0;      // horizontal field of view of the simulated scan
+  double beam_step_deg = 1.5;  // angular step; 360/K must be a multiple of it
   double max_range_m = 8.0;
   // Fig. 2: (distance m, weight) breakpoints, linear between, constant beyond the ends.
-  std::vector<std::array<double, 2>> distance_weight = {{0.0, 0.0}, {1.0, 1.0}, {3.5, 1.0}, {8.0, 0.2}};
+  std::vector<std::array<double, 2>> distance_weight = {
+      {0.0, 0.0}, {1.0, 1.0}, {3.5, 1.0}, {8.0, 0.2}};
   double wall_weight = 0.5;        // the wish for overlap with known walls (registration)
   double unexplored_weight = 1.0;  // the wish for new area
   int min_wall_hits = 20;          // fewer: the view cannot be registered
@@ -31,11 +33,11 @@ struct NbvSettings {
   // Beyond the paper: a low obstacle reaching the scan plane (max >= scan height) stops a beam as
   // a known surface, as it would stop the real laser.
   bool obstacles_stop_beams = true;
-  double scan_height_m = 0.8;      // height of the horizontal scan plane above the floor
+  double scan_height_m = 0.8;              // height of the horizontal scan plane above the floor
   double floor_travel_weight_per_m = 0.1;  // Sec. III-A: travel is weighed on a floor
   double room_travel_weight_per_m = 0.05;  // beyond the paper, a little in rooms too (less zig-zag)
-  std::size_t max_ranked = 50;     // views kept in the ranked list
-  int threads = 0;                 // 0: all hardware threads
+  std::size_t max_ranked = 50;             // views kept in the ranked list
+  int threads = 0;                         // 0: all hardware threads
 
   void validate() const;  // throws Error("planner", ...)
   double weight_at(double d) const;
@@ -79,14 +81,15 @@ using CandidateFilter = std::function<bool(const Eigen::Vector2i&)>;
 
 // Rates every candidate (fast path: one polar ray profile per candidate, shared by all K headings
 // through prefix sums, over a one-byte-per-cell copy of what stops a beam, candidates in parallel).
-NbvResult rate_views(const NavGrid& grid, const PathField& paths, RegionType region, const NbvSettings& s = {},
-                     const CandidateFilter& allow = {});
+NbvResult rate_views(const NavGrid& grid, const PathField& paths, RegionType region,
+                     const NbvSettings& s = {}, const CandidateFilter& allow = {});
 // The plain reference: every heading's beams traced on their own through the grid's own
 // accessors, one thread. Same ranking; for tests.
-NbvResult rate_views_reference(const NavGrid& grid, const PathField& paths, RegionType region, const NbvSettings& s = {},
-                               const CandidateFilter& allow = {});
+NbvResult rate_views_reference(const NavGrid& grid, const PathField& paths, RegionType region,
+                               const NbvSettings& s = {}, const CandidateFilter& allow = {});
 // The beams of one view, as rate_views traces them.
-std::vector<SimulatedBeam> simulate_view(const NavGrid& grid, const Vec2& position, double heading, const NbvSettings& s = {});
+std::vector<SimulatedBeam> simulate_view(const NavGrid& grid, const Vec2& position, double heading,
+                                         const NbvSettings& s = {});
 
 // One full decision (Sec. III): reachability from the robot, the rating, and the path to the best
 // view in straight segments. `path.reachable` is false (with the reason) when there is no view.
@@ -95,7 +98,7 @@ struct NbvDecision {
   PathResult path;
   std::size_t cells_reached = 0;
 };
-NbvDecision decide_next_view(const NavGrid& grid, const Pose2& robot, RegionType region, const NbvSettings& s = {},
-                             const CandidateFilter& allow = {});
+NbvDecision decide_next_view(const NavGrid& grid, const Pose2& robot, RegionType region,
+                             const NbvSettings& s = {}, const CandidateFilter& allow = {});
 
 }  // namespace gridnbv

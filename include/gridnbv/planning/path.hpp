@@ -48,15 +48,16 @@ bool footprint_known(const NavGrid& grid, int ix, int iy, double radius_m);
 
 struct PathResult {
   bool reachable = false;
-  std::string reason;             // why not, when not reachable
-  std::vector<Vec2> waypoints;    // start, segment ends..., goal (cell centres)
-  double length_m = 0.0;          // along the grid path (what the robot's planner optimises)
+  std::string reason;              // why not, when not reachable
+  std::vector<Vec2> waypoints;     // start, segment ends..., goal (cell centres)
+  double length_m = 0.0;           // along the grid path (what the robot's planner optimises)
   double segments_length_m = 0.0;  // along the straight segments (what the robot drives)
 };
 
 // Cuts a cell path into straight segments: from the current start, the direct line to each next
 // path cell is tested; the last collision-free cell ends the segment (Sec. III-B).
-std::vector<Eigen::Vector2i> straight_segments(const NavGrid& grid, const std::vector<Eigen::Vector2i>& path);
+std::vector<Eigen::Vector2i> straight_segments(const NavGrid& grid,
+                                               const std::vector<Eigen::Vector2i>& path);
 
 // The path from the field's start to `goal`, as straight segments; unreachable goals are
 // reported with the reason.

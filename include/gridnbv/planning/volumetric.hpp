@@ -15,18 +15,20 @@ namespace gridnbv {
 // (rays over the whole sphere, the RoSi's field of view, up to max range, stopped by occupied
 // voxels), discounted by exp(-lambda * path length). The best one is scanned from.
 struct VolumetricSettings {
-  double resolution_m = 0.1;      // OctoMap voxel size
-  double max_range_m = 8.0;       // insertion and gain range (the scanner's); no-returns clear free space to it
-  double ray_step_deg = 4.0;      // angular spacing of the gain rays (uniform over the sphere)
-  int candidates = 30;            // views sampled per batch
-  int max_candidates = 150;       // batches are drawn until one view has min_gain_voxels or this many are rated
-  double lambda_per_m = 0.25;     // gain * exp(-lambda * path length)
-  double min_gain_voxels = 100;   // a view seeing fewer unknown voxels is not worth it: done
-  double min_z_m = -0.3;          // the explored volume's bounds above the floor (nbvplanner's
-  double max_z_m = 2.8;           // bounding box, vertically; rays leaving it stop)
-  std::uint64_t seed = 1;         // candidate sampling
-  int threads = 0;                // candidates rated in parallel; 0: all hardware threads
-  void validate() const;          // throws Error("volumetric", ...)
+  double resolution_m = 0.1;  // OctoMap voxel size
+  double max_range_m =
+      8.0;  // insertion and gain range (the scanner's); no-returns clear free space to it
+  double ray_step_deg = 4.0;  // angular spacing of the gain rays (uniform over the sphere)
+  int candidates = 30;        // views sampled per batch
+  int max_candidates =
+      150;  // batches are drawn until one view has min_gain_voxels or this many are rated
+  double lambda_per_m = 0.25;    // gain * exp(-lambda * path length)
+  double min_gain_voxels = 100;  // a view seeing fewer unknown voxels is not worth it: done
+  double min_z_m = -0.3;         // the explored volume's bounds above the floor (nbvplanner's
+  double max_z_m = 2.8;          // bounding box, vertically; rays leaving it stop)
+  std::uint64_t seed = 1;        // candidate sampling
+  int threads = 0;               // candidates rated in parallel; 0: all hardware threads
+  void validate() const;         // throws Error("volumetric", ...)
 };
 
 struct VolumetricCandidate {
@@ -35,14 +37,16 @@ struct VolumetricCandidate {
   double heading = 0.0;      // towards the most unknown voxels (the RoSi is densest ahead)
   double gain_voxels = 0.0;  // unknown voxels in view
   double path_m = 0.0;
-  double score = 0.0;        // gain * exp(-lambda * path)
+  double score = 0.0;  // gain * exp(-lambda * path)
 };
 
 struct VolumetricDecision {
   std::vector<VolumetricCandidate> rated;  // best first
   std::size_t sampled = 0;
-  PathResult path;                         // to the best; reachable false (with the reason) if none is worth it
-  const VolumetricCandidate* best() const { return path.reachable && !rated.empty() ? &rated.front() : nullptr; }
+  PathResult path;  // to the best; reachable false (with the reason) if none is worth it
+  const VolumetricCandidate* best() const {
+    return path.reachable && !rated.empty() ? &rated.front() : nullptr;
+  }
 };
 
 class VolumetricMap {

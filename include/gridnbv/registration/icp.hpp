@@ -23,21 +23,22 @@ struct IcpSettings {
   // need a target with image structure (its line/beam geometry is recovered from the image and
   // checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
   std::string association = "refine_projective";
-  double target_resolution_m = 0.1;       // the target (reference) image thinned to this (centroids)
-  double source_resolution_m = 0.15;      // the source image's sample thinned to this
-  double silhouette_jump_m = 0.3;         // a range jump to a neighbour beyond this (+ 5% of the
-                                          // range) makes the nearer point a silhouette
-  int silhouette_iterations = 6;          // first iterations: silhouettes only
+  double target_resolution_m = 0.1;   // the target (reference) image thinned to this (centroids)
+  double source_resolution_m = 0.15;  // the source image's sample thinned to this
+  double silhouette_jump_m = 0.3;     // a range jump to a neighbour beyond this (+ 5% of the
+                                      // range) makes the nearer point a silhouette
+  int silhouette_iterations = 6;      // first iterations: silhouettes only
   // Every n-th sample point until an update at min_correspondence_m is small (the coarse phase,
   // where refine_projective searches the k-d tree), then the whole sample. The coarse phase
   // finds the basin, the fine one the accuracy: at 4 registering bench_icp's prepared pair takes
-  // 1.3 instead of 3.4 ms, with the same error (docs/registration.md). 1: the whole sample throughout.
+  // 1.3 instead of 3.4 ms, with the same error (docs/registration.md). 1: the whole sample
+  // throughout.
   int coarse_sample_stride = 4;
   int max_iterations = 40;
-  double max_correspondence_m = 1.0;      // first iteration's threshold; it shrinks each iteration
-  double min_correspondence_m = 0.1;      // ... down to this
+  double max_correspondence_m = 1.0;  // first iteration's threshold; it shrinks each iteration
+  double min_correspondence_m = 0.1;  // ... down to this
   double shrink = 0.7;
-  double normal_radius_m = 0.5;           // neighbours a normal is fitted to
+  double normal_radius_m = 0.5;  // neighbours a normal is fitted to
   // A window is a plane (has a normal) when its smallest covariance eigenvalue is at most this
   // share of the middle one. At 0.2 a window across a door jamb's corner, seen from a few metres,
   // passed with a normal tilted halfway between the two faces, and biased the one fix a corridor
@@ -49,9 +50,9 @@ struct IcpSettings {
   double converged_rotation_deg = 5e-3;
   // Acceptance: a result failing any of these is reported, never silently accepted.
   int min_inliers = 100;
-  double min_overlap = 0.25;              // share of the source sample with a match (IcpResult::overlap)
+  double min_overlap = 0.25;  // share of the source sample with a match (IcpResult::overlap)
   double max_rms_m = 0.05;
-  double max_correction_m = 1.5;          // further from the initial guess: diverged
+  double max_correction_m = 1.5;  // further from the initial guess: diverged
   double max_correction_deg = 30.0;
   // A translation direction whose information is below this share of the strongest (along a
   // corridor) keeps the initial guess; the result reports it (weak_directions) and its
@@ -65,7 +66,7 @@ struct IcpSettings {
   // views behind their planes (a 20 deg start failed to converge when applied throughout).
   double back_face_margin = 0.1;
   double back_face_below_m = 0.5;
-  void validate() const;                  // throws Error("registration", ...)
+  void validate() const;  // throws Error("registration", ...)
 };
 
 // A depth image prepared for registration, in its own (sensor) frame. Build once per image: it
@@ -83,8 +84,12 @@ class ScanFeatures {
   const std::vector<Vec3f>& sample() const { return sample_; }    // thinned to source resolution
   const std::vector<Vec3f>& silhouettes() const { return silhouettes_; }
   bool has_structure() const { return structured_; }
-  bool is_target() const { return role_ != Role::kSource; }  // line/beam/range known: silhouettes found
-  bool projective() const { return proj_.valid; }  // a target whose line/beam geometry was recovered
+  bool is_target() const {
+    return role_ != Role::kSource;
+  }  // line/beam/range known: silhouettes found
+  bool projective() const {
+    return proj_.valid;
+  }  // a target whose line/beam geometry was recovered
   // The nearest target point to q: index, or -1 if none within max_dist_m. A `hint` (a target
   // point near q, such as q's match in the previous iteration) bounds the search by its distance:
   // the same answer, found faster.
@@ -107,7 +112,8 @@ class ScanFeatures {
     float phi0 = 0, phi_step = 0, alpha0 = 0, alpha_step = 0;
   } proj_;
   std::vector<std::int32_t> pixel_point_;  // per pixel (260 KB for a 64,800-beam image), -1: none
-  void recover_projection(const PointCloud& cloud, int lines, int beams, const std::vector<std::uint32_t>& raw_of,
+  void recover_projection(const PointCloud& cloud, int lines, int beams,
+                          const std::vector<std::uint32_t>& raw_of,
                           const std::vector<std::uint32_t>& cube_of);
   int pixel_of(const Vec3f& q) const;  // line * beams + beam, or -1 outside the image
 };
@@ -127,21 +133,23 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& points, do
 
 struct IcpResult {
   Iso3 T_target_source = Iso3::Identity();
-  bool converged = false;   // the updates became small before max_iterations
-  bool accepted = false;    // converged and every acceptance test passed
-  std::string failure;      // why not accepted ("" when accepted)
+  bool converged = false;  // the updates became small before max_iterations
+  bool accepted = false;   // converged and every acceptance test passed
+  std::string failure;     // why not accepted ("" when accepted)
   int iterations = 0;
   std::size_t inliers = 0;
-  double overlap = 0.0;     // share of the source sample with a target point within min_correspondence_m
-  double rms_m = 0.0;       // of the inlier residuals (point-to-plane: along the normals)
+  double overlap =
+      0.0;             // share of the source sample with a target point within min_correspondence_m
+  double rms_m = 0.0;  // of the inlier residuals (point-to-plane: along the normals)
   double constraint = 0.0;  // weakest / strongest eigenvalue of the translation information
-  int weak_directions = 0;  // translation directions below weak_constraint, kept at the initial guess
+  int weak_directions =
+      0;  // translation directions below weak_constraint, kept at the initial guess
   // Information of the estimate (inverse covariance) in the order tx ty tz rx ry rz, for a pose
   // graph: the point-to-plane normal equations over the residual variance.
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
-IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target, const Iso3& T_target_source_init,
-                         const IcpSettings& s);
+IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
+                         const Iso3& T_target_source_init, const IcpSettings& s);
 
 }  // namespace gridnbv

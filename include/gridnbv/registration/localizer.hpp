@@ -18,31 +18,31 @@ struct LocalizerSettings {
   double min_reference_overlap = 0.2;  // share of the new image's footprint a reference must share
   double footprint_cell_m = 0.5;       // the grid an image's footprint (overlap) is counted on
   double max_image_reach_m = 8.0;      // images further apart than twice this share nothing
-  double odom_sigma_share = 0.05;      // the robot's odometry model (edges, gate; a Config's follows
-                                       // the simulated robot's, follow_odometry): per metre driven ...
+  double odom_sigma_share = 0.05;  // the robot's odometry model (edges, gate; a Config's follows
+                                   // the simulated robot's, follow_odometry): per metre driven ...
   double odom_yaw_sigma_deg_per_m = 2.0;
   double odom_yaw_sigma_share = 0.05;  // ... and per radian turned
   double min_sigma_m = 0.01;           // registration edges are never trusted beyond these
   double min_sigma_deg = 0.1;
-  double rebuild_change_m = 0.02;      // a graph update moving a past image more: rebuild the map
-  double yaw_retry_deg = 10.0;         // every registration failed: retry from guesses turned by
-                                       // multiples of this, within the odometry gate; two
-                                       // registrations must agree on the result; 0: never
+  double rebuild_change_m = 0.02;  // a graph update moving a past image more: rebuild the map
+  double yaw_retry_deg = 10.0;     // every registration failed: retry from guesses turned by
+                                   // multiples of this, within the odometry gate; two
+                                   // registrations must agree on the result; 0: never
   PoseGraphSettings graph;
-  void validate() const;               // throws Error("registration", ...)
+  void validate() const;  // throws Error("registration", ...)
 };
 
 struct LocalizeResult {
-  Pose2 pose;                   // the new image's base pose, after the graph update
-  int registrations = 0;        // accepted
+  Pose2 pose;             // the new image's base pose, after the graph update
+  int registrations = 0;  // accepted
   int failed = 0;
-  std::string failure;          // the last failed registration's reason
-  bool rebuild = false;         // earlier poses moved by more than rebuild_change_m
-  double drift_m = 0.0;         // odometry sigma in the new pose since a registration last
-                                // fixed a whole position (0: this one's did)
-  double max_change_m = 0.0;    // largest move of an earlier pose in this update
+  std::string failure;        // the last failed registration's reason
+  bool rebuild = false;       // earlier poses moved by more than rebuild_change_m
+  double drift_m = 0.0;       // odometry sigma in the new pose since a registration last
+                              // fixed a whole position (0: this one's did)
+  double max_change_m = 0.0;  // largest move of an earlier pose in this update
   double icp_s = 0.0, graph_s = 0.0;
-  std::string detail;           // one line per registration tried: reference, outcome, figures
+  std::string detail;  // one line per registration tried: reference, outcome, figures
 };
 
 struct LocalizerStats {
@@ -56,12 +56,12 @@ struct LocalizerStats {
 // odometry alone carries that reference's drift as a tolerance (3 sigma), one against a
 // well-registered reference none.
 struct RegistrationVote {
-  Pose2 world;                    // the new image's pose this registration implies
+  Pose2 world;                        // the new image's pose this registration implies
   double tol_m = 0.0, tol_rad = 0.0;  // 0: a well-registered reference
 };
 struct VoteOutcome {
-  std::vector<bool> kept;         // per vote: in the winning group
-  std::string refused_all;        // why every vote was refused (then `kept` is all false), or empty
+  std::vector<bool> kept;   // per vote: in the winning group
+  std::string refused_all;  // why every vote was refused (then `kept` is all false), or empty
 };
 // The largest group within 5 cm and 1 deg (plus both tolerances) of one another is kept; votes
 // with a tolerance count only while no well-registered one is there; ties go to the group
@@ -69,8 +69,8 @@ struct VoteOutcome {
 // (`sigma_m`, `sigma_rad`). Every vote is refused when the winner came from a turned guess
 // (`turned_guess`) with fewer than two votes, or is a lone well-registered one that a
 // registration against an odometry-only reference contradicts beyond that reference's drift.
-VoteOutcome vote_registrations(const std::vector<RegistrationVote>& votes, const Pose2& predicted, bool turned_guess,
-                               double sigma_m, double sigma_rad);
+VoteOutcome vote_registrations(const std::vector<RegistrationVote>& votes, const Pose2& predicted,
+                               bool turned_guess, double sigma_m, double sigma_rad);
 
 class ScanLocalizer {
  public:

@@ -7,13 +7,12 @@
 
 namespace gridnbv {
 
-
 // A robot in a World: the RoSi scanner ray-cast against the ground truth, motion at a set speed
 // and turn rate, odometry with errors, and a collision check of the footprint along every move.
 class SimulatedRobot : public Robot {
  public:
-  SimulatedRobot(const World& world, const RayCaster& caster, const RosiScanner& scanner, const Pose2& start,
-                 const SimSettings& s = {});
+  SimulatedRobot(const World& world, const RayCaster& caster, const RosiScanner& scanner,
+                 const Pose2& start, const SimSettings& s = {});
 
   DepthImage take_depth_image() override;
   MoveResult follow(const std::vector<Vec2>& waypoints, double final_yaw) override;

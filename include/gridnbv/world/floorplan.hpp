@@ -9,12 +9,12 @@ namespace gridnbv {
 
 // How a 2D plan becomes a 3D world (docs/world-format.md, "Floor plans").
 struct FloorPlanSettings {
-  double meters_per_pixel = 0.0;   // plain bitmaps: required (> 0); ROS maps take theirs from YAML
+  double meters_per_pixel = 0.0;  // plain bitmaps: required (> 0); ROS maps take theirs from YAML
   double wall_height_m = 2.6;
-  double ceiling_height_m = 2.6;   // 0: no ceiling
-  double door_height_m = 2.0;      // lintel height put over door-wide gaps
-  double door_min_width_m = 0.6;   // a gap narrower than this is no door (and gets no lintel)
-  double door_max_width_m = 1.4;   // a gap wider than this is an open passage, not a door
+  double ceiling_height_m = 2.6;      // 0: no ceiling
+  double door_height_m = 2.0;         // lintel height put over door-wide gaps
+  double door_min_width_m = 0.6;      // a gap narrower than this is no door (and gets no lintel)
+  double door_max_width_m = 1.4;      // a gap wider than this is an open passage, not a door
   double max_wall_thickness_m = 0.5;  // a door gap is at most this deep
   // Inside vs outside: gaps in walls narrower than this (broken walls in SLAM maps) do not
   // connect the building's inside to the free space around it. 0: every gap connects.
@@ -37,7 +37,9 @@ struct OccupancyPlan {
   double origin_yaw = 0.0;
   std::vector<std::uint8_t> cells;
 
-  std::uint8_t at(int col, int row) const { return cells[static_cast<std::size_t>(row) * width + col]; }
+  std::uint8_t at(int col, int row) const {
+    return cells[static_cast<std::size_t>(row) * width + col];
+  }
   Vec2 cell_center(double col, double row) const;
 };
 
@@ -51,6 +53,7 @@ OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s);
 // connected to the plan's border (through gaps of at least seal_gaps_below_m) are the building's
 // inside: they give floor_area_m2 and the start (the inside cell farthest from any wall; ties:
 // lowest row, then column).
-World build_plan_world(const OccupancyPlan& plan, const FloorPlanSettings& s, const std::string& name);
+World build_plan_world(const OccupancyPlan& plan, const FloorPlanSettings& s,
+                       const std::string& name);
 
 }  // namespace gridnbv

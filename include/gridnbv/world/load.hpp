@@ -14,7 +14,8 @@ struct WorldLoadSettings {
 
 // Loads a world from a spec (docs/world-format.md):
 //   builtin:lab, builtin:clinic            built-in worlds
-//   *.yaml / *.yml                         a gridnbv world (key gridnbv_world) or a ROS map_server map
+//   *.yaml / *.yml                         a gridnbv world (key gridnbv_world) or a ROS map_server
+//   map
 //   *.png, *.pgm, *.bmp, *.jpg             a floor plan bitmap (floorplan.meters_per_pixel needed)
 //   *.obj, *.ply, *.stl, *.dae, *.off ...  a triangle mesh (Assimp)
 //   *.world, *.sdf                         a Gazebo SDF world or model

@@ -5,8 +5,8 @@
 
 namespace gridnbv {
 
-// A triangle soup with outward-facing counter-clockwise winding (the normal points out of solids and
-// up from floors), so signed distances can take their sign from it (Sec. V-A).
+// A triangle soup with outward-facing counter-clockwise winding (the normal points out of solids
+// and up from floors), so signed distances can take their sign from it (Sec. V-A).
 struct TriangleMesh {
   std::vector<Vec3f> vertices;
   std::vector<Eigen::Vector3i> triangles;

@@ -7,8 +7,9 @@
 namespace gridnbv {
 
 struct MeshLoadSettings {
-  double unit_scale = 1.0;   // multiplies every coordinate (e.g. 0.001 for a model in mm)
-  std::string up_axis = "z";  // "z" (as in ROS and Gazebo) or "y" (common in OBJ): y-up is turned z-up
+  double unit_scale = 1.0;  // multiplies every coordinate (e.g. 0.001 for a model in mm)
+  std::string up_axis =
+      "z";  // "z" (as in ROS and Gazebo) or "y" (common in OBJ): y-up is turned z-up
   // Extra folders to resolve model:// URIs in SDF worlds; GAZEBO_MODEL_PATH, GZ_SIM_RESOURCE_PATH
   // and the world file's ../models, models and own folder are searched after these.
   std::vector<std::string> model_paths;
@@ -18,9 +19,9 @@ struct MeshLoadSettings {
 // are applied; Collada's up-axis tag is not (Gazebo ignores it too), `up_axis` decides.
 TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s);
 World load_mesh_world(const std::string& path, const MeshLoadSettings& s);
-// A Gazebo SDF world or model built of boxes, cylinders, spheres, planes and meshes (their collision
-// geometry). Models from the network (fuel URIs) are skipped with a note; a fuel ground plane
-// becomes a floor under the whole world.
+// A Gazebo SDF world or model built of boxes, cylinders, spheres, planes and meshes (their
+// collision geometry). Models from the network (fuel URIs) are skipped with a note; a fuel ground
+// plane becomes a floor under the whole world.
 World load_sdf_world(const std::string& path, const MeshLoadSettings& s);
 
 }  // namespace gridnbv

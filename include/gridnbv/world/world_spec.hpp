@@ -53,7 +53,7 @@ struct RampSpec {
 
 struct WorldSpec {
   std::string name = "world";
-  std::string source;  // the file (or builtin:NAME) it came from, named in errors
+  std::string source;             // the file (or builtin:NAME) it came from, named in errors
   double ceiling_height_m = 2.6;  // 0: no ceiling
   std::vector<WallSpec> walls;
   std::vector<DoorSpec> doors;
