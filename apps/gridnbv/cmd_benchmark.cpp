@@ -13,12 +13,13 @@
 #include <sstream>
 #include <thread>
 
-#include "benchmark_plot.hpp"
 #include "common.hpp"
 #include "gridnbv/benchmark/suite.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/text_file.hpp"
+#include "gridnbv/render/plots.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
 #include "gridnbv/sim/start_poses.hpp"
 #include "gridnbv/world/load.hpp"
@@ -324,7 +325,12 @@ void register_benchmark(CLI::App& app) {
       for (const auto& s : skipped) report += "- " + s + "\n";
       report += "\n";
     }
-    if (!o->no_plots) report += make_benchmark_plots(out);
+    if (!o->no_plots) {
+      const PlotResult plots = make_benchmark_plots(out);
+      if (!plots.error.empty())
+        std::fprintf(stderr, "benchmark: plots skipped: %s\n", plots.error.c_str());
+      report += plots.markdown;
+    }
     write_file_atomic((out / "report.md").string(), [&](std::ostream& f) { f << report; });
     std::size_t ok = 0;
     for (const auto& r : done) ok += r.status == "ok";

@@ -9,6 +9,8 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/render/error_images.hpp"
 
 namespace gridnbv::cli {
 

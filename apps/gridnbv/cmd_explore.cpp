@@ -9,11 +9,14 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/exploration/explorer.hpp"
-#include "gridnbv/grid/grid_export.hpp"
+#include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/atomic_file.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/gif.hpp"
-#include "gridnbv/planning/plan_export.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/render/coverage_image.hpp"
+#include "gridnbv/render/error_images.hpp"
+#include "gridnbv/render/plan_image.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
 #include "gridnbv/sim/start_poses.hpp"
 
@@ -154,7 +157,7 @@ void register_explore(CLI::App& app) {
     write_ply_points((fs::path(*out) / "model.ply").string(), model);
     write_ros_map(ex.grid(), (fs::path(*out) / "map.yaml").string());
     ex.grid().save((fs::path(*out) / "grid.gnbv").string());  // for gridnbv plan
-    write_png((fs::path(*out) / "coverage.png").string(), cov.render(ex.grid()));
+    write_png((fs::path(*out) / "coverage.png").string(), render_coverage(cov, ex.grid()));
     write_file_atomic((fs::path(*out) / "trajectory.csv").string(), [&](std::ostream& f) {
       // x, y, yaw: the estimate when the image was taken; final_*: after the last graph update;
       // true_*: the simulator's ground truth.

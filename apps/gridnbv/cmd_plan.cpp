@@ -4,7 +4,8 @@
 
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/planning/plan_export.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/render/plan_image.hpp"
 
 namespace gridnbv::cli {
 

@@ -48,14 +48,6 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
   return v;
 }
 
-std::string last_line_of(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last.empty() ? "no output" : last;
-}
-
 Pose2 parse_pose(const std::string& text, const std::string& option) {
   const std::vector<double> v = parse_numbers(text, option, "x,y,yaw_deg");
   if (v.size() != 2 && v.size() != 3) throw Error(option, "'" + text + "' is not x,y[,yaw_deg]");

@@ -28,8 +28,6 @@ World load_world_for_cli(const std::string& spec, const Config& c);
 // A comma-separated list of finite numbers; Error(option, "... is not <form>") otherwise.
 std::vector<double> parse_numbers(const std::string& text, const std::string& option,
                                   const std::string& form);
-// The last non-empty line of a text file (a failed process's error), or "no output".
-std::string last_line_of(const std::string& path);
 // "x,y,yaw_deg" -> Pose2 (yaw in degrees on the command line).
 Pose2 parse_pose(const std::string& text, const std::string& option);
 

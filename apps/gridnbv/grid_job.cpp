@@ -6,9 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/grid/grid_export.hpp"
 #include "gridnbv/grid/regions.hpp"
+#include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/render/grid_image.hpp"
 
 namespace gridnbv::cli {
 

@@ -6,7 +6,8 @@
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
-#include "gridnbv/io/image.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/render/top_view.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 

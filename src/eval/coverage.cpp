@@ -159,23 +159,11 @@ double CoverageReference::floor_coverage(const NavGrid& g) const {
   std::size_t seen = 0;
   for (int y = 0; y < h_; ++y)
     for (int x = 0; x < w_; ++x) {
-      if (!reach_[static_cast<std::size_t>(y) * w_ + x]) continue;
-      const auto c = g.cell_of(origin_ + Vec2((x + 0.5) * s_.cell_m, (y + 0.5) * s_.cell_m));
+      if (!reachable_cell(x, y)) continue;
+      const auto c = g.cell_of(cell_center(x, y));
       seen += c && g.is_explored(c->x(), c->y());
     }
   return static_cast<double>(seen) / static_cast<double>(reachable_cells_);
-}
-
-ImageRgb CoverageReference::render(const NavGrid& g) const {
-  ImageRgb img(w_, h_, {90, 90, 90});
-  for (int y = 0; y < h_; ++y)
-    for (int x = 0; x < w_; ++x) {
-      if (!reach_[static_cast<std::size_t>(y) * w_ + x]) continue;
-      const auto c = g.cell_of(origin_ + Vec2((x + 0.5) * s_.cell_m, (y + 0.5) * s_.cell_m));
-      const bool seen = c && g.is_explored(c->x(), c->y());
-      img.set(x, h_ - 1 - y, seen ? Rgb{120, 200, 120} : Rgb{230, 40, 40});
-    }
-  return img;
 }
 
 double CoverageReference::add_model_points(const PointCloud& pc) {

@@ -8,6 +8,8 @@
 #include <set>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/render/error_images.hpp"
+#include "gridnbv/render/top_view.hpp"
 #include "gridnbv/world/load.hpp"
 
 namespace gridnbv {

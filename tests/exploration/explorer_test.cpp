@@ -4,7 +4,7 @@
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/coverage.hpp"
-#include "gridnbv/io/image.hpp"
+#include "gridnbv/io/png.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
 #include "gridnbv/world/floorplan.hpp"
 #include "gridnbv/world/load.hpp"

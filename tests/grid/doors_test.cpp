@@ -4,8 +4,10 @@
 
 #include <numbers>
 
-#include "gridnbv/grid/grid_export.hpp"
 #include "gridnbv/grid/regions.hpp"
+#include "gridnbv/grid/ros_map.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/render/grid_image.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/world_spec.hpp"

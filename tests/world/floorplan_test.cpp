@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "gridnbv/core/error.hpp"
-#include "gridnbv/io/image.hpp"
+#include "gridnbv/io/png.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"

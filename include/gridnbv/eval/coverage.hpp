@@ -3,7 +3,6 @@
 #include <vector>
 
 #include "gridnbv/grid/nav_grid.hpp"
-#include "gridnbv/io/image.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "gridnbv/world/world.hpp"
 
@@ -45,9 +44,15 @@ class CoverageReference {
                : static_cast<double>(covered_count_) / static_cast<double>(samples_.size());
   }
   bool reachable(const Vec2& p) const;
-  // The reachable floor seen from above, one pixel per 5 cm cell, x right and y up: explored in
-  // green, missed in red, the rest of the world grey (where an exploration fell short).
-  ImageRgb render(const NavGrid& grid) const;
+  // The reference raster: cell_m cells from the world's lower corner, x right and y up.
+  int width() const { return w_; }
+  int height() const { return h_; }
+  bool reachable_cell(int x, int y) const {
+    return reach_[static_cast<std::size_t>(y) * w_ + x] != 0;
+  }
+  Vec2 cell_center(int x, int y) const {
+    return origin_ + Vec2((x + 0.5) * s_.cell_m, (y + 0.5) * s_.cell_m);
+  }
 
  private:
   CoverageSettings s_;

@@ -5,7 +5,6 @@
 #include "gridnbv/core/point_cloud.hpp"
 #include "gridnbv/eval/eval_settings.hpp"
 #include "gridnbv/eval/surface_distance.hpp"
-#include "gridnbv/io/image.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
@@ -46,13 +45,5 @@ struct ModelErrorResult {
 ModelErrorResult evaluate_model(const PointCloud& model, const World& world,
                                 const SurfaceDistance& surface, const EvalSettings& s,
                                 const std::string& name = "model");
-
-// Histogram of signed distances with mu, sigma and the scale written on it.
-ImageRgb render_error_histogram(const std::vector<float>& signed_m, const ErrorStats& st,
-                                const EvalSettings& s);
-// The model from above, each pixel coloured by its worst point's signed distance (blue: behind
-// the surface, white: on it, red: in front), rooms outlined.
-ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& signed_m,
-                               const World& world, const EvalSettings& s);
 
 }  // namespace gridnbv

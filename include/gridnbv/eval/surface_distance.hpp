@@ -2,8 +2,8 @@
 #include <memory>
 #include <vector>
 
+#include "gridnbv/core/mesh.hpp"
 #include "gridnbv/core/point_cloud.hpp"
-#include "gridnbv/world/mesh.hpp"
 
 namespace gridnbv {
 

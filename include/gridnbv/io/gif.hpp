@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "gridnbv/io/image.hpp"
+#include "gridnbv/core/image.hpp"
 
 namespace gridnbv {
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "gridnbv/world/mesh.hpp"
+#include "gridnbv/core/mesh.hpp"
 
 namespace gridnbv {
 

@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <memory>
 
+#include "gridnbv/core/mesh.hpp"
 #include "gridnbv/core/types.hpp"
-#include "gridnbv/world/mesh.hpp"
 
 namespace gridnbv {
 

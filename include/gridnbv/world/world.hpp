@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "gridnbv/core/mesh.hpp"
 #include "gridnbv/core/types.hpp"
-#include "gridnbv/world/mesh.hpp"
 
 namespace gridnbv {
 

@@ -1,4 +1,4 @@
-#include "gridnbv/world/mesh.hpp"
+#include "gridnbv/core/mesh.hpp"
 
 #include <numbers>
 

@@ -1,9 +1,10 @@
-#include "gridnbv/planning/plan_export.hpp"
+#include "gridnbv/render/plan_image.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "gridnbv/grid/grid_export.hpp"
+#include "gridnbv/render/canvas.hpp"
+#include "gridnbv/render/grid_image.hpp"
 
 namespace gridnbv {
 
@@ -23,28 +24,29 @@ ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const
     int x, y;
     px(g.cell_center(r.lattice_cells[i].x(), r.lattice_cells[i].y()), x, y);
     const auto v = static_cast<std::uint8_t>(60 + 195 * r.lattice_quality[i] / q_max);
-    img.rect(x - half, y - half, x + half - 1, y + half - 1, {v, v, v});
+    fill_rect(img, x - half, y - half, x + half - 1, y + half - 1, {v, v, v});
   }
   int x0, y0, x1, y1;
   for (std::size_t i = 1; i < d.path.waypoints.size(); ++i) {
     px(d.path.waypoints[i - 1], x0, y0);
     px(d.path.waypoints[i], x1, y1);
-    for (int o = -1; o <= 1; ++o) img.line(x0 + o, y0, x1 + o, y1, {220, 0, 220});
+    for (int o = -1; o <= 1; ++o) draw_line(img, x0 + o, y0, x1 + o, y1, {220, 0, 220});
   }
   px({robot.x, robot.y}, x0, y0);
-  img.disc(x0, y0, 2 * k + 2, {30, 60, 255});
+  draw_disc(img, x0, y0, 2 * k + 2, {30, 60, 255});
   if (r.has_view()) {
     const ViewCandidate& v = r.ranked.front();
     for (const auto& b : simulate_view(g, v.position, v.heading, s)) {
       if (b.kind == SimulatedBeam::kNone) continue;
       px(v.position, x0, y0);
       px(v.position + b.range_m * Vec2(std::cos(b.angle), std::sin(b.angle)), x1, y1);
-      img.line(x0, y0, x1, y1, b.kind == SimulatedBeam::kWall ? Rgb{0, 170, 0} : Rgb{255, 140, 0});
+      draw_line(img, x0, y0, x1, y1,
+                b.kind == SimulatedBeam::kWall ? Rgb{0, 170, 0} : Rgb{255, 140, 0});
     }
     px(v.position, x0, y0);
     px(v.position + 0.6 * Vec2(std::cos(v.heading), std::sin(v.heading)), x1, y1);
-    img.disc(x0, y0, 2 * k + 2, {230, 0, 0});
-    for (int o = -1; o <= 1; ++o) img.line(x0 + o, y0, x1 + o, y1, {230, 0, 0});
+    draw_disc(img, x0, y0, 2 * k + 2, {230, 0, 0});
+    for (int o = -1; o <= 1; ++o) draw_line(img, x0 + o, y0, x1 + o, y1, {230, 0, 0});
   }
   const int lx = g.width() * k + 10;
   int ly = 10 + 16 * 10 + 10;
@@ -55,8 +57,8 @@ ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const
                                                {"beam to wall", {0, 170, 0}},
                                                {"beam to unknown", {255, 140, 0}}};
   for (const auto& [name, c] : extra) {
-    img.rect(lx, ly, lx + 11, ly + 11, c);
-    img.text(lx + 18, ly + 2, name, {0, 0, 0});
+    fill_rect(img, lx, ly, lx + 11, ly + 11, c);
+    draw_text(img, lx + 18, ly + 2, name, {0, 0, 0});
     ly += 16;
   }
   return img;

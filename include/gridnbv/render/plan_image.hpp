@@ -1,6 +1,6 @@
 #pragma once
+#include "gridnbv/core/image.hpp"
 #include "gridnbv/grid/doors.hpp"
-#include "gridnbv/io/image.hpp"
 #include "gridnbv/planning/nbv.hpp"
 
 namespace gridnbv {

@@ -1,13 +1,12 @@
-#include "benchmark_plot.hpp"
+#include "gridnbv/render/plots.hpp"
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
-#include "common.hpp"
 #include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/text_file.hpp"
 
-namespace gridnbv::cli {
+namespace gridnbv {
 
 namespace {
 
@@ -69,7 +68,7 @@ for w in worlds:
 
 }  // namespace
 
-std::string make_benchmark_plots(const std::filesystem::path& out) {
+PlotResult make_benchmark_plots(const std::filesystem::path& out) {
   const std::string script = (out / "plot.py").string();
   write_file_atomic(script, [](std::ostream& f) { f << kPlotPy; });
   // Debian's interpreter first: that is where make deps puts matplotlib (a pyenv or venv python3
@@ -77,18 +76,20 @@ std::string make_benchmark_plots(const std::filesystem::path& out) {
   const std::string py = std::ifstream("/usr/bin/python3").good() ? "/usr/bin/python3" : "python3";
   const std::string cmd =
       py + " '" + script + "' '" + out.string() + "' > '" + (out / "plot.log").string() + "' 2>&1";
+  PlotResult r;
   if (std::system(cmd.c_str()) != 0) {
-    const std::string last = last_line_of((out / "plot.log").string());
-    std::fprintf(stderr, "benchmark: plots skipped: %s (make deps installs python3-matplotlib)\n",
-                 last.c_str());
-    return "Plots skipped: " + last + " (make deps installs python3-matplotlib).\n";
+    r.error =
+        last_line_of((out / "plot.log").string()) + " (make deps installs python3-matplotlib)";
+    r.markdown = "Plots skipped: " + r.error + ".\n";
+    return r;
   }
-  std::string md = "Coverage plots:\n\n";
+  r.markdown = "Coverage plots:\n\n";
   std::ifstream in(out / "plot.log");
   std::string w;
   while (std::getline(in, w))
-    if (!w.empty()) md += "![" + w + "](plots/" + w + ".png)\n";
-  return md + "\n";
+    if (!w.empty()) r.markdown += "![" + w + "](plots/" + w + ".png)\n";
+  r.markdown += "\n";
+  return r;
 }
 
-}  // namespace gridnbv::cli
+}  // namespace gridnbv

@@ -1,0 +1,17 @@
+#pragma once
+#include <vector>
+
+#include "gridnbv/core/image.hpp"
+#include "gridnbv/eval/model_error.hpp"
+
+namespace gridnbv {
+
+// Histogram of signed distances with mu, sigma and the scale written on it.
+ImageRgb render_error_histogram(const std::vector<float>& signed_m, const ErrorStats& st,
+                                const EvalSettings& s);
+// The model from above, each pixel coloured by its worst point's signed distance (blue: behind
+// the surface, white: on it, red: in front), rooms outlined.
+ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& signed_m,
+                               const World& world, const EvalSettings& s);
+
+}  // namespace gridnbv
