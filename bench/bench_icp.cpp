@@ -52,13 +52,13 @@ void BM_IcpGridnbv(benchmark::State& state) { run_pair(state, IcpSettings{}); }
 BENCHMARK(BM_IcpGridnbv)->Unit(benchmark::kMillisecond);
 void BM_IcpGridnbvProjective(benchmark::State& state) {
   IcpSettings s;
-  s.association = "projective";
+  s.association = IcpAssociation::kProjective;
   run_pair(state, s);
 }
 BENCHMARK(BM_IcpGridnbvProjective)->Unit(benchmark::kMillisecond);
 void BM_IcpGridnbvNearest(benchmark::State& state) {  // the k-d tree throughout
   IcpSettings s;
-  s.association = "nearest";
+  s.association = IcpAssociation::kNearest;
   run_pair(state, s);
 }
 BENCHMARK(BM_IcpGridnbvNearest)->Unit(benchmark::kMillisecond);
@@ -68,9 +68,8 @@ BENCHMARK(BM_IcpGridnbvNearest)->Unit(benchmark::kMillisecond);
 void BM_IcpGridnbvPrepared(benchmark::State& state) {
   const auto& p = pair();
   IcpSettings s;
-  s.method = state.range(0) ? "point_to_plane" : "point_to_point";
-  static const char* const kAssociation[] = {"nearest", "projective", "refine_projective"};
-  s.association = kAssociation[state.range(1)];
+  s.method = state.range(0) ? IcpMethod::kPointToPlane : IcpMethod::kPointToPoint;
+  s.association = static_cast<IcpAssociation>(state.range(1));  // 0 nearest, 1 projective, 2 refine
   const ScanFeatures src(p.source, s), dst(p.target, s);
   IcpResult r;
   for (auto _ : state) {

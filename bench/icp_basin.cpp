@@ -13,7 +13,15 @@ using namespace gridnbv;
 int main(int argc, char** argv) {
   auto p = bench::make_lab_pair(0.3, 10.0);
   IcpSettings s;
-  if (argc > 1) s.association = argv[1];
+  if (argc > 1) {
+    const auto a = parse_enum<IcpAssociation>(argv[1]);
+    if (!a) {
+      std::fprintf(stderr, "icp_basin: association must be %s\n",
+                   enum_choices<IcpAssociation>().c_str());
+      return 2;
+    }
+    s.association = *a;
+  }
   if (argc > 2) s.normal_planarity = std::atof(argv[2]);
   if (argc > 3) s.coarse_sample_stride = std::atoi(argv[3]);
   try {

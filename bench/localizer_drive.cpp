@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
     if (k == "overlap") ls.min_reference_overlap = v;
     if (k == "nrad") ls.icp.normal_radius_m = v;
     if (k == "assoc")
-      ls.icp.association = v == 0 ? "nearest" : v == 1 ? "projective" : "refine_projective";
+      ls.icp.association = v == 0   ? IcpAssociation::kNearest
+                           : v == 1 ? IcpAssociation::kProjective
+                                    : IcpAssociation::kRefineProjective;
     if (k == "verbose") verbose = v != 0;
   }
   ScanLocalizer loc(ls, sc.settings().T_base_sensor());

@@ -139,11 +139,13 @@ void register_benchmark(CLI::App& app) {
       suite.planners.clear();
       std::stringstream ss(o->planners);
       std::string p;
-      while (std::getline(ss, p, ','))
-        if (p == "strand" || p == "frontier" || p == "volumetric")
-          suite.planners.push_back(p);
-        else
-          throw Error("--planners", "'" + p + "' is no planner (strand, frontier, volumetric)");
+      while (std::getline(ss, p, ',')) {
+        const auto kind = parse_enum<PlannerKind>(p);
+        if (!kind)
+          throw Error("--planners",
+                      "'" + p + "' is no planner (" + enum_choices<PlannerKind>() + ")");
+        suite.planners.push_back(*kind);
+      }
       if (suite.planners.empty()) throw Error("--planners", "is empty");
     }
     if (o->seeds > 0) suite.seeds = o->seeds;
@@ -180,19 +182,19 @@ void register_benchmark(CLI::App& app) {
           Job j;
           j.rec.world = sw.name, j.rec.planner = planner, j.rec.seed = seed;
           if (starts.empty()) {
-            j.rec.status = "failed", j.rec.reason = "no start pose: " + why;
+            j.rec.status = RunStatus::kFailed, j.rec.reason = "no start pose: " + why;
             done.push_back(j.rec);
             continue;
           }
           // The pose as the run gets it on its command line (1 mm, 0.1 deg), so results.csv
           // reproduces the run exactly.
           j.rec.start = parse_pose(pose_arg(starts[static_cast<std::size_t>(seed - 1)]), "--start");
-          j.dir = wdir / (planner + "-s" + std::to_string(seed));
+          j.dir = wdir / (std::string(to_string(planner)) + "-s" + std::to_string(seed));
           fs::remove_all(j.dir, ec);
           fs::create_directories(j.dir, ec);
           j.args = {"gridnbv",   "explore",
                     "--world",   sw.spec,
-                    "--planner", planner,
+                    "--planner", to_string(planner),
                     "--seed",    std::to_string(seed),
                     "--start",   pose_arg(j.rec.start),
                     "--out",     j.dir.string(),
@@ -267,20 +269,20 @@ void register_benchmark(CLI::App& app) {
         j.rec.wall_s = el;
         const fs::path summary = j.dir / "summary.json";
         if (timed_out) {
-          j.rec.status = "timeout",
+          j.rec.status = RunStatus::kTimeout,
           j.rec.reason = "killed after " + hms(j.timeout_s) + " (timeout_s)";
         } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(summary)) {
           try {
             std::ifstream in(summary);
             j.rec.summary = nlohmann::json::parse(in);
-            j.rec.status = "ok";
+            j.rec.status = RunStatus::kOk;
             j.rec.reason = j.rec.summary.value("finish_reason", "");
           } catch (const std::exception& e) {
-            j.rec.status = "failed",
+            j.rec.status = RunStatus::kFailed,
             j.rec.reason = summary.string() + ": unreadable (" + e.what() + ")";
           }
         } else {
-          j.rec.status = "failed";
+          j.rec.status = RunStatus::kFailed;
           j.rec.reason = WIFSIGNALED(status)
                              ? "killed by signal " + std::to_string(WTERMSIG(status)) + ": " +
                                    last_line_of((j.dir / "log.txt").string())
@@ -292,7 +294,7 @@ void register_benchmark(CLI::App& app) {
         write_results();
         char last[256];
         std::snprintf(last, sizeof(last), "%s %s s%d %s %.0f s", j.rec.world.c_str(),
-                      j.rec.planner.c_str(), j.rec.seed, j.rec.status.c_str(), el);
+                      to_string(j.rec.planner), j.rec.seed, to_string(j.rec.status), el);
         it = running.erase(it);
         progress(last);
       }
@@ -311,7 +313,7 @@ void register_benchmark(CLI::App& app) {
                       [&](std::ostream& f) { f << curves_csv(done); });
     std::string report = "# Benchmark: " + suite.name + "\n\n" + std::to_string(suite.seeds) +
                          " seeds (start poses drawn from the reachable floor), planners:";
-    for (const auto& p : suite.planners) report += " " + p;
+    for (const auto p : suite.planners) report += std::string(" ") + to_string(p);
     report += ". Wall time " + hms(std::chrono::duration<double>(Clock::now() - t_start).count()) +
               " with " + std::to_string(o->jobs) + " jobs.\n\n";
     for (const auto& sw : suite.worlds) {
@@ -333,7 +335,7 @@ void register_benchmark(CLI::App& app) {
     }
     write_file_atomic((out / "report.md").string(), [&](std::ostream& f) { f << report; });
     std::size_t ok = 0;
-    for (const auto& r : done) ok += r.status == "ok";
+    for (const auto& r : done) ok += r.status == RunStatus::kOk;
     std::printf("benchmark %s: %zu runs, %zu ok -> %s/ (results.csv, report.md)\n",
                 suite.name.c_str(), done.size(), ok, o->out.c_str());
   });

@@ -42,7 +42,7 @@ nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s
   for (const auto& g : r.regions) {
     nlohmann::json e = to_json(g.stats);
     e["name"] = g.name;
-    e["type"] = g.type;
+    e["type"] = g.type ? to_string(*g.type) : "";
     j["regions"].push_back(e);
   }
   return j;

@@ -80,7 +80,7 @@ void register_explore(CLI::App& app) {
   cmd->callback([=] {
     Config c = make_config(*o);
     c.sim.seed = *seed;
-    if (!planner->empty()) c.explorer.planner = *planner;
+    if (!planner->empty()) c.explorer.planner = *parse_enum<PlannerKind>(*planner);
     const World w = load_world_for_cli(*world, c);
     const RayCaster rc(w.mesh);
     // Without a start in the world (meshes, SDF): the inside spot farthest from any surface.
@@ -198,7 +198,7 @@ void register_explore(CLI::App& app) {
     }
     nlohmann::json s;
     s["world"] = *world;
-    s["planner"] = c.explorer.planner;
+    s["planner"] = to_string(c.explorer.planner);
     s["seed"] = *seed;
     s["start"] = {{"x", start_pose.x}, {"y", start_pose.y}, {"yaw_deg", rad2deg(start_pose.yaw)}};
     s["finished"] = result.finished;
@@ -221,7 +221,7 @@ void register_explore(CLI::App& app) {
     {
       // Absolute trajectory error: every depth image's final pose against the truth (RMS).
       nlohmann::json loc;
-      loc["pose_source"] = c.explorer.pose_source;
+      loc["pose_source"] = to_string(c.explorer.pose_source);
       const std::size_t n = std::min(result.final_poses.size(), result.truth.size());
       double se = 0, sa = 0, worst = 0;
       for (std::size_t i = 0; i < n; ++i) {
@@ -235,7 +235,7 @@ void register_explore(CLI::App& app) {
       loc["ate_deg"] = n ? std::sqrt(sa / n) : 0.0;
       loc["max_error_m"] = worst;
       const auto& st = result.localization;
-      if (c.explorer.pose_source == "registration")
+      if (c.explorer.pose_source == PoseSource::kRegistration)
         loc["registration"] = {{"images", st.images},
                                {"accepted", st.accepted},
                                {"failed", st.failed},
@@ -250,7 +250,7 @@ void register_explore(CLI::App& app) {
     }
     s["regions"] = nlohmann::json::array();
     for (const auto& r : result.regions)
-      s["regions"].push_back({{"type", r.type},
+      s["regions"].push_back({{"type", to_string(r.type)},
                               {"spot", {r.spot.x(), r.spot.y()}},
                               {"no_return_share", r.no_return_share},
                               {"scans", r.scans},
@@ -267,9 +267,10 @@ void register_explore(CLI::App& app) {
         "%s, %s: %s (%s); %d scans, %.1f m, %.0f s mission, floor %.1f%%, walls %.1f%%, model "
         "error %.2f +- %.2f cm, "
         "ATE %.3f m, %d collisions -> %s/\n",
-        w.name.c_str(), c.explorer.planner.c_str(), result.finished ? "finished" : "NOT finished",
-        result.finish_reason.c_str(), result.scans, result.path_length_m, result.mission_time_s,
-        100 * s["coverage"]["floor"].get<double>(), 100 * cov.wall_coverage(),
+        w.name.c_str(), to_string(c.explorer.planner),
+        result.finished ? "finished" : "NOT finished", result.finish_reason.c_str(), result.scans,
+        result.path_length_m, result.mission_time_s, 100 * s["coverage"]["floor"].get<double>(),
+        100 * cov.wall_coverage(),
         model_error.is_null() ? 0.0 : 100 * model_error["mean_m"].get<double>(),
         model_error.is_null() ? 0.0 : 100 * model_error["std_m"].get<double>(),
         s["localization"]["ate_m"].get<double>(), result.collisions, out->c_str());

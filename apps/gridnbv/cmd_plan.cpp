@@ -26,12 +26,12 @@ void register_plan(CLI::App& app) {
   cmd->add_option("--png", *png, "also draw the quality layer, the view, its beams and the path");
   cmd->add_option("--config", *config, "YAML config file");
   cmd->callback([=] {
-    if (*type != "room" && *type != "floor")
-      throw Error("--region-type", "must be room or floor, got '" + *type + "'");
+    const auto parsed = parse_enum<RegionType>(*type);
+    if (!parsed) throw Error("--region-type", "must be room or floor, got '" + *type + "'");
     const Config c = config->empty() ? Config{} : load_config(*config);
     const Pose2 robot = parse_pose(*pose, "--pose");
     const NavGrid g = NavGrid::load(*dir + "/grid.gnbv");
-    const RegionType region = *type == "floor" ? RegionType::kFloor : RegionType::kRoom;
+    const RegionType region = *parsed;
     const NbvDecision d = decide_next_view(g, robot, region, c.planner);
     nlohmann::json j;
     j["robot"] = {{"x", robot.x}, {"y", robot.y}, {"yaw_deg", rad2deg(robot.yaw)}};

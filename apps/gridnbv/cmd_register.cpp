@@ -42,11 +42,11 @@ void register_register(CLI::App& app) {
   cmd->add_option("--config", *config, "YAML config file (its registration section is used)");
   cmd->callback([=] {
     Config c = config->empty() ? Config{} : load_config(*config);
-    if (!method->empty()) c.registration.icp.method = *method;
-    try {
-      c.validate();
-    } catch (const Error& e) {
-      throw Error("--method", e.what());
+    if (!method->empty()) {
+      const auto m = parse_enum<IcpMethod>(*method);
+      if (!m)
+        throw Error("--method", "must be " + enum_choices<IcpMethod>() + ", got '" + *method + "'");
+      c.registration.icp.method = *m;
     }
     const Iso3 T0 = init->empty() ? Iso3::Identity() : parse_init(*init);
     CloudReadResult src = read_cloud(*source), dst = read_cloud(*target);
@@ -61,7 +61,7 @@ void register_register(CLI::App& app) {
     nlohmann::json j;
     j["source"] = *source;
     j["target"] = *target;
-    j["method"] = s.method;
+    j["method"] = to_string(s.method);
     j["T_target_source"] = nlohmann::json::array();
     for (int row = 0; row < 4; ++row)
       j["T_target_source"].push_back({r.T_target_source(row, 0), r.T_target_source(row, 1),

@@ -20,7 +20,7 @@ nlohmann::json world_json(const World& w) {
       std::isfinite(w.floor_area_m2) ? nlohmann::json(w.floor_area_m2) : nlohmann::json();
   j["rooms"] = nlohmann::json::array();
   for (const auto& r : w.rooms)
-    j["rooms"].push_back({{"name", r.name}, {"type", r.type}, {"area_m2", r.area_m2()}});
+    j["rooms"].push_back({{"name", r.name}, {"type", to_string(r.type)}, {"area_m2", r.area_m2()}});
   j["doors"] = nlohmann::json::array();
   for (const auto& d : w.doors)
     j["doors"].push_back({{"center", {d.center.x(), d.center.y()}},
@@ -48,7 +48,7 @@ void print_info(const World& w) {
     std::printf("floor area  unknown (no rooms or plan)\n");
   std::printf("rooms       %zu\n", w.rooms.size());
   for (const auto& r : w.rooms)
-    std::printf("  %-12s %-5s %7.1f m2\n", r.name.c_str(), r.type.c_str(), r.area_m2());
+    std::printf("  %-12s %-5s %7.1f m2\n", r.name.c_str(), to_string(r.type), r.area_m2());
   std::printf("doors       %zu\n", w.doors.size());
   for (const auto& d : w.doors)
     std::printf("  at (%.2f, %.2f)  width %.2f m  %s\n", d.center.x(), d.center.y(), d.width_m,

@@ -21,7 +21,11 @@ Config make_config(const CommonOptions& o) {
   Config c = o.config_file.empty() ? Config{} : load_config(o.config_file);
   if (o.meters_per_pixel != 0.0) c.floorplan.meters_per_pixel = o.meters_per_pixel;
   if (o.unit_scale != 0.0) c.mesh.unit_scale = o.unit_scale;
-  if (!o.up_axis.empty()) c.mesh.up_axis = o.up_axis;
+  if (!o.up_axis.empty()) {
+    const auto axis = parse_enum<UpAxis>(o.up_axis);
+    if (!axis) throw Error("--up-axis", "must be z or y, got '" + o.up_axis + "'");
+    c.mesh.up_axis = *axis;
+  }
   for (const auto& p : o.model_paths) c.mesh.model_paths.push_back(p);
   c.validate();
   return c;

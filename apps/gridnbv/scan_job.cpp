@@ -14,8 +14,6 @@
 namespace gridnbv::cli {
 
 DepthImage run_scan_job(const ScanJob& job, const Config& c) {
-  if (job.frame != "world" && job.frame != "sensor")
-    throw Error("--frame", "must be world or sensor, got '" + job.frame + "'");
   const World w = load_world_for_cli(job.world, c);
   if (!job.pose && !w.start)
     throw Error(job.world, "the world has no start pose: give --pose x,y,yaw_deg");
@@ -27,7 +25,7 @@ DepthImage run_scan_job(const ScanJob& job, const Config& c) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!job.out.empty())
-    write_cloud(job.out, job.frame == "world" ? img.world_cloud() : img.cloud, job.format);
+    write_cloud(job.out, job.world_frame ? img.world_cloud() : img.cloud, job.encoding);
   if (!job.top_view.empty()) {
     TopView tv(w.bounds(), 0.03);
     tv.draw_world(w);

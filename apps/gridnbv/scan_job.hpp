@@ -5,6 +5,7 @@
 
 #include "gridnbv/config/config.hpp"
 #include "gridnbv/core/depth_image.hpp"
+#include "gridnbv/io/cloud_io.hpp"
 
 namespace gridnbv::cli {
 
@@ -12,10 +13,10 @@ struct ScanJob {
   std::string world = "builtin:lab";
   std::optional<Pose2> pose;  // default: the world's start
   std::uint64_t seed = 1;
-  std::string out;              // .ply or .pcd; empty: none
-  std::string format;           // see write_cloud
-  std::string frame = "world";  // world or sensor
-  std::string top_view;         // .png; empty: none
+  std::string out;                        // .ply or .pcd; empty: none
+  std::optional<CloudEncoding> encoding;  // none: the format's default (see write_cloud)
+  bool world_frame = true;                // the points in the world frame, else the sensor's
+  std::string top_view;                   // .png; empty: none
 };
 
 // Runs the job and prints one summary line; throws Error on bad input.

@@ -58,10 +58,11 @@ Suite load_suite(const std::string& path, const std::string& data_dir) {
     s.planners.clear();
     for (std::size_t i = 0; i < root["planners"].size(); ++i) {
       const std::string p = r.to_string(root["planners"][i], yamlu::Reader::index("planners", i));
-      if (p != "strand" && p != "frontier" && p != "volumetric")
+      const auto kind = parse_enum<PlannerKind>(p);
+      if (!kind)
         r.fail(yamlu::Reader::index("planners", i),
-               "'" + p + "' is no planner (strand, frontier, volumetric)");
-      s.planners.push_back(p);
+               "'" + p + "' is no planner (" + enum_choices<PlannerKind>() + ")");
+      s.planners.push_back(*kind);
     }
   }
   if (root["seeds"]) s.seeds = r.to_int(root["seeds"], "seeds");
@@ -189,11 +190,11 @@ std::string results_csv(const std::vector<RunRecord>& runs) {
   o << '\n';
   for (const auto& r : runs) {
     const CurveFigures f = curve_figures(r.summary);
-    o << csv_field(r.world) << ',' << r.planner << ',' << r.seed << ',' << r.status << ','
-      << csv_field(r.reason) << ',' << fmt(r.start.x, 8) << ',' << fmt(r.start.y, 8) << ','
-      << fmt(rad2deg(r.start.yaw), 6) << ',' << fmt(r.wall_s, 5) << ',' << opt(f.scans_to_90) << ','
-      << opt(f.scans_to_95) << ',' << opt(f.t90_s) << ',' << opt(f.t95_s) << ','
-      << opt(f.path_to_90_m) << ',' << opt(f.path_to_95_m);
+    o << csv_field(r.world) << ',' << to_string(r.planner) << ',' << r.seed << ','
+      << to_string(r.status) << ',' << csv_field(r.reason) << ',' << fmt(r.start.x, 8) << ','
+      << fmt(r.start.y, 8) << ',' << fmt(rad2deg(r.start.yaw), 6) << ',' << fmt(r.wall_s, 5) << ','
+      << opt(f.scans_to_90) << ',' << opt(f.scans_to_95) << ',' << opt(f.t90_s) << ','
+      << opt(f.t95_s) << ',' << opt(f.path_to_90_m) << ',' << opt(f.path_to_95_m);
     std::map<std::string, nlohmann::json> vals;
     for (auto& [k, v] : flatten_scalars(r.summary)) vals[k] = v;
     for (const auto& k : keys) o << ',' << (vals.count(k) ? csv_field(json_text(vals[k])) : "");
@@ -206,11 +207,12 @@ std::string curves_csv(const std::vector<RunRecord>& runs) {
   std::ostringstream o;
   o << "world,planner,seed,scan,time_s,path_m,floor,walls\n";
   for (const auto& r : runs) {
-    if (r.status != "ok" || !r.summary.contains("coverage_curve")) continue;
+    if (r.status != RunStatus::kOk || !r.summary.contains("coverage_curve")) continue;
     for (const auto& p : r.summary["coverage_curve"])
-      o << csv_field(r.world) << ',' << r.planner << ',' << r.seed << ',' << p.value("scan", 0)
-        << ',' << fmt(p.value("time_s", 0.0), 8) << ',' << fmt(p.value("path_m", 0.0), 8) << ','
-        << fmt(p.value("floor", 0.0), 6) << ',' << fmt(p.value("walls", 0.0), 6) << '\n';
+      o << csv_field(r.world) << ',' << to_string(r.planner) << ',' << r.seed << ','
+        << p.value("scan", 0) << ',' << fmt(p.value("time_s", 0.0), 8) << ','
+        << fmt(p.value("path_m", 0.0), 8) << ',' << fmt(p.value("floor", 0.0), 6) << ','
+        << fmt(p.value("walls", 0.0), 6) << '\n';
   }
   return o.str();
 }
@@ -255,20 +257,20 @@ std::optional<double> num(const nlohmann::json& s, const std::string& dotted) {
 
 }  // namespace
 
-std::string world_table_markdown(const std::string& world, const std::vector<std::string>& planners,
+std::string world_table_markdown(const std::string& world, const std::vector<PlannerKind>& planners,
                                  const std::vector<RunRecord>& runs) {
   // "Never reached" counts as infinitely late in the medians (a planner that stalls must not
   // look good by dropping its failures).
   auto reached = [](std::optional<double> CurveFigures::*m) {
     return [m](const RunRecord& r) -> std::optional<double> {
-      if (r.status != "ok") return std::nullopt;
+      if (r.status != RunStatus::kOk) return std::nullopt;
       const CurveFigures f = curve_figures(r.summary);
       return f.*m ? *(f.*m) : kInf;
     };
   };
   auto field = [](const std::string& key, double scale) {
     return [key, scale](const RunRecord& r) -> std::optional<double> {
-      if (r.status != "ok") return std::nullopt;
+      if (r.status != RunStatus::kOk) return std::nullopt;
       const auto v = num(r.summary, key);
       return v ? std::optional<double>(*v * scale) : std::nullopt;
     };
@@ -292,7 +294,7 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
   o << "Median [min, max] over the seeds; in brackets after it, the median's ratio to "
        "strand's.\n\n";
   o << "| figure |";
-  for (const auto& p : planners) o << ' ' << p << " |";
+  for (const auto p : planners) o << ' ' << to_string(p) << " |";
   o << "\n|---|";
   for (std::size_t i = 0; i < planners.size(); ++i) o << "---|";
   o << "\n| runs: ok / finished / all |";
@@ -301,8 +303,8 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
     for (const auto& r : runs)
       if (r.world == world && r.planner == p) {
         ++all;
-        ok += r.status == "ok";
-        fin += r.status == "ok" && r.summary.value("finished", false);
+        ok += r.status == RunStatus::kOk;
+        fin += r.status == RunStatus::kOk && r.summary.value("finished", false);
       }
     o << ' ' << ok << " / " << fin << " / " << all << " |";
   }
@@ -320,32 +322,32 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
         continue;
       }
       const double med = median(v);
-      if (p == "strand") strand_median[m.label] = med;
+      if (p == PlannerKind::kStrand) strand_median[m.label] = med;
       o << ' ' << cell(med, m.prec) << " [" << cell(*std::min_element(v.begin(), v.end()), m.prec)
         << ", " << cell(*std::max_element(v.begin(), v.end()), m.prec) << "]";
       const auto s = strand_median.find(m.label);
-      if (p != "strand" && s != strand_median.end() && std::isfinite(s->second) && s->second > 0 &&
-          std::isfinite(med))
+      if (p != PlannerKind::kStrand && s != strand_median.end() && std::isfinite(s->second) &&
+          s->second > 0 && std::isfinite(med))
         o << " (" << cell(med / s->second, 2) << "x)";
       o << " |";
     }
     o << '\n';
   }
   // The goals of issue 8, strand against frontier (and volumetric), medians.
-  auto med_of = [&](const std::string& planner, const Metric& m) {
+  auto med_of = [&](PlannerKind planner, const Metric& m) {
     std::vector<double> v;
     for (const auto& r : runs)
       if (r.world == world && r.planner == planner)
         if (const auto x = m.get(r)) v.push_back(*x);
     return median(v);
   };
-  auto has = [&](const char* p) {
+  auto has = [&](PlannerKind p) {
     return std::find(planners.begin(), planners.end(), p) != planners.end();
   };
-  if (has("strand") && has("frontier")) {
+  if (has(PlannerKind::kStrand) && has(PlannerKind::kFrontier)) {
     o << "\nGoals (strand's median against frontier's):\n\n";
     auto ratio_goal = [&](const Metric& m, double limit) {
-      const double a = med_of("strand", m), b = med_of("frontier", m);
+      const double a = med_of(PlannerKind::kStrand, m), b = med_of(PlannerKind::kFrontier, m);
       const bool known = std::isfinite(a) && std::isfinite(b) && b > 0;
       o << "- " << m.label << ": strand / frontier = "
         << (known ? cell(a / b, 2) : std::string(std::isinf(a) ? "never reached by strand" : "n/a"))
@@ -357,11 +359,13 @@ std::string world_table_markdown(const std::string& world, const std::vector<std
     };
     ratio_goal(metrics[1], 0.8);
     ratio_goal(metrics[2], 0.9);
-    const double ws = med_of("strand", metrics[5]), wf = med_of("frontier", metrics[5]);
+    const double ws = med_of(PlannerKind::kStrand, metrics[5]),
+                 wf = med_of(PlannerKind::kFrontier, metrics[5]);
     o << "- final wall coverage: strand " << cell(ws, 1) << " %, frontier " << cell(wf, 1)
       << " % (goal: strand >= frontier): " << (ws >= wf ? "met" : "NOT met") << "\n";
-    if (has("volumetric")) {
-      const double ps = med_of("strand", metrics[9]), pv = med_of("volumetric", metrics[9]);
+    if (has(PlannerKind::kVolumetric)) {
+      const double ps = med_of(PlannerKind::kStrand, metrics[9]),
+                   pv = med_of(PlannerKind::kVolumetric, metrics[9]);
       o << "- planning per decision: strand " << cell(ps, 1) << " ms, volumetric " << cell(pv, 1)
         << " ms (goal: below volumetric's): " << (ps < pv ? "met" : "NOT met") << "\n";
     }

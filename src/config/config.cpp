@@ -352,6 +352,16 @@ struct Loader {
       known.insert(key);
       if (n[key]) v = r.to_string(n[key], where + "." + key);
     }
+    template <class E>
+    requires std::is_enum_v<E>
+    void operator()(const char* key, E& v, const char*) {
+      known.insert(key);
+      if (!n[key]) return;
+      const std::string s = r.to_string(n[key], where + "." + key);
+      const auto parsed = parse_enum<E>(s);
+      if (!parsed) r.fail(where + "." + key, "must be " + enum_choices<E>() + ", got '" + s + "'");
+      v = *parsed;
+    }
     void operator()(const char* key, std::vector<std::string>& v, const char*) {
       known.insert(key);
       if (!n[key]) return;
@@ -385,6 +395,8 @@ struct Dumper {
         out << YAML::Flow << YAML::BeginSeq;
         for (const auto& p : v) out << YAML::Flow << YAML::BeginSeq << p[0] << p[1] << YAML::EndSeq;
         out << YAML::EndSeq;
+      } else if constexpr (std::is_enum_v<T>) {
+        out << enum_name(v);
       } else {
         out << v;
       }
@@ -433,7 +445,6 @@ void Config::validate() const {
   registration.validate();
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     bad("regions.floor_no_return_share", "must lie in [0, 1]");
-  if (mesh.up_axis != "z" && mesh.up_axis != "y") bad("mesh.up_axis", "must be z or y");
 }
 
 void follow_odometry(LocalizerSettings& l, const SimSettings& s) {

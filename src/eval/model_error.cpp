@@ -163,7 +163,8 @@ ModelErrorResult evaluate_model(const PointCloud& model, const World& world,
       if (per[j].empty()) continue;
       const bool room = j < world.rooms.size();
       r.regions.push_back({room ? world.rooms[j].name : "outside rooms",
-                           room ? world.rooms[j].type : "", error_stats(per[j], s.within_m)});
+                           room ? std::optional(world.rooms[j].type) : std::nullopt,
+                           error_stats(per[j], s.within_m)});
     }
   }
   return r;

@@ -37,8 +37,6 @@ const char* to_string(Mode m) {
 
 void ExplorerSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("explorer", m); };
-  if (planner != "strand" && planner != "frontier" && planner != "volumetric")
-    bad("planner must be strand, frontier or volumetric, got '" + planner + "'");
   if (fast_room_scan_images < 1 || fast_room_scan_images > 36)
     bad("fast_room_scan_images must lie in [1, 36]");
   if (!(intermediate_scan_m > 0)) bad("intermediate_scan_m must be > 0");
@@ -46,8 +44,6 @@ void ExplorerSettings::validate() const {
   if (stall_views < 1) bad("stall_views must be >= 1");
   if (finish_stall_views < stall_views) bad("finish_stall_views must be >= stall_views");
   if (!(min_gain_m2 >= 0) || !(min_quality >= 0)) bad("min_gain_m2 and min_quality must be >= 0");
-  if (pose_source != "ground_truth" && pose_source != "odometry" && pose_source != "registration")
-    bad("pose_source must be registration, odometry or ground_truth, got '" + pose_source + "'");
   if (!(registration_scan_m > 0)) bad("registration_scan_m must be > 0");
   if (!(look_back_drift_m >= 0)) bad("look_back_drift_m must be >= 0");
   if (!(door_clearance_m > 0)) bad("door_clearance_m must be > 0");
@@ -105,12 +101,12 @@ Explorer::Explorer(Robot& robot, const Config& config)
     : robot_(robot), c_(config), s_(config.explorer), grid_(config.grid) {
   s_.validate();
   c_.validate();
-  if (s_.pose_source == "ground_truth" && !robot_.ground_truth())
+  if (s_.pose_source == PoseSource::kGroundTruth && !robot_.ground_truth())
     throw Error("explorer",
                 "pose_source ground_truth needs a simulated robot; use registration on a real one");
-  if (s_.pose_source == "registration")
+  if (s_.pose_source == PoseSource::kRegistration)
     localizer_ = std::make_unique<ScanLocalizer>(c_.registration, robot_.T_base_sensor());
-  if (s_.planner == "volumetric")
+  if (s_.planner == PlannerKind::kVolumetric)
     volume_ = std::make_unique<VolumetricMap>(c_.volumetric, c_.grid.floor_z_m,
                                               robot_.T_base_sensor().translation().z());
 }
@@ -152,7 +148,7 @@ void Explorer::rebuild_grid() {
 }
 
 Pose2 Explorer::estimate() const {
-  return s_.pose_source == "ground_truth" ? *robot_.ground_truth() : robot_.odometry();
+  return s_.pose_source == PoseSource::kGroundTruth ? *robot_.ground_truth() : robot_.odometry();
 }
 
 void Explorer::event(Mode mode, const std::string& type, const std::string& detail) {
@@ -291,7 +287,7 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
                                 std::to_string((waypoints.front() - here).norm()) +
                                 " m from the robot (planned from a stale pose)");
   std::vector<Vec2> leg = {waypoints.empty() ? here : waypoints.front()};
-  const bool localised = s_.pose_source == "ground_truth";
+  const bool localised = s_.pose_source == PoseSource::kGroundTruth;
   auto follow = [&](const std::vector<Vec2>& pts, double yaw) {
     const MoveResult m = robot_.follow(pts, yaw);
     r_.path_length_m += m.distance_m;
@@ -349,11 +345,12 @@ void Explorer::fast_room_scan(bool first_taken, const std::function<void(const S
   const int n = s_.fast_room_scan_images;
   const double yaw0 = estimate().yaw;
   if (!first_taken) last_no_return_.clear();
-  r_.regions.push_back({"room", {estimate().x, estimate().y}, 0.0, first_taken ? 1 : 0});
+  r_.regions.push_back({RegionType::kRoom, {estimate().x, estimate().y}, 0.0, first_taken ? 1 : 0});
   for (int k = first_taken ? 1 : 0; k < n; ++k) {
     if (k > 0) {
       robot_.turn_to(wrap_angle(yaw0 + 2 * std::numbers::pi * k / n));
-      if (s_.pose_source == "ground_truth") robot_.set_pose_estimate(*robot_.ground_truth());
+      if (s_.pose_source == PoseSource::kGroundTruth)
+        robot_.set_pose_estimate(*robot_.ground_truth());
     }
     scan(Mode::kFastRoomScan, nullptr, cb);
   }
@@ -364,7 +361,7 @@ void Explorer::fast_room_scan(bool first_taken, const std::function<void(const S
     share += last_no_return_[i];
   share /= std::max<std::size_t>(1, m);
   region_ = share > c_.regions.floor_no_return_share ? RegionType::kFloor : RegionType::kRoom;
-  r_.regions.back().type = to_string(region_);
+  r_.regions.back().type = region_;
   r_.regions.back().no_return_share = share;
   event(
       Mode::kFastRoomScan, "region",
@@ -502,9 +499,9 @@ void Explorer::explain_leftovers() {
     o << "frontier at " << fmt_xy(c.sum / static_cast<double>(c.cells)) << ", " << c.cells * cell2
       << " m2";
     const char* why_left =
-        s_.planner == "frontier"
+        s_.planner == PlannerKind::kFrontier
             ? "reachable, but blacklisted (its images added little) or below min_frontier_size_m"
-        : s_.planner == "volumetric"
+        : s_.planner == PlannerKind::kVolumetric
             ? "reachable, but no sampled view saw min_gain_voxels unknown voxels"
             : "reachable, but no view from there rates above min_quality";
     r_.leftovers.push_back({o.str(), c.reachable ? why_left
@@ -597,7 +594,7 @@ void Explorer::run_strand(const std::function<void(const StepView&)>& cb) {
         for (const auto& rec : r_.regions)
           if (const auto sc = grid_.cell_of(rec.spot);
               sc && regions.at(sc->x(), sc->y()) == regions.at(t->x(), t->y()))
-            region_ = rec.type == "floor" ? RegionType::kFloor : RegionType::kRoom;
+            region_ = rec.type;
       event(mode, "decision", "back to an unfinished region");
     }
     const ViewCandidate& v = d.rating.ranked.front();
@@ -720,9 +717,9 @@ void Explorer::run_volumetric(const std::function<void(const StepView&)>& cb) {
 MissionResult Explorer::run(const std::function<void(const StepView&)>& cb) {
   const auto t0 = std::chrono::steady_clock::now();
   scan(Mode::kMakeFirstScan, nullptr, cb);
-  if (s_.planner == "frontier")
+  if (s_.planner == PlannerKind::kFrontier)
     run_frontier(cb);
-  else if (s_.planner == "volumetric")
+  else if (s_.planner == PlannerKind::kVolumetric)
     run_volumetric(cb);
   else
     run_strand(cb);

@@ -6,8 +6,6 @@
 
 namespace gridnbv {
 
-const char* to_string(RegionType t) { return t == RegionType::kFloor ? "floor" : "room"; }
-
 RegionTypeResult classify_region_type(std::span<const DepthImage> images,
                                       const RegionTypeSettings& s) {
   RegionTypeResult r;

@@ -368,21 +368,21 @@ CloudReadResult read_cloud(const std::string& path) {
   throw Error(path, "unknown point cloud format (use .ply or .pcd)");
 }
 
-void write_cloud(const std::string& path, const PointCloud& c, const std::string& format) {
+void write_cloud(const std::string& path, const PointCloud& c,
+                 std::optional<CloudEncoding> encoding) {
   const std::string ext = std::filesystem::path(path).extension().string();
+  using E = CloudEncoding;
   if (ext == ".ply" || ext == ".PLY") {
-    if (format.empty() || format == "binary")
-      return write_ply(path, c, PlyFormat::kBinaryLittleEndian);
-    if (format == "ascii") return write_ply(path, c, PlyFormat::kAscii);
-    throw Error(path, "PLY format must be ascii or binary, got '" + format + "'");
+    if (encoding == E::kBinaryCompressed)
+      throw Error(path, "PLY format must be ascii or binary, got 'binary_compressed'");
+    return write_ply(path, c,
+                     encoding == E::kAscii ? PlyFormat::kAscii : PlyFormat::kBinaryLittleEndian);
   }
   if (ext == ".pcd" || ext == ".PCD") {
-    if (format.empty() || format == "binary_compressed")
-      return write_pcd(path, c, PcdFormat::kBinaryCompressed);
-    if (format == "binary") return write_pcd(path, c, PcdFormat::kBinary);
-    if (format == "ascii") return write_pcd(path, c, PcdFormat::kAscii);
-    throw Error(path,
-                "PCD format must be ascii, binary or binary_compressed, got '" + format + "'");
+    const PcdFormat f = encoding == E::kAscii    ? PcdFormat::kAscii
+                        : encoding == E::kBinary ? PcdFormat::kBinary
+                                                 : PcdFormat::kBinaryCompressed;
+    return write_pcd(path, c, f);
   }
   throw Error(path, "unknown point cloud format (use .ply or .pcd)");
 }

@@ -15,10 +15,6 @@ void IcpSettings::validate() const {
   auto bad = [](const std::string& k, const std::string& w) {
     throw Error("config", "registration." + k + ": " + w);
   };
-  if (method != "point_to_plane" && method != "point_to_point")
-    bad("method", "must be point_to_plane or point_to_point");
-  if (association != "projective" && association != "nearest" && association != "refine_projective")
-    bad("association", "must be nearest, projective or refine_projective");
   if (!(target_resolution_m >= 0.005 && target_resolution_m <= 2))
     bad("target_resolution_m", "must lie in [0.005, 2]");
   if (!(source_resolution_m >= 0.005 && source_resolution_m <= 2))
@@ -603,13 +599,14 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
                 std::to_string(target.points().size()) + ")";
     return r;
   }
-  const bool plane = s.method == "point_to_plane";
-  const bool projective = s.association == "projective" && target.projective();
+  const bool plane = s.method == IcpMethod::kPointToPlane;
+  const bool projective = s.association == IcpAssociation::kProjective && target.projective();
   // refine_projective: the k-d tree while the threshold shrinks and until an update at its floor
   // is small (forgiving of the guess), then the image grid, where the pose is close and most of
   // the searches are. Switching at the floor alone left a start 10 deg off stuck 0.44 deg from
   // the truth with a third of the sample matched (the grid's rotational basin is narrower).
-  const bool refine_projective = s.association == "refine_projective" && target.projective();
+  const bool refine_projective =
+      s.association == IcpAssociation::kRefineProjective && target.projective();
   bool fine = false;  // an update at the floor was small: the whole sample (and refine_projective's
                       // grid) from now on
   // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.

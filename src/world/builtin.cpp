@@ -23,16 +23,18 @@ WorldSpec clinic_spec() {
     wall({{10.0 * i, -depth}, {10.0 * i, 0}});
     wall({{10.0 * i, cw}, {10.0 * i, cw + depth}});
   }
-  s.rooms.push_back({"corridor", "floor", {{0, 0}, {len, 0}, {len, cw}, {0, cw}}});
+  s.rooms.push_back({"corridor", RegionType::kFloor, {{0, 0}, {len, 0}, {len, cw}, {0, cw}}});
   for (int i = 0; i < 5; ++i) {
     const double x0 = 10.0 * i, x1 = x0 + 10.0;
     const double door_x = x0 + (i % 2 == 0 ? 2.0 : 8.0);
     s.doors.push_back({{door_x, cw}, 1.1, 2.1});
     s.doors.push_back({{door_x, 0.0}, 1.1, 2.1});
     const std::string n = std::to_string(i + 1);
+    s.rooms.push_back({"north " + n,
+                       RegionType::kRoom,
+                       {{x0, cw}, {x1, cw}, {x1, cw + depth}, {x0, cw + depth}}});
     s.rooms.push_back(
-        {"north " + n, "room", {{x0, cw}, {x1, cw}, {x1, cw + depth}, {x0, cw + depth}}});
-    s.rooms.push_back({"south " + n, "room", {{x0, -depth}, {x1, -depth}, {x1, 0}, {x0, 0}}});
+        {"south " + n, RegionType::kRoom, {{x0, -depth}, {x1, -depth}, {x1, 0}, {x0, 0}}});
     // Two beds against the outer wall, a cupboard beside the door, and a wall cabinet above the
     // robot's height (an overhang).
     for (double bx : {x0 + 3.0, x0 + 6.5}) {

@@ -13,8 +13,6 @@ namespace gridnbv {
 TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) {
   if (!(s.unit_scale > 0) || !std::isfinite(s.unit_scale))
     throw Error(path, "unit_scale must be > 0");
-  if (s.up_axis != "z" && s.up_axis != "y")
-    throw Error(path, "up_axis must be 'z' or 'y', got '" + s.up_axis + "'");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
   Assimp::Importer importer;
@@ -28,7 +26,7 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
     throw Error(path, std::string("cannot read mesh: ") + importer.GetErrorString());
   TriangleMesh mesh;
   Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
-  if (s.up_axis == "y") axes << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // (x, y, z) -> (x, -z, y)
+  if (s.up_axis == UpAxis::kY) axes << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // (x, y, z) -> (x, -z, y)
   const float k = static_cast<float>(s.unit_scale);
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];

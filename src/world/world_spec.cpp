@@ -147,9 +147,10 @@ WorldSpec parse_world_spec(const std::string& text, const std::string& source) {
       r.check_keys(rooms[i], {"name", "type", "polygon"}, w);
       Room room;
       room.name = r.get_string(rooms[i], "name", w, "room " + std::to_string(i));
-      room.type = r.get_string(rooms[i], "type", w, "room");
-      if (room.type != "room" && room.type != "floor")
-        r.fail(w + ".type", "must be 'room' or 'floor', got '" + room.type + "'");
+      const std::string type = r.get_string(rooms[i], "type", w, "room");
+      const auto parsed = parse_enum<RegionType>(type);
+      if (!parsed) r.fail(w + ".type", "must be 'room' or 'floor', got '" + type + "'");
+      room.type = *parsed;
       room.polygon = parse_polygon(r, rooms[i], w);
       spec.rooms.push_back(room);
     }

@@ -35,7 +35,7 @@ worlds:
 )");
   const Suite s = load_suite(tmp.file("s.yaml"), tmp.path().string());
   EXPECT_EQ(s.name, "small");
-  EXPECT_EQ(s.planners, (std::vector<std::string>{"strand", "frontier"}));
+  EXPECT_EQ(s.planners, (std::vector<PlannerKind>{PlannerKind::kStrand, PlannerKind::kFrontier}));
   EXPECT_EQ(s.seeds, 3);
   ASSERT_EQ(s.worlds.size(), 2u);
   EXPECT_TRUE(s.worlds[0].available);
@@ -99,15 +99,17 @@ TEST(Suite, FiguresFromTheCoverageCurve) {
 
 TEST(Suite, EveryRunIsARowAndTheTableComparesToStrand) {
   std::vector<RunRecord> runs;
-  for (const char* p : {"strand", "frontier"}) {
+  for (const PlannerKind p : {PlannerKind::kStrand, PlannerKind::kFrontier}) {
     RunRecord r;
-    r.world = "w", r.planner = p, r.seed = 1, r.status = "ok", r.summary = summary_with_curve();
-    if (std::string(p) == "frontier")
+    r.world = "w", r.planner = p, r.seed = 1, r.status = RunStatus::kOk;
+    r.summary = summary_with_curve();
+    if (p == PlannerKind::kFrontier)
       r.summary["coverage_curve"][3]["scan"] = 8, r.summary["scans"] = 8;
     runs.push_back(r);
   }
   RunRecord failed;
-  failed.world = "w", failed.planner = "frontier", failed.seed = 2, failed.status = "failed",
+  failed.world = "w", failed.planner = PlannerKind::kFrontier, failed.seed = 2,
+  failed.status = RunStatus::kFailed;
   failed.reason = "gridnbv: error: x, y";
   runs.push_back(failed);
   const std::string csv = results_csv(runs);
@@ -115,7 +117,8 @@ TEST(Suite, EveryRunIsARowAndTheTableComparesToStrand) {
   EXPECT_NE(csv.find("scans_to_95"), std::string::npos);
   EXPECT_NE(csv.find("planning.per_decision_ms"), std::string::npos);
   EXPECT_NE(csv.find("\"gridnbv: error: x, y\""), std::string::npos);  // quoted: it holds a comma
-  const std::string md = world_table_markdown("w", {"strand", "frontier"}, runs);
+  const std::string md =
+      world_table_markdown("w", {PlannerKind::kStrand, PlannerKind::kFrontier}, runs);
   EXPECT_NE(md.find("| runs: ok / finished / all | 1 / 1 / 1 | 1 / 1 / 2 |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("| scans to 95 % floor | 4 [4, 4] | 8 [8, 8] (2.00x) |"), std::string::npos)

@@ -66,7 +66,15 @@ TEST(Config, UnknownKeysAndBadValuesAreErrors) {
   fails_with("scanner:\n  max_range_m: -1\n", "max_range_m");
   fails_with("scanner:\n  max_range_m: .nan\n", "finite");
   fails_with("floorplan:\n  door_min_width_m: 2\n", "door_min_width_m");
-  fails_with("mesh:\n  up_axis: w\n", "up_axis");
+  fails_with("mesh:\n  up_axis: w\n", "mesh.up_axis: must be z or y, got 'w'");
+  fails_with("registration:\n  method: magic\n",
+             "registration.method: must be point_to_plane or point_to_point");
+  fails_with("registration:\n  association: telepathic\n",
+             "registration.association: must be nearest, projective or refine_projective");
+  fails_with("explorer:\n  pose_source: gps\n",
+             "explorer.pose_source: must be registration, odometry or ground_truth, got 'gps'");
+  fails_with("explorer:\n  planner: astar\n",
+             "explorer.planner: must be strand, frontier or volumetric, got 'astar'");
   fails_with("scanner: [1, 2]\n", "expected a mapping");
   fails_with("scanner: {\n", "YAML syntax error");
 }

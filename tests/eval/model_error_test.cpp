@@ -141,7 +141,7 @@ TEST(ModelError, LargeModelsMergeSlabBySlab) {
 
 TEST(ModelError, PerRegionFigures) {
   World w = box_world();
-  w.rooms.push_back({"east", "room", {{0.5, -2}, {3, -2}, {3, 2}, {0.5, 2}}});
+  w.rooms.push_back({"east", RegionType::kRoom, {{0.5, -2}, {3, -2}, {3, 2}, {0.5, 2}}});
   PointCloud c = face_points(0.02f);
   c.points.emplace_back(-1.1f, 0.0f, 0.0f);  // west of the box: outside every room
   const SurfaceDistance sd(w.mesh);

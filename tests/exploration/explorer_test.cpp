@@ -29,7 +29,7 @@ struct Mission {
 // two rooms explored, the poses within centimetres, the rings closed.
 TEST(Explorer, RegistrationKeepsThePosesOnNoisyOdometry) {
   Config c;
-  c.explorer.pose_source = "registration";
+  c.explorer.pose_source = PoseSource::kRegistration;
   c.sim.odom_distance_sigma = 0.05;
   c.sim.odom_yaw_drift_deg_per_m = 2.0;
   follow_odometry(c.registration, c.sim);  // the localiser's model is the robot's
@@ -56,7 +56,7 @@ TEST(Explorer, LookBackImageIsTakenOnTheSpotTurnedAround) {
   std::vector<double> ate;  // with views back, without
   for (const double drift : {1e-6, 0.0}) {
     Config c;
-    c.explorer.pose_source = "registration";
+    c.explorer.pose_source = PoseSource::kRegistration;
     c.explorer.look_back_drift_m =
         drift;  // 1e-6: after every image a registration did not fix whole
     c.sim.odom_distance_sigma = 0.05;
@@ -121,8 +121,8 @@ TEST(Explorer, TwoRoomsEndToEnd) {
   EXPECT_NE(std::find(modes.begin(), modes.end(), "FindNewRoom"), modes.end());
   EXPECT_EQ(r.modes.back().mode, "Finished");
   ASSERT_EQ(r.regions.size(), 2u);
-  EXPECT_EQ(r.regions[0].type, "room");
-  EXPECT_EQ(r.regions[1].type, "room");
+  EXPECT_EQ(r.regions[0].type, RegionType::kRoom);
+  EXPECT_EQ(r.regions[1].type, RegionType::kRoom);
   EXPECT_GT(r.regions[1].spot.x(), 4.0);  // the second ring is in the second room
   for (const auto& reg : r.regions) {     // 4 m x 4 m rooms less their walls
     EXPECT_GT(reg.area_m2, 10.0);
@@ -210,7 +210,7 @@ class RealishRobot : public SimulatedRobot {
 
 TEST(Explorer, ARobotWithoutGroundTruthRunsOnRegistrationOrOdometry) {
   Mission m(two_rooms());
-  ASSERT_EQ(m.c.explorer.pose_source, "registration");  // the default
+  ASSERT_EQ(m.c.explorer.pose_source, PoseSource::kRegistration);  // the default
   Config c = m.c;
   c.explorer.max_steps = 6;
   {
@@ -221,13 +221,11 @@ TEST(Explorer, ARobotWithoutGroundTruthRunsOnRegistrationOrOdometry) {
     EXPECT_TRUE(r.truth.empty());
   }
   RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-  c.explorer.pose_source = "ground_truth";
+  c.explorer.pose_source = PoseSource::kGroundTruth;
   EXPECT_THROW(Explorer(robot, c), Error);
-  c.explorer.pose_source = "odometry";
+  c.explorer.pose_source = PoseSource::kOdometry;
   const MissionResult r = Explorer(robot, c).run();
   EXPECT_GT(r.scans, 4);
-  c.explorer.pose_source = "gps";
-  EXPECT_THROW(Explorer(robot, c), Error);
 }
 
 TEST(Explorer, BuiltinLabMeetsTheGoals) {
@@ -241,7 +239,7 @@ TEST(Explorer, BuiltinLabMeetsTheGoals) {
   EXPECT_GE(cov.floor_coverage(ex.grid()), 0.95);
   EXPECT_GE(cov.wall_coverage(), 0.90);
   int rooms = 0, floors = 0;
-  for (const auto& reg : r.regions) (reg.type == "floor" ? floors : rooms)++;
+  for (const auto& reg : r.regions) (reg.type == RegionType::kFloor ? floors : rooms)++;
   EXPECT_EQ(rooms, 3);
   EXPECT_EQ(floors, 1);
 }
@@ -295,7 +293,7 @@ namespace gridnbv {
 namespace {
 
 // Issue 8: the baselines share the robot, the scanner and the stop rules, and explore the rooms.
-void baseline_explores_two_rooms(const std::string& planner, Mode mode) {
+void baseline_explores_two_rooms(PlannerKind planner, Mode mode) {
   Config c;
   c.explorer.planner = planner;
   Mission m(two_rooms(), c);
@@ -304,29 +302,23 @@ void baseline_explores_two_rooms(const std::string& planner, Mode mode) {
   Explorer ex(robot, m.c);
   int scans_in_mode = 0;
   const MissionResult r = ex.run([&](const StepView& v) { scans_in_mode += v.mode == mode; });
-  EXPECT_TRUE(r.finished) << planner << ": " << r.finish_reason;
+  EXPECT_TRUE(r.finished) << to_string(planner) << ": " << r.finish_reason;
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.modes.front().mode, "MakeFirstScan");
   EXPECT_EQ(scans_in_mode, r.scans - 1);  // every image after the first is the planner's
-  EXPECT_GE(cov.floor_coverage(ex.grid()), 0.9) << planner;
+  EXPECT_GE(cov.floor_coverage(ex.grid()), 0.9) << to_string(planner);
   EXPECT_GT(r.decisions, 0);
   EXPECT_GT(r.planning_s, 0.0);
   bool crossed = false;  // the second room was visited
   for (const auto& p : r.trajectory) crossed = crossed || p.x > 4.2;
-  EXPECT_TRUE(crossed) << planner;
+  EXPECT_TRUE(crossed) << to_string(planner);
 }
 
 TEST(Explorer, FrontierBaselineExploresTheTwoRooms) {
-  baseline_explores_two_rooms("frontier", Mode::kFrontier);
+  baseline_explores_two_rooms(PlannerKind::kFrontier, Mode::kFrontier);
 }
 TEST(Explorer, VolumetricBaselineExploresTheTwoRooms) {
-  baseline_explores_two_rooms("volumetric", Mode::kVolumetric);
-}
-
-TEST(Explorer, UnknownPlannerIsAnError) {
-  Config c;
-  c.explorer.planner = "random";
-  EXPECT_THROW(c.validate(), Error);
+  baseline_explores_two_rooms(PlannerKind::kVolumetric, Mode::kVolumetric);
 }
 
 }  // namespace

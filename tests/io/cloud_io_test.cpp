@@ -41,15 +41,15 @@ TEST(CloudIo, RoundTripsEveryFormatWithAllFields) {
   test::TempDir tmp;
   const PointCloud c = lab_scan();
   ASSERT_GT(c.size() - c.count_returns(), 0u);  // no-returns are kept
-  for (const auto& [file, fmt] :
-       std::vector<std::pair<std::string, std::string>>{{"a.ply", "ascii"},
-                                                        {"b.ply", "binary"},
-                                                        {"c.pcd", "ascii"},
-                                                        {"d.pcd", "binary"},
-                                                        {"e.pcd", "binary_compressed"}}) {
+  for (const auto& [file, fmt] : std::vector<std::pair<std::string, CloudEncoding>>{
+           {"a.ply", CloudEncoding::kAscii},
+           {"b.ply", CloudEncoding::kBinary},
+           {"c.pcd", CloudEncoding::kAscii},
+           {"d.pcd", CloudEncoding::kBinary},
+           {"e.pcd", CloudEncoding::kBinaryCompressed}}) {
     write_cloud(tmp.file(file), c, fmt);
     const CloudReadResult r = read_cloud(tmp.file(file));
-    expect_equal(c, r.cloud, fmt == "ascii" ? 1e-5f : 0.0f);
+    expect_equal(c, r.cloud, fmt == CloudEncoding::kAscii ? 1e-5f : 0.0f);
     EXPECT_TRUE(r.ignored_fields.empty()) << file;
   }
   // Compression pays on a depth image.

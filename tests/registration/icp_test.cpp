@@ -14,7 +14,8 @@ namespace gridnbv {
 namespace {
 
 TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
-  for (const char* association : {"projective", "nearest", "refine_projective"})
+  for (const IcpAssociation association :
+       {IcpAssociation::kProjective, IcpAssociation::kNearest, IcpAssociation::kRefineProjective})
     for (auto [dist, yaw] : {std::pair{0.3, 10.0}, std::pair{0.5, -5.0}, std::pair{0.1, 20.0}}) {
       const bench::IcpPair p = bench::make_lab_pair(dist, yaw);
       IcpSettings s;
@@ -22,11 +23,11 @@ TEST(Icp, RecoversKnownTransformsOfSimulatedPairs) {
       const ScanFeatures src(p.source, s), dst(p.target, s);
       ASSERT_TRUE(dst.projective());  // a simulated RoSi image: its geometry is recovered
       const IcpResult r = register_scans(src, dst, Iso3::Identity(), s);
-      ASSERT_TRUE(r.accepted) << association << ", " << dist << " m, " << yaw
+      ASSERT_TRUE(r.accepted) << to_string(association) << ", " << dist << " m, " << yaw
                               << " deg: " << r.failure;
       const auto [t, a] = bench::pose_error(r.T_target_source, p.T_target_source);
-      EXPECT_LT(t, 0.005) << association << ", " << dist << " m, " << yaw << " deg";
-      EXPECT_LT(a, 0.1) << association << ", " << dist << " m, " << yaw << " deg";
+      EXPECT_LT(t, 0.005) << to_string(association) << ", " << dist << " m, " << yaw << " deg";
+      EXPECT_LT(a, 0.1) << to_string(association) << ", " << dist << " m, " << yaw << " deg";
       EXPECT_GT(r.overlap, 0.5);
       EXPECT_GT(r.information.trace(), 0.0);
     }
@@ -366,13 +367,7 @@ TEST(Localizer, RegistrationsVoteOnTheNewImagesPose) {
 
 TEST(Icp, BadSettingsAreErrors) {
   IcpSettings s;
-  s.method = "magic";
-  EXPECT_THROW(s.validate(), Error);
-  s = {};
   s.min_correspondence_m = 2.0;
-  EXPECT_THROW(s.validate(), Error);
-  s = {};
-  s.association = "telepathic";
   EXPECT_THROW(s.validate(), Error);
   s = {};
   s.back_face_margin = -0.1;

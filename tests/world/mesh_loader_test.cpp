@@ -26,7 +26,7 @@ TEST(MeshLoader, ObjWithUnitScaleAndUpAxis) {
   EXPECT_NEAR(load_mesh_file(tmp.file("cube.obj"), s).bounds().max.z(), 1.5, 1e-6);
   // y-up: the file's y (2 m) becomes the height, its z becomes -y.
   s.unit_scale = 1.0;
-  s.up_axis = "y";
+  s.up_axis = UpAxis::kY;
   m = load_mesh_file(tmp.file("cube.obj"), s);
   EXPECT_NEAR(m.bounds().max.z(), 2.0, 1e-6);
   EXPECT_NEAR(m.bounds().min.y(), -3.0, 1e-6);
@@ -58,10 +58,6 @@ TEST(MeshLoader, BadFilesGiveErrors) {
   EXPECT_THROW(load_world(tmp.file("bad.ply")), Error);
   test::write_text(tmp.file("empty.obj"), "# nothing\n");
   EXPECT_THROW(load_world(tmp.file("empty.obj")), Error);
-  MeshLoadSettings s;
-  s.up_axis = "x";
-  test::write_text(tmp.file("cube.obj"), kCubeObj);
-  EXPECT_THROW(load_mesh_file(tmp.file("cube.obj"), s), Error);
 }
 
 TEST(SdfLoader, BoxesCylindersNestedModelsAndIncludes) {

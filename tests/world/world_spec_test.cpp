@@ -135,12 +135,12 @@ TEST(BuiltinWorlds, LabMatchesThePaper) {
   const World w = load_world("builtin:lab");
   EXPECT_NEAR(w.floor_area_m2, 170.0, 1.0);
   int rooms = 0, floors = 0;
-  for (const auto& r : w.rooms) (r.type == "floor" ? floors : rooms)++;
+  for (const auto& r : w.rooms) (r.type == RegionType::kFloor ? floors : rooms)++;
   EXPECT_EQ(rooms, 3);
   EXPECT_EQ(floors, 1);
   const Room* corridor = w.room_at({10, 1});
   ASSERT_NE(corridor, nullptr);
-  EXPECT_EQ(corridor->type, "floor");
+  EXPECT_EQ(corridor->type, RegionType::kFloor);
   ASSERT_EQ(w.doors.size(), 3u);
   for (const auto& d : w.doors) {
     EXPECT_NEAR(d.width_m, 0.9, 1e-9);
@@ -164,11 +164,11 @@ TEST(BuiltinWorlds, ClinicIsAHospitalFloor) {
   const World w = load_world("builtin:clinic");
   EXPECT_GE(w.floor_area_m2, 600.0);
   int rooms = 0;
-  for (const auto& r : w.rooms) rooms += r.type == "room";
+  for (const auto& r : w.rooms) rooms += r.type == RegionType::kRoom;
   EXPECT_GE(rooms, 8);
   EXPECT_GE(w.doors.size(), 8u);
   ASSERT_TRUE(w.start);
-  EXPECT_EQ(w.room_at({w.start->x, w.start->y})->type, "floor");
+  EXPECT_EQ(w.room_at({w.start->x, w.start->y})->type, RegionType::kFloor);
   EXPECT_THROW(load_world("builtin:castle"), Error);
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gridnbv/core/types.hpp"
+#include "gridnbv/planning/planner.hpp"
 
 namespace gridnbv {
 
@@ -22,7 +23,8 @@ struct SuiteWorld {
 
 struct Suite {
   std::string name;
-  std::vector<std::string> planners{"strand", "frontier", "volumetric"};
+  std::vector<PlannerKind> planners{PlannerKind::kStrand, PlannerKind::kFrontier,
+                                    PlannerKind::kVolumetric};
   int seeds = 5;
   double timeout_s = 1800.0;
   std::vector<SuiteWorld> worlds;
@@ -31,12 +33,22 @@ struct Suite {
 // Reads a suite file; errors name the file and the key. `data_dir` resolves "data:" worlds.
 Suite load_suite(const std::string& path, const std::string& data_dir);
 
-// One run's outcome: status ok (the mission ran; it may still have ended early, see the summary's
+// One run's outcome: ok (the mission ran; it may still have ended early, see the summary's
 // finished and finish_reason), failed (the process failed: reason holds its error) or timeout.
+enum class RunStatus { kOk, kFailed, kTimeout };
+inline std::span<const EnumName<RunStatus>> names_of(RunStatus) {
+  static constexpr EnumName<RunStatus> kNames[] = {
+      {RunStatus::kOk, "ok"}, {RunStatus::kFailed, "failed"}, {RunStatus::kTimeout, "timeout"}};
+  return kNames;
+}
+inline const char* to_string(RunStatus s) { return enum_name(s); }
+
 struct RunRecord {
-  std::string world, planner;
+  std::string world;
+  PlannerKind planner = PlannerKind::kStrand;
   int seed = 0;
-  std::string status, reason;
+  RunStatus status = RunStatus::kFailed;
+  std::string reason;
   Pose2 start;
   double wall_s = 0.0;
   nlohmann::json summary;  // null unless ok
@@ -57,7 +69,7 @@ std::vector<std::pair<std::string, nlohmann::json>> flatten_scalars(const nlohma
 std::string results_csv(const std::vector<RunRecord>& runs);
 // A Markdown table for one world: per planner, median and [min, max] of each figure over the
 // seeds, and its ratio to strand's median.
-std::string world_table_markdown(const std::string& world, const std::vector<std::string>& planners,
+std::string world_table_markdown(const std::string& world, const std::vector<PlannerKind>& planners,
                                  const std::vector<RunRecord>& runs);
 // The coverage curves of every ok run, one row per depth image (for the plots).
 std::string curves_csv(const std::vector<RunRecord>& runs);

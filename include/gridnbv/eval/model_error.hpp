@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,8 @@ struct ErrorStats {
 ErrorStats error_stats(const std::vector<float>& signed_m, double within_m);
 
 struct RegionError {
-  std::string name;  // a ground-truth room, or "outside rooms"
-  std::string type;
+  std::string name;                // a ground-truth room, or "outside rooms"
+  std::optional<RegionType> type;  // none outside rooms
   ErrorStats stats;
 };
 

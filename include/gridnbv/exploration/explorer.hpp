@@ -34,7 +34,7 @@ struct MissionEvent {
 };
 
 struct RegionRecord {
-  std::string type;  // room or floor
+  RegionType type = RegionType::kRoom;
   Vec2 spot = Vec2::Zero();
   double no_return_share = 0.0;
   int scans = 0;

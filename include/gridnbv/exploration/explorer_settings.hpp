@@ -1,12 +1,27 @@
 #pragma once
-#include <string>
+#include <span>
+
+#include "gridnbv/core/enum_names.hpp"
+#include "gridnbv/planning/planner.hpp"
 
 namespace gridnbv {
 
+// Where the depth images' poses come from: registration (ICP and a pose graph, Sec. I; the only
+// source a real robot has), odometry alone, or the simulator's ground truth (exploration without
+// localisation error, docs/registration.md).
+enum class PoseSource { kRegistration, kOdometry, kGroundTruth };
+
+inline std::span<const EnumName<PoseSource>> names_of(PoseSource) {
+  static constexpr EnumName<PoseSource> kNames[] = {{PoseSource::kRegistration, "registration"},
+                                                    {PoseSource::kOdometry, "odometry"},
+                                                    {PoseSource::kGroundTruth, "ground_truth"}};
+  return kNames;
+}
+inline const char* to_string(PoseSource p) { return enum_name(p); }
+
 struct ExplorerSettings {
-  std::string planner = "strand";    // strand (the paper's, Sec. III-IV), or the baselines
-                                     // frontier (explore_lite) and volumetric (nbvplanner), issue 8
-  int fast_room_scan_images = 4;     // n images 360/n apart (Sec. IV)
+  PlannerKind planner = PlannerKind::kStrand;  // the paper's (Sec. III-IV) or a baseline
+  int fast_room_scan_images = 4;               // n images 360/n apart (Sec. IV)
   double intermediate_scan_m = 8.0;  // a longer drive is cut by a scan on the way (relocalisation)
   int max_steps = 400;               // every mission ends
   int stall_views = 4;  // views in a row adding less than min_gain_m2: the region is done
@@ -14,10 +29,7 @@ struct ExplorerSettings {
   int finish_stall_views = 12;  // depth images in a row adding less than min_gain_m2, in any
                                 // region: with no new room left, the mission is done
   double min_quality = 5.0;     // views rated lower are not worth the drive
-  std::string pose_source = "registration";  // registration (ICP + pose graph, Sec. I; the only
-                                             // one a real robot has), odometry, or ground_truth
-                                             // (simulation only: exploration without localisation
-                                             // error, docs/registration.md)
+  PoseSource pose_source = PoseSource::kRegistration;
   double registration_scan_m = 1.0;  // with registration: a longer drive is cut by a scan (the
                                      // odometry drifts between scans)
   double look_back_drift_m = 0.04;   // with registration: an image whose position rests on

@@ -4,14 +4,13 @@
 #include <vector>
 
 #include "gridnbv/core/depth_image.hpp"
+#include "gridnbv/core/region_type.hpp"
 #include "gridnbv/grid/doors.hpp"
 
 namespace gridnbv {
 
 // Room vs floor (Sec. IV): a high share of no-return beams in the FastRoomScan images means a
 // corridor longer than the scanner's range (a "floor").
-enum class RegionType { kRoom, kFloor };
-const char* to_string(RegionType t);
 
 struct RegionTypeSettings {
   double floor_no_return_share = 0.01;  // above this share of no-returns: a floor

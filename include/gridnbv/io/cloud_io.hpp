@@ -1,7 +1,9 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/core/point_cloud.hpp"
 
 namespace gridnbv {
@@ -29,10 +31,21 @@ void write_pcd(const std::string& path, const PointCloud& cloud,
 // The points (x y z only) of many clouds as one binary PLY, without merging them in memory.
 void write_ply_points(const std::string& path, const std::vector<PointCloud>& clouds);
 
-// By extension (.ply, .pcd). `format` for writing: "" (default binary), "ascii", "binary",
-// "binary_compressed" (PCD only).
+// How write_cloud encodes: ascii, binary or binary_compressed (PCD only); none: binary for PLY,
+// binary_compressed for PCD.
+enum class CloudEncoding { kAscii, kBinary, kBinaryCompressed };
+inline std::span<const EnumName<CloudEncoding>> names_of(CloudEncoding) {
+  static constexpr EnumName<CloudEncoding> kNames[] = {
+      {CloudEncoding::kAscii, "ascii"},
+      {CloudEncoding::kBinary, "binary"},
+      {CloudEncoding::kBinaryCompressed, "binary_compressed"}};
+  return kNames;
+}
+
+// By extension (.ply, .pcd).
 CloudReadResult read_cloud(const std::string& path);
-void write_cloud(const std::string& path, const PointCloud& cloud, const std::string& format = "");
+void write_cloud(const std::string& path, const PointCloud& cloud,
+                 std::optional<CloudEncoding> encoding = std::nullopt);
 
 // LZF as PCL's binary_compressed uses it; exposed for tests.
 std::vector<unsigned char> lzf_compress(const unsigned char* in, std::size_t n);

@@ -3,26 +3,47 @@
 #include <string>
 #include <vector>
 
+#include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/core/point_cloud.hpp"
 
 namespace gridnbv {
+
+// The transform step: linearised point-to-plane least squares, or the paper's SVD of point pairs.
+enum class IcpMethod { kPointToPlane, kPointToPoint };
+// Correspondences after the silhouette iterations (IcpSettings::association).
+enum class IcpAssociation { kNearest, kProjective, kRefineProjective };
+
+inline std::span<const EnumName<IcpMethod>> names_of(IcpMethod) {
+  static constexpr EnumName<IcpMethod> kNames[] = {{IcpMethod::kPointToPlane, "point_to_plane"},
+                                                   {IcpMethod::kPointToPoint, "point_to_point"}};
+  return kNames;
+}
+inline std::span<const EnumName<IcpAssociation>> names_of(IcpAssociation) {
+  static constexpr EnumName<IcpAssociation> kNames[] = {
+      {IcpAssociation::kNearest, "nearest"},
+      {IcpAssociation::kProjective, "projective"},
+      {IcpAssociation::kRefineProjective, "refine_projective"}};
+  return kNames;
+}
+inline const char* to_string(IcpMethod m) { return enum_name(m); }
+inline const char* to_string(IcpAssociation a) { return enum_name(a); }
 
 // ICP for RoSi depth images (Sec. I, docs/registration.md): the dense centre thinned to constant
 // resolution, only the silhouettes in the first iterations, more detail later, outliers rejected
 // by a shrinking distance threshold; correspondences from a k-d tree (nanoflann), the transform by
 // SVD (point_to_point) or by linearised point-to-plane least squares (point_to_plane, the default).
 struct IcpSettings {
-  std::string method = "point_to_plane";  // or point_to_point (the paper's SVD)
-  // Correspondences after the silhouette iterations: "nearest" searches the k-d tree; "projective"
+  IcpMethod method = IcpMethod::kPointToPlane;
+  // Correspondences after the silhouette iterations: nearest searches the k-d tree; projective
   // (beyond the paper) looks a source point up in the target depth image's own line/beam grid,
-  // O(1); "refine_projective" (the default): the k-d tree while the threshold shrinks and until
+  // O(1); refine_projective (the default): the k-d tree while the threshold shrinks and until
   // an update at min_correspondence_m is small (forgiving of the guess), projective from there,
   // where the pose is close and most searches are (a pixel lookup also refuses points hidden from
   // the target's sensor). On the lab missions it beat the k-d tree with 5 % and with 0.5 %
   // odometry (docs/registration.md); on bench_icp's pair it is 16 % faster. Projective lookups
   // need a target with image structure (its line/beam geometry is recovered from the image and
   // checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
-  std::string association = "refine_projective";
+  IcpAssociation association = IcpAssociation::kRefineProjective;
   double target_resolution_m = 0.1;   // the target (reference) image thinned to this (centroids)
   double source_resolution_m = 0.15;  // the source image's sample thinned to this
   double silhouette_jump_m = 0.3;     // a range jump to a neighbour beyond this (+ 5% of the

@@ -2,14 +2,21 @@
 #include <string>
 #include <vector>
 
+#include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
 
+// The up axis of a mesh file: z (as in ROS and Gazebo) or y (common in OBJ; turned z-up).
+enum class UpAxis { kZ, kY };
+inline std::span<const EnumName<UpAxis>> names_of(UpAxis) {
+  static constexpr EnumName<UpAxis> kNames[] = {{UpAxis::kZ, "z"}, {UpAxis::kY, "y"}};
+  return kNames;
+}
+
 struct MeshLoadSettings {
   double unit_scale = 1.0;  // multiplies every coordinate (e.g. 0.001 for a model in mm)
-  std::string up_axis =
-      "z";  // "z" (as in ROS and Gazebo) or "y" (common in OBJ): y-up is turned z-up
+  UpAxis up_axis = UpAxis::kZ;
   // Extra folders to resolve model:// URIs in SDF worlds; GAZEBO_MODEL_PATH, GZ_SIM_RESOURCE_PATH
   // and the world file's ../models, models and own folder are searched after these.
   std::vector<std::string> model_paths;

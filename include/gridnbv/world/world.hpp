@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gridnbv/core/mesh.hpp"
+#include "gridnbv/core/region_type.hpp"
 #include "gridnbv/core/types.hpp"
 
 namespace gridnbv {
@@ -12,7 +13,7 @@ namespace gridnbv {
 // A named floor polygon of the ground truth (counter-clockwise or clockwise, not self-crossing).
 struct Room {
   std::string name;
-  std::string type = "room";  // "room" or "floor" (a corridor, in the paper's words, Sec. IV)
+  RegionType type = RegionType::kRoom;  // a room or a floor (a corridor, Sec. IV)
   std::vector<Vec2> polygon;
   double area_m2() const;
   bool contains(const Vec2& p) const;
