@@ -10,6 +10,7 @@
 #include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/png.hpp"
+#include "gridnbv/mission/report_json.hpp"
 #include "gridnbv/render/error_images.hpp"
 
 namespace gridnbv::cli {
@@ -25,28 +26,7 @@ std::vector<double> parse_offsets(const std::string& text) {
   return v;
 }
 
-nlohmann::json to_json(const ErrorStats& s) {
-  return {{"points", s.points},       {"mean_m", s.mean_m},
-          {"std_m", s.std_m},         {"rms_m", s.rms_m},
-          {"median_m", s.median_m},   {"p95_m", s.p95_m},
-          {"max_abs_m", s.max_abs_m}, {"within_share", s.within_share}};
-}
-
 }  // namespace
-
-nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s) {
-  nlohmann::json j = to_json(r.all);
-  j["within_m"] = s.within_m;
-  j["merge_resolution_m"] = s.merge_resolution_m;
-  j["regions"] = nlohmann::json::array();
-  for (const auto& g : r.regions) {
-    nlohmann::json e = to_json(g.stats);
-    e["name"] = g.name;
-    e["type"] = g.type ? to_string(*g.type) : "";
-    j["regions"].push_back(e);
-  }
-  return j;
-}
 
 void register_evaluate(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -128,7 +108,7 @@ void register_evaluate(CLI::App& app) {
         for (auto& p : sh.points) p[k] += static_cast<float>(off);
         const ErrorStats st = error_stats(surface.signed_distances(sh.points, c.evaluation.threads),
                                           c.evaluation.within_m);
-        nlohmann::json row = to_json(st);
+        nlohmann::json row = error_stats_json(st);
         row["offset_m"] = off;
         j["offsets"].push_back(row);
       }

@@ -32,7 +32,7 @@ void register_plan(CLI::App& app) {
     const Pose2 robot = parse_pose(*pose, "--pose");
     const NavGrid g = NavGrid::load(*dir + "/grid.gnbv");
     const RegionType region = *parsed;
-    const NbvDecision d = decide_next_view(g, robot, region, c.planner);
+    const ViewPlan d = plan_strand_view(g, {robot, region}, c.planner);
     nlohmann::json j;
     j["robot"] = {{"x", robot.x}, {"y", robot.y}, {"yaw_deg", rad2deg(robot.yaw)}};
     j["region_type"] = *type;
@@ -56,7 +56,7 @@ void register_plan(CLI::App& app) {
                  {"waypoints", nlohmann::json::array()}};
     for (const auto& w : d.path.waypoints) j["path"]["waypoints"].push_back({w.x(), w.y()});
     if (!d.path.reachable) j["path"]["reason"] = d.path.reason;
-    if (!png->empty()) write_png(*png, render_plan(g, find_doors(g, c.doors), d, robot, c.planner));
+    if (!png->empty()) write_png(*png, render_plan(g, find_doors(g, c.doors), &d, robot));
     std::cout << j.dump(2) << "\n";
   });
 }

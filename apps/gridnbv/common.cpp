@@ -31,6 +31,12 @@ Config make_config(const CommonOptions& o) {
   return c;
 }
 
+std::vector<std::string> planner_names() {
+  std::vector<std::string> out;
+  for (const auto& n : names_of(PlannerKind{})) out.push_back(n.name);
+  return out;
+}
+
 World load_world_for_cli(const std::string& spec, const Config& c) {
   return load_world(spec, c.world_load());
 }

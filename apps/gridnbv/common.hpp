@@ -1,11 +1,9 @@
 #pragma once
 // Options shared by the subcommands of the gridnbv CLI.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "gridnbv/config/config.hpp"
-#include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv::cli {
@@ -22,8 +20,8 @@ struct CommonOptions {
 void add_world_options(CLI::App& app, CommonOptions& o);
 // The config file (if any) with the command-line overrides applied, validated.
 Config make_config(const CommonOptions& o);
-// A model error as summary.json and gridnbv evaluate --json write it.
-nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
+// The planners' names, for --planner.
+std::vector<std::string> planner_names();
 World load_world_for_cli(const std::string& spec, const Config& c);
 // A comma-separated list of finite numbers; Error(option, "... is not <form>") otherwise.
 std::vector<double> parse_numbers(const std::string& text, const std::string& option,

@@ -159,16 +159,17 @@ void fields(FrontierSettings& s, V& v) {
 
 template <class V>
 void fields(VolumetricSettings& s, V& v) {
-  v("resolution_m", s.resolution_m, "OctoMap voxel size");
-  v("max_range_m", s.max_range_m, "insertion and gain range; no-returns clear free space up to it");
-  v("ray_step_deg", s.ray_step_deg, "angular spacing of the gain rays over the sphere");
+  v("resolution_m", s.map.resolution_m, "OctoMap voxel size");
+  v("max_range_m", s.map.max_range_m,
+    "insertion and gain range; no-returns clear free space up to it");
+  v("ray_step_deg", s.map.ray_step_deg, "angular spacing of the gain rays over the sphere");
   v("candidates", s.candidates, "views sampled over the reachable floor per batch");
   v("max_candidates", s.max_candidates,
     "batches are drawn until a view sees min_gain_voxels, up to this many views");
   v("lambda_per_m", s.lambda_per_m, "gain * exp(-lambda * path length) (nbvplanner)");
   v("min_gain_voxels", s.min_gain_voxels, "no view seeing this many unknown voxels: done");
-  v("min_z_m", s.min_z_m, "the explored volume's lower bound above the floor");
-  v("max_z_m", s.max_z_m, "the explored volume's upper bound above the floor");
+  v("min_z_m", s.map.min_z_m, "the explored volume's lower bound above the floor");
+  v("max_z_m", s.map.max_z_m, "the explored volume's upper bound above the floor");
   v("seed", s.seed, "seed of the candidate sampling");
   v("threads", s.threads, "threads rating candidates; 0: all");
 }

@@ -24,6 +24,8 @@ RegionMap segment_regions(const NavGrid& g, const std::vector<GridDoor>& doors,
   RegionMap m;
   m.width = g.width();
   m.height = g.height();
+  m.origin = g.origin();
+  m.cell_m = g.cell_m();
   m.label.assign(static_cast<std::size_t>(m.width) * m.height, -1);
   if (g.empty()) return m;
   // Door openings are barriers: a rectangle of the door's width and depth (+ a cell each side).

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <sstream>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
 #include "gridnbv/grid/cell_groups.hpp"
 
 namespace gridnbv {
@@ -119,6 +121,47 @@ FrontierResult find_frontiers(const NavGrid& g, const PathField& field, const Fr
         return ua && a.cost < b.cost;
       });
   return out;
+}
+
+FrontierPlanner::FrontierPlanner(const FrontierSettings& s) : s_(s) { s_.validate(); }
+
+ViewPlan FrontierPlanner::decide(const MapModel& map, const ViewRequest& request) {
+  const NavGrid& grid = map.grid();
+  const PathField field(grid, Vec2(request.robot.x, request.robot.y));
+  const FrontierResult fr = find_frontiers(grid, field, s_, blacklist_);
+  ViewPlan v;
+  const Frontier* f = fr.best();
+  if (!f) {
+    std::ostringstream o;
+    o << "no frontier left (" << fr.candidates << " frontiers: " << fr.candidates - fr.reachable
+      << " unreachable, " << fr.blacklisted << " blacklisted)";
+    v.note = o.str();
+    return v;
+  }
+  v.path = plan_path(grid, field, f->goal);
+  v.position = f->goal;
+  v.heading = f->heading;
+  v.quality = -f->cost;
+  if (!v.path.reachable) {
+    v.outcome = ViewPlan::Outcome::kRetry;
+    v.note = "frontier goal " + fmt_xy(f->goal) + " blacklisted: " + v.path.reason;
+    blacklist_.push_back(f->goal);
+    return v;
+  }
+  v.outcome = ViewPlan::Outcome::kView;
+  std::ostringstream o;
+  o.precision(3);
+  o << "frontier at " << fmt_xy(f->centroid) << ", " << f->size_m << " m: goal " << fmt_xy(f->goal)
+    << " heading " << rad2deg(f->heading) << " deg, path " << f->path_m << " m, cost " << f->cost
+    << " (" << fr.reachable << " reachable frontiers)";
+  v.note = o.str();
+  return v;
+}
+
+std::string FrontierPlanner::viewed(const ViewPlan& view, bool progress) {
+  if (progress) return {};
+  blacklist_.push_back(view.position);
+  return "frontier goal " + fmt_xy(view.position) + " blacklisted: its image added little";
 }
 
 }  // namespace gridnbv

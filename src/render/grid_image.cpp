@@ -39,8 +39,8 @@ Rgb color_of(const NavGrid& g, int x, int y) {
 
 ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k) {
   if (g.empty()) throw Error("grid", "empty grid: nothing to draw");
-  const int legend_w = 190;
-  ImageRgb img(g.width() * k + legend_w, std::max(g.height() * k, 20 + 16 * 10), {255, 255, 255});
+  ImageRgb img(g.width() * k + kGridLegendWidthPx, std::max(g.height() * k, 20 + 16 * 10),
+               {255, 255, 255});
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width(); ++x)
       fill_rect(img, x * k, (g.height() - 1 - y) * k, x * k + k - 1, (g.height() - y) * k - 1,

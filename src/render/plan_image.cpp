@@ -8,46 +8,68 @@
 
 namespace gridnbv {
 
-ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const NbvDecision& d,
-                     const Pose2& robot, const NbvSettings& s, int k) {
-  ImageRgb img = render_grid(g, doors, k);
-  auto px = [&](const Vec2& p, int& x, int& y) {
+namespace {
+
+// Pixel of a world point in the grid image (k pixels a cell, row 0 at the top).
+struct GridPixels {
+  const NavGrid& g;
+  int k;
+  void operator()(const Vec2& p, int& x, int& y) const {
     x = static_cast<int>(std::floor((p.x() - g.origin().x()) / g.cell_m() * k));
     y = static_cast<int>(std::floor((g.height() - (p.y() - g.origin().y()) / g.cell_m()) * k));
-  };
-  const auto& r = d.rating;
+  }
+};
+
+void draw_quality(ImageRgb& img, const GridPixels& px, const NbvResult& r) {
   float q_max = 0;
   for (const float q : r.lattice_quality) q_max = std::max(q_max, q);
-  const int half = r.lattice_step_cells * k / 2;
+  const int half = r.lattice_step_cells * px.k / 2;
   for (std::size_t i = 0; i < r.lattice_cells.size(); ++i) {
     if (r.lattice_quality[i] <= 0) continue;
     int x, y;
-    px(g.cell_center(r.lattice_cells[i].x(), r.lattice_cells[i].y()), x, y);
+    px(px.g.cell_center(r.lattice_cells[i].x(), r.lattice_cells[i].y()), x, y);
     const auto v = static_cast<std::uint8_t>(60 + 195 * r.lattice_quality[i] / q_max);
     fill_rect(img, x - half, y - half, x + half - 1, y + half - 1, {v, v, v});
   }
+}
+
+void draw_path(ImageRgb& img, const GridPixels& px, const PathResult& path) {
   int x0, y0, x1, y1;
-  for (std::size_t i = 1; i < d.path.waypoints.size(); ++i) {
-    px(d.path.waypoints[i - 1], x0, y0);
-    px(d.path.waypoints[i], x1, y1);
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+    px(path.waypoints[i - 1], x0, y0);
+    px(path.waypoints[i], x1, y1);
     for (int o = -1; o <= 1; ++o) draw_line(img, x0 + o, y0, x1 + o, y1, {220, 0, 220});
   }
+}
+
+void draw_view(ImageRgb& img, const GridPixels& px, const ViewPlan& v) {
+  int x0, y0, x1, y1;
+  px(v.position, x0, y0);
+  for (const auto& b : v.beams) {
+    if (b.kind == SimulatedBeam::kNone) continue;
+    px(v.position + b.range_m * Vec2(std::cos(b.angle), std::sin(b.angle)), x1, y1);
+    draw_line(img, x0, y0, x1, y1,
+              b.kind == SimulatedBeam::kWall ? Rgb{0, 170, 0} : Rgb{255, 140, 0});
+  }
+  px(v.position + 0.6 * Vec2(std::cos(v.heading), std::sin(v.heading)), x1, y1);
+  draw_disc(img, x0, y0, 2 * px.k + 2, {230, 0, 0});
+  for (int o = -1; o <= 1; ++o) draw_line(img, x0 + o, y0, x1 + o, y1, {230, 0, 0});
+}
+
+}  // namespace
+
+ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const ViewPlan* plan,
+                     const Pose2& robot, int k) {
+  ImageRgb img = render_grid(g, doors, k);
+  const GridPixels px{g, k};
+  if (plan) {
+    draw_quality(img, px, plan->rating);
+    draw_path(img, px, plan->path);
+  }
+  int x0, y0;
   px({robot.x, robot.y}, x0, y0);
   draw_disc(img, x0, y0, 2 * k + 2, {30, 60, 255});
-  if (r.has_view()) {
-    const ViewCandidate& v = r.ranked.front();
-    for (const auto& b : simulate_view(g, v.position, v.heading, s)) {
-      if (b.kind == SimulatedBeam::kNone) continue;
-      px(v.position, x0, y0);
-      px(v.position + b.range_m * Vec2(std::cos(b.angle), std::sin(b.angle)), x1, y1);
-      draw_line(img, x0, y0, x1, y1,
-                b.kind == SimulatedBeam::kWall ? Rgb{0, 170, 0} : Rgb{255, 140, 0});
-    }
-    px(v.position, x0, y0);
-    px(v.position + 0.6 * Vec2(std::cos(v.heading), std::sin(v.heading)), x1, y1);
-    draw_disc(img, x0, y0, 2 * k + 2, {230, 0, 0});
-    for (int o = -1; o <= 1; ++o) draw_line(img, x0 + o, y0, x1 + o, y1, {230, 0, 0});
-  }
+  if (plan && plan->outcome == ViewPlan::Outcome::kView) draw_view(img, px, *plan);
   const int lx = g.width() * k + 10;
   int ly = 10 + 16 * 10 + 10;
   const std::pair<const char*, Rgb> extra[] = {{"quality (bright: high)", {200, 200, 200}},

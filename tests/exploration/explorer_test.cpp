@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gridnbv/config/config.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/io/png.hpp"
@@ -35,8 +36,8 @@ TEST(Explorer, RegistrationKeepsThePosesOnNoisyOdometry) {
   follow_odometry(c.registration, c.sim);  // the localiser's model is the robot's
   Mission m(two_rooms(), c);
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-  Explorer ex(robot, m.c);
-  const MissionResult r = ex.run();
+  Explorer ex(robot, m.c.exploration());
+  const ExplorationResult r = ex.run();
   EXPECT_TRUE(r.finished) << r.finish_reason;
   EXPECT_EQ(r.collisions, 0);
   ASSERT_EQ(r.final_poses.size(), r.truth.size());
@@ -73,14 +74,14 @@ start: {x: 1.5, y: 1.0, yaw_deg: 0}
                                            "corridor.yaml")),
               c);
     SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-    Explorer ex(robot, m.c);
-    const MissionResult r = ex.run();
+    Explorer ex(robot, m.c.exploration());
+    const ExplorationResult r = ex.run();
     EXPECT_TRUE(r.finished) << r.finish_reason;
     EXPECT_EQ(r.collisions, 0);
     int scans = 0, looks = 0;
     for (std::size_t e = 0; e < r.events.size(); ++e) {
-      if (r.events[e].type == "scan") ++scans;
-      if (r.events[e].type != "localization") continue;
+      if (r.events[e].type == EventType::kScan) ++scans;
+      if (r.events[e].type != EventType::kLocalization) continue;
       ++looks;
       ASSERT_GE(scans, 1);
       ASSERT_LT(static_cast<std::size_t>(scans), r.truth.size());
@@ -106,9 +107,9 @@ TEST(Explorer, TwoRoomsEndToEnd) {
   Mission m(two_rooms());
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
   CoverageReference cov(m.world, m.rc, *m.world.start);
-  Explorer ex(robot, m.c);
+  Explorer ex(robot, m.c.exploration());
   std::vector<std::string> modes;
-  const MissionResult r = ex.run([&](const StepView& v) {
+  const ExplorationResult r = ex.run([&](const StepView& v) {
     if (modes.empty() || modes.back() != to_string(v.mode)) modes.push_back(to_string(v.mode));
   });
   EXPECT_TRUE(r.finished) << r.finish_reason;
@@ -138,10 +139,10 @@ TEST(Explorer, SameSeedSameMission) {
   Mission m(two_rooms());
   auto run = [&] {
     SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-    Explorer ex(robot, m.c);
+    Explorer ex(robot, m.c.exploration());
     return ex.run();
   };
-  const MissionResult a = run(), b = run();
+  const ExplorationResult a = run(), b = run();
   EXPECT_EQ(a.scans, b.scans);
   EXPECT_EQ(a.path_length_m, b.path_length_m);
   EXPECT_EQ(a.finish_reason, b.finish_reason);
@@ -155,7 +156,7 @@ TEST(Explorer, StepLimitEndsTheMission) {
   c.explorer.max_steps = 2;
   Mission m(two_rooms(), c);
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-  const MissionResult r = Explorer(robot, m.c).run();
+  const ExplorationResult r = Explorer(robot, m.c.exploration()).run();
   EXPECT_FALSE(r.finished);
   EXPECT_NE(r.finish_reason.find("step limit"), std::string::npos) << r.finish_reason;
 }
@@ -170,7 +171,7 @@ TEST(Explorer, ViewsAddingLittleEverywhereEndTheMission) {
   c.explorer.min_quality = 0.0;  // every reachable view is still worth it
   Mission m(two_rooms(), c);
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-  const MissionResult r = Explorer(robot, m.c).run();
+  const ExplorationResult r = Explorer(robot, m.c.exploration()).run();
   EXPECT_TRUE(r.finished) << r.finish_reason;
   EXPECT_NE(r.finish_reason.find("added little"), std::string::npos) << r.finish_reason;
   EXPECT_EQ(r.regions.size(), 2u);  // the door was still crossed
@@ -194,7 +195,7 @@ class BumpingRobot : public SimulatedRobot {
 TEST(Explorer, ACollisionEndsTheMissionAsFailed) {
   Mission m(two_rooms());
   BumpingRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-  const MissionResult r = Explorer(robot, m.c).run();
+  const ExplorationResult r = Explorer(robot, m.c.exploration()).run();
   EXPECT_FALSE(r.finished);
   EXPECT_EQ(r.collisions, 1);
   EXPECT_EQ(r.finish_reason, "collision: bumped");
@@ -215,16 +216,16 @@ TEST(Explorer, ARobotWithoutGroundTruthRunsOnRegistrationOrOdometry) {
   c.explorer.max_steps = 6;
   {
     RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
-    const MissionResult r = Explorer(robot, c).run();
+    const ExplorationResult r = Explorer(robot, c.exploration()).run();
     EXPECT_GT(r.scans, 4);
     EXPECT_GT(r.localization.accepted, 0);
     EXPECT_TRUE(r.truth.empty());
   }
   RealishRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
   c.explorer.pose_source = PoseSource::kGroundTruth;
-  EXPECT_THROW(Explorer(robot, c), Error);
+  EXPECT_THROW(Explorer(robot, c.exploration()), Error);
   c.explorer.pose_source = PoseSource::kOdometry;
-  const MissionResult r = Explorer(robot, c).run();
+  const ExplorationResult r = Explorer(robot, c.exploration()).run();
   EXPECT_GT(r.scans, 4);
 }
 
@@ -232,8 +233,9 @@ TEST(Explorer, BuiltinLabMeetsTheGoals) {
   Mission m(load_world("builtin:lab"));
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
   CoverageReference cov(m.world, m.rc, *m.world.start);
-  Explorer ex(robot, m.c);
-  const MissionResult r = ex.run([&](const StepView& v) { cov.add_model_points(v.new_points); });
+  Explorer ex(robot, m.c.exploration());
+  const ExplorationResult r =
+      ex.run([&](const StepView& v) { cov.add_model_points(v.new_points); });
   EXPECT_TRUE(r.finished) << r.finish_reason;
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GE(cov.floor_coverage(ex.grid()), 0.95);
@@ -293,15 +295,16 @@ namespace gridnbv {
 namespace {
 
 // Issue 8: the baselines share the robot, the scanner and the stop rules, and explore the rooms.
-void baseline_explores_two_rooms(PlannerKind planner, Mode mode) {
+void baseline_explores_two_rooms(PlannerKind planner, const char* mode) {
   Config c;
   c.explorer.planner = planner;
   Mission m(two_rooms(), c);
   SimulatedRobot robot(m.world, m.rc, m.sc, *m.world.start, m.c.sim);
   CoverageReference cov(m.world, m.rc, *m.world.start);
-  Explorer ex(robot, m.c);
+  Explorer ex(robot, m.c.exploration());
   int scans_in_mode = 0;
-  const MissionResult r = ex.run([&](const StepView& v) { scans_in_mode += v.mode == mode; });
+  const ExplorationResult r =
+      ex.run([&](const StepView& v) { scans_in_mode += std::string(v.mode_name) == mode; });
   EXPECT_TRUE(r.finished) << to_string(planner) << ": " << r.finish_reason;
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.modes.front().mode, "MakeFirstScan");
@@ -315,10 +318,10 @@ void baseline_explores_two_rooms(PlannerKind planner, Mode mode) {
 }
 
 TEST(Explorer, FrontierBaselineExploresTheTwoRooms) {
-  baseline_explores_two_rooms(PlannerKind::kFrontier, Mode::kFrontier);
+  baseline_explores_two_rooms(PlannerKind::kFrontier, "Frontier");
 }
 TEST(Explorer, VolumetricBaselineExploresTheTwoRooms) {
-  baseline_explores_two_rooms(PlannerKind::kVolumetric, Mode::kVolumetric);
+  baseline_explores_two_rooms(PlannerKind::kVolumetric, "Volumetric");
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ TEST(Frontier, TheCheaperOfTwoFrontiersWins) {
 }
 
 TEST(Volumetric, GainCountsUnknownVoxelsAndStopsAtSurfaces) {
-  VolumetricSettings s;
+  VolumetricMapSettings s;
   s.resolution_m = 0.1;
   s.max_range_m = 2.0;
   s.min_z_m = -0.3;
@@ -108,7 +108,7 @@ TEST(Volumetric, GainCountsUnknownVoxelsAndStopsAtSurfaces) {
 }
 
 TEST(Volumetric, HeadingFacesTheUnknownSide) {
-  VolumetricSettings s;
+  VolumetricMapSettings s;
   s.max_range_m = 3.0;
   VolumetricMap map(s, 0.0, 0.8);
   // Known free space and a wall to the west (x < 0); the east is unknown.
@@ -129,9 +129,9 @@ TEST(Volumetric, DecisionPicksTheBestReachableViewOrSaysWhyNot) {
   VolumetricSettings s;
   s.candidates = 20;
   s.max_candidates = 40;
-  VolumetricMap map(s, 0.0, 0.8);
+  VolumetricMap map(s.map, 0.0, 0.8);
   Rng rng(7);
-  const VolumetricDecision d = map.decide(g, {1.0, 1.0, 0.0}, rng);
+  const VolumetricDecision d = decide_volumetric_view(map, g, {1.0, 1.0, 0.0}, rng, s);
   ASSERT_NE(d.best(), nullptr) << d.path.reason;
   EXPECT_EQ(d.sampled, 20u);  // the first batch already has a worthwhile view
   for (std::size_t i = 1; i < d.rated.size(); ++i)
@@ -141,13 +141,13 @@ TEST(Volumetric, DecisionPicksTheBestReachableViewOrSaysWhyNot) {
   EXPECT_NEAR((d.path.waypoints.back() - b.position).norm(), 0.0, 1e-9);
   // Nothing unknown worth a view (an absurd minimum gain): no view, with the reason.
   s.min_gain_voxels = 1e9;
-  VolumetricMap none(s, 0.0, 0.8);
-  const VolumetricDecision n = none.decide(g, {1.0, 1.0, 0.0}, rng);
+  VolumetricMap none(s.map, 0.0, 0.8);
+  const VolumetricDecision n = decide_volumetric_view(none, g, {1.0, 1.0, 0.0}, rng, s);
   EXPECT_EQ(n.best(), nullptr);
   EXPECT_EQ(n.sampled, 40u);
   EXPECT_NE(n.path.reason.find("unknown voxels"), std::string::npos);
-  s.resolution_m = 0.0;
-  EXPECT_THROW(VolumetricMap(s, 0.0, 0.8), Error);
+  s.map.resolution_m = 0.0;
+  EXPECT_THROW(VolumetricMap(s.map, 0.0, 0.8), Error);
 }
 
 }  // namespace

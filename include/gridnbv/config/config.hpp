@@ -1,14 +1,9 @@
 #pragma once
 #include <string>
 
+#include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/eval/eval_settings.hpp"
-#include "gridnbv/exploration/explorer_settings.hpp"
-#include "gridnbv/grid/doors.hpp"
-#include "gridnbv/grid/regions.hpp"
-#include "gridnbv/planning/frontier.hpp"
-#include "gridnbv/planning/nbv.hpp"
-#include "gridnbv/planning/volumetric.hpp"
-#include "gridnbv/registration/localizer.hpp"
+#include "gridnbv/exploration/exploration_settings.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/sim/sim_settings.hpp"
 #include "gridnbv/world/load.hpp"
@@ -44,6 +39,18 @@ struct Config {
       localizer_for(sim);  // odometry model: the sim's, unless a file sets it
 
   WorldLoadSettings world_load() const { return {floorplan, mesh}; }
+  // The coverage reference of a simulated mission: the simulated robot's footprint.
+  CoverageSettings coverage() const {
+    CoverageSettings s;
+    s.robot_radius_m = sim.robot_radius_m;
+    s.robot_height_m = grid.robot_height_m;
+    return s;
+  }
+  // What the explorer needs (the sections explorer, grid, doors, regions, planner, frontier,
+  // volumetric and registration).
+  ExplorationSettings exploration() const {
+    return {explorer, grid, doors, regions, {planner, frontier, volumetric}, registration};
+  }
   // Throws Error for an impossible value.
   void validate() const;
 };

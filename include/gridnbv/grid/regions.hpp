@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,9 +39,17 @@ struct Region {
 
 struct RegionMap {
   int width = 0, height = 0;
+  Vec2 origin = Vec2::Zero();  // the grid's, when it was segmented
+  double cell_m = 0.05;
   std::vector<int> label;  // per grid cell: region id, or -1
   std::vector<Region> regions;
   int at(int ix, int iy) const { return label[static_cast<std::size_t>(iy) * width + ix]; }
+  // The region at world point p (-1 outside the segmented grid), also after the grid has grown.
+  int at_point(const Vec2& p) const {
+    const int ix = static_cast<int>(std::floor((p.x() - origin.x()) / cell_m));
+    const int iy = static_cast<int>(std::floor((p.y() - origin.y()) / cell_m));
+    return ix >= 0 && iy >= 0 && ix < width && iy < height ? at(ix, iy) : -1;
+  }
 };
 
 // Regions smaller than min_area_m2 are left unlabelled (specks behind furniture).

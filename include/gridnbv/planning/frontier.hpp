@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gridnbv/planning/path.hpp"
+#include "gridnbv/planning/planner.hpp"
 
 namespace gridnbv {
 
@@ -58,5 +59,23 @@ bool is_frontier_cell(const NavGrid& grid, int ix, int iy);
 // Every frontier of the grid, rated from the field's start.
 FrontierResult find_frontiers(const NavGrid& grid, const PathField& field,
                               const FrontierSettings& s = {}, std::span<const Vec2> blacklist = {});
+
+// explore_lite's loop: the cheapest frontier is driven to and looked at with one depth image; a
+// goal that cannot be reached, or whose image made no progress, is blacklisted. Done when no
+// frontier is left.
+class FrontierPlanner : public Planner {
+ public:
+  explicit FrontierPlanner(const FrontierSettings& s);
+  ViewPlan decide(const MapModel& map, const ViewRequest& request) override;
+  std::string viewed(const ViewPlan& view, bool progress) override;
+  const char* mode_name() const override { return "Frontier"; }
+  const char* why_frontier_left() const override {
+    return "reachable, but blacklisted (its images added little) or below min_frontier_size_m";
+  }
+
+ private:
+  FrontierSettings s_;
+  std::vector<Vec2> blacklist_;
+};
 
 }  // namespace gridnbv

@@ -2,7 +2,10 @@
 #include <span>
 
 #include "gridnbv/core/enum_names.hpp"
-#include "gridnbv/planning/planner.hpp"
+#include "gridnbv/grid/doors.hpp"
+#include "gridnbv/grid/regions.hpp"
+#include "gridnbv/planning/planners.hpp"
+#include "gridnbv/registration/localizer.hpp"
 
 namespace gridnbv {
 
@@ -19,6 +22,7 @@ inline std::span<const EnumName<PoseSource>> names_of(PoseSource) {
 }
 inline const char* to_string(PoseSource p) { return enum_name(p); }
 
+// The strategy of Sec. IV (config section "explorer").
 struct ExplorerSettings {
   PlannerKind planner = PlannerKind::kStrand;  // the paper's (Sec. III-IV) or a baseline
   int fast_room_scan_images = 4;               // n images 360/n apart (Sec. IV)
@@ -40,6 +44,18 @@ struct ExplorerSettings {
   double door_clearance_m = 0.7;     // a door is approached and left this far from its centre
   double min_view_spacing_m = 0.3;   // no view closer than this to an earlier one (strand)
   void validate() const;             // throws Error("explorer", ...)
+};
+
+// All that exploration needs, and nothing of a simulator or an evaluation: a real robot's
+// explorer is built from it (config/ builds one from the YAML tree).
+struct ExplorationSettings {
+  ExplorerSettings explorer;
+  GridSettings grid;             // Sec. II
+  DoorSettings doors;            // Sec. IV
+  RegionTypeSettings regions;    // room vs floor, Sec. IV
+  PlannerSettings planners;      // Sec. III and the baselines
+  LocalizerSettings registration;  // Sec. I, for pose source registration
+  void validate() const;
 };
 
 }  // namespace gridnbv

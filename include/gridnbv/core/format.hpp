@@ -1,0 +1,12 @@
+#pragma once
+// Numbers as the mission log and the notes print them.
+#include <string>
+
+#include "gridnbv/core/types.hpp"
+
+namespace gridnbv {
+
+// "(x, y)" with three significant digits.
+std::string fmt_xy(const Vec2& p);
+
+}  // namespace gridnbv

@@ -1,0 +1,20 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include "gridnbv/eval/model_error.hpp"
+#include "gridnbv/mission/simulated_mission.hpp"
+
+namespace gridnbv {
+
+// The schema of summary.json (docs/exploration.md).
+nlohmann::json summary_json(const MissionReport& r);
+// A model's error as summary.json and `gridnbv evaluate --json` write it.
+nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
+nlohmann::json error_stats_json(const ErrorStats& s);
+
+// trajectory.csv: per image the estimate when it was taken, after the last graph update, and the
+// truth; events.jsonl: the mission log, one JSON object a line. Written atomically.
+void write_trajectory_csv(const std::string& path, const ExplorationResult& r);
+void write_events_jsonl(const std::string& path, const ExplorationResult& r);
+
+}  // namespace gridnbv

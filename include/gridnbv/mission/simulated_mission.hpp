@@ -1,0 +1,59 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gridnbv/config/config.hpp"
+#include "gridnbv/eval/model_error.hpp"
+#include "gridnbv/eval/trajectory_error.hpp"
+#include "gridnbv/exploration/explorer.hpp"
+
+namespace gridnbv {
+
+// The main job (`gridnbv explore`, docs/exploration.md): a simulated robot explores a world, and
+// the mission is judged against the world's ground truth.
+struct MissionOptions {
+  std::string world = "builtin:lab";  // a world spec (docs/world-format.md)
+  std::optional<Pose2> start;         // default: the world's, or the enclosed spot farthest from
+                                      // any surface (interior_start)
+  std::string out_dir = "out/explore";
+  bool images = true;  // steps/*.png and explore.gif
+};
+
+// The coverage after a depth image (simulation only: the world's reachable floor and walls).
+struct CoveragePoint {
+  int scan = 0;
+  double time_s = 0.0, path_m = 0.0;
+  double floor = 0.0, walls = 0.0;  // shares
+};
+
+struct MissionReport {
+  std::string world;       // the spec, as given
+  std::string world_name;  // the world's own
+  PlannerKind planner = PlannerKind::kStrand;
+  PoseSource pose_source = PoseSource::kRegistration;
+  std::uint64_t seed = 1;
+  Pose2 start;
+  ExplorationResult exploration;
+  std::vector<CoveragePoint> coverage_curve;
+  double floor_coverage = 0.0, wall_coverage = 0.0;
+  double reachable_floor_m2 = 0.0;
+  std::size_t wall_samples = 0;
+  std::optional<ModelErrorResult> model_error;  // none for an empty model; distances dropped
+  EvalSettings evaluation;                      // what the model error was measured with
+  TrajectoryError trajectory;                   // final poses against the truth
+  std::size_t doors_found = 0;                  // on the final grid
+};
+
+// Runs a mission end to end with the settings of `config` (sim.seed the noise's seed) and writes
+// its outputs to options.out_dir: summary.json, model.ply, map.yaml/.pgm, grid.gnbv,
+// trajectory.csv, events.jsonl, coverage.png, model_error.png and, with images, steps/*.png and
+// explore.gif. `progress` is called after every depth image. Throws Error for a world it cannot
+// load, a start inside an obstacle or an output folder it cannot write.
+MissionReport run_simulated_mission(
+    const MissionOptions& options, const Config& config,
+    const std::function<void(const StepView&, const CoveragePoint&)>& progress = {});
+
+}  // namespace gridnbv

@@ -1,0 +1,105 @@
+#include "gridnbv/mapping/map_model.hpp"
+
+#include "gridnbv/grid/floor_crossings.hpp"
+
+namespace gridnbv {
+
+MapModel::MapModel(const GridSettings& grid, const Iso3& T_base_sensor,
+                   std::optional<VolumetricMapSettings> volume)
+    : grid_(grid), T_base_sensor_(T_base_sensor) {
+  if (volume) volume_.emplace(*volume, grid.floor_z_m, T_base_sensor.translation().z());
+}
+
+Iso3 MapModel::T_world_sensor(const Pose2& pose) const {
+  return to_iso3(pose, grid_.settings().floor_z_m) * T_base_sensor_;
+}
+
+MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose, const PoseUpdate* update) {
+  ++revision_;
+  const Iso3 T = T_world_sensor(pose);
+  if (volume_) {
+    volume_->insert(cloud, T);
+    PointCloud misses;  // kept for rebuilds
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (!cloud.is_return(i)) misses.points.push_back(cloud.points[i]);
+    misses.returned.assign(misses.points.size(), 0);
+    sensor_misses_.push_back(std::move(misses));
+  }
+  // The returns are the model; the no-returns leave their floor crossings.
+  PointCloud world, own;
+  world.points.reserve(cloud.count_returns());
+  own.points.reserve(world.points.capacity());
+  const Eigen::Isometry3f Tf = T.cast<float>();
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.is_return(i)) {
+      world.points.push_back(Tf * cloud.points[i]);
+      own.points.push_back(cloud.points[i]);
+    }
+  const std::vector<Vec2> crossings = floor_crossings(cloud, T, grid_.settings().floor_z_m);
+  std::vector<Vec2> base;
+  const Iso3 T_base_world = to_iso3(pose).inverse();
+  for (const auto& c : crossings)
+    base.push_back((T_base_world * Vec3(c.x(), c.y(), 0.0)).head<2>());
+  sensor_returns_.push_back(std::move(own));
+  crossings_base_.push_back(std::move(base));
+  poses_.push_back(pose);
+
+  MapUpdate out;
+  if (update) poses_ = update->poses;
+  if (update && update->rebuild) {
+    const std::size_t before = grid_.count_explored();
+    rebuild();
+    const std::size_t after = grid_.count_explored();
+    out.cells_newly_explored = after > before ? after - before : 0;
+    out.rebuilt = true;
+  } else {
+    out.cells_newly_explored = grid_.insert(world).cells_newly_explored;
+    grid_.mark_void(crossings);
+  }
+  last_world_ = std::move(world);
+  return out;
+}
+
+void MapModel::mark_unseen(std::span<const Vec2> cells) {
+  ++revision_;
+  grid_.mark_unseen(cells);
+  unseen_.insert(unseen_.end(), cells.begin(), cells.end());
+}
+
+std::vector<PointCloud> MapModel::world_clouds() const {
+  std::vector<PointCloud> out(sensor_returns_.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = sensor_returns_[i];
+    out[i].transform(T_world_sensor(poses_[i]));
+  }
+  return out;
+}
+
+// After a loop closure moved earlier images: the map again from every image at its new pose, so
+// that it stays consistent with the model.
+void MapModel::rebuild() {
+  const Vec2 lo = grid_.origin(), hi = lo + Vec2(grid_.width(), grid_.height()) * grid_.cell_m();
+  grid_.clear();
+  if (hi.x() > lo.x()) grid_.cover(lo, hi);  // one allocation, not one per image
+  for (std::size_t i = 0; i < sensor_returns_.size(); ++i) {
+    PointCloud w = sensor_returns_[i];
+    w.transform(T_world_sensor(poses_[i]));
+    grid_.insert(w);
+    std::vector<Vec2> cr;
+    const Iso3 T = to_iso3(poses_[i]);
+    for (const auto& b : crossings_base_[i]) cr.push_back((T * Vec3(b.x(), b.y(), 0.0)).head<2>());
+    grid_.mark_void(cr);
+  }
+  grid_.mark_unseen(unseen_);
+  if (volume_) {
+    volume_->clear();
+    for (std::size_t i = 0; i < sensor_returns_.size(); ++i) {
+      const Iso3 T = T_world_sensor(poses_[i]);
+      volume_->insert(sensor_returns_[i], T);
+      volume_->insert(sensor_misses_[i], T);
+    }
+  }
+  ++rebuilds_;
+}
+
+}  // namespace gridnbv

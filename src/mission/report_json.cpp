@@ -1,0 +1,138 @@
+#include "gridnbv/mission/report_json.hpp"
+
+#include "gridnbv/io/atomic_file.hpp"
+
+namespace gridnbv {
+
+nlohmann::json error_stats_json(const ErrorStats& s) {
+  return {{"points", s.points},       {"mean_m", s.mean_m},
+          {"std_m", s.std_m},         {"rms_m", s.rms_m},
+          {"median_m", s.median_m},   {"p95_m", s.p95_m},
+          {"max_abs_m", s.max_abs_m}, {"within_share", s.within_share}};
+}
+
+nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s) {
+  nlohmann::json j = error_stats_json(r.all);
+  j["within_m"] = s.within_m;
+  j["merge_resolution_m"] = s.merge_resolution_m;
+  j["regions"] = nlohmann::json::array();
+  for (const auto& g : r.regions) {
+    nlohmann::json e = error_stats_json(g.stats);
+    e["name"] = g.name;
+    e["type"] = g.type ? to_string(*g.type) : "";
+    j["regions"].push_back(e);
+  }
+  return j;
+}
+
+namespace {
+
+nlohmann::json localization_json(const MissionReport& r) {
+  const ExplorationResult& x = r.exploration;
+  nlohmann::json loc;
+  loc["pose_source"] = to_string(r.pose_source);
+  // Absolute trajectory error: every depth image's final pose against the truth (RMS).
+  loc["ate_m"] = r.trajectory.ate_m;
+  loc["ate_deg"] = r.trajectory.ate_deg;
+  loc["max_error_m"] = r.trajectory.max_error_m;
+  const LocalizerStats& st = x.localization;
+  if (r.pose_source == PoseSource::kRegistration)
+    loc["registration"] = {{"images", st.images},
+                           {"accepted", st.accepted},
+                           {"failed", st.failed},
+                           {"no_reference", st.no_reference},
+                           {"loop_edges", st.loop_edges},
+                           {"optimizations", st.optimizations},
+                           {"mean_rms_m", st.accepted ? st.rms_sum_m / st.accepted : 0.0},
+                           {"icp_s", st.icp_s},
+                           {"graph_s", st.graph_s},
+                           {"map_rebuilds", x.map_rebuilds}};
+  return loc;
+}
+
+nlohmann::json exploration_json(const ExplorationResult& x) {
+  nlohmann::json s;
+  s["finished"] = x.finished;
+  s["finish_reason"] = x.finish_reason;
+  s["modes"] = nlohmann::json::array();
+  for (const auto& m : x.modes) s["modes"].push_back({{"mode", m.mode}, {"scans", m.scans}});
+  s["scans"] = x.scans;
+  s["path_length_m"] = x.path_length_m;
+  s["mission_time_s"] = x.mission_time_s;
+  s["compute_s"] = x.compute_s;
+  s["planning"] = {{"decisions", x.decisions},
+                   {"compute_s", x.planning_s},
+                   {"per_decision_ms", x.decisions ? 1e3 * x.planning_s / x.decisions : 0.0}};
+  s["regions"] = nlohmann::json::array();
+  for (const auto& g : x.regions)
+    s["regions"].push_back({{"type", to_string(g.type)},
+                            {"spot", {g.spot.x(), g.spot.y()}},
+                            {"no_return_share", g.no_return_share},
+                            {"scans", g.scans},
+                            {"area_m2", g.area_m2}});
+  s["collisions"] = x.collisions;
+  s["leftovers"] = nlohmann::json::array();
+  for (const auto& l : x.leftovers)
+    s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json summary_json(const MissionReport& r) {
+  nlohmann::json s = exploration_json(r.exploration);
+  s["world"] = r.world;
+  s["planner"] = to_string(r.planner);
+  s["seed"] = r.seed;
+  s["start"] = {{"x", r.start.x}, {"y", r.start.y}, {"yaw_deg", rad2deg(r.start.yaw)}};
+  s["coverage"] = {{"floor", r.floor_coverage},
+                   {"walls", r.wall_coverage},
+                   {"reachable_floor_m2", r.reachable_floor_m2},
+                   {"wall_samples", r.wall_samples}};
+  s["model_error"] =
+      r.model_error ? model_error_json(*r.model_error, r.evaluation) : nlohmann::json(nullptr);
+  s["localization"] = localization_json(r);
+  s["doors_found"] = r.doors_found;
+  s["coverage_curve"] = nlohmann::json::array();
+  for (const auto& p : r.coverage_curve)
+    s["coverage_curve"].push_back({{"scan", p.scan},
+                                   {"time_s", p.time_s},
+                                   {"path_m", p.path_m},
+                                   {"floor", p.floor},
+                                   {"walls", p.walls}});
+  return s;
+}
+
+void write_trajectory_csv(const std::string& path, const ExplorationResult& r) {
+  write_file_atomic(path, [&](std::ostream& f) {
+    // x, y, yaw: the estimate when the image was taken; final_*: after the last graph update;
+    // true_*: the simulator's ground truth.
+    f << "scan,time_s,x,y,yaw_deg,final_x,final_y,final_yaw_deg,true_x,true_y,true_yaw_deg\n";
+    for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+      f << i + 1 << ',' << r.trajectory_t[i] << ',' << r.trajectory[i].x << ',' << r.trajectory[i].y
+        << ',' << rad2deg(r.trajectory[i].yaw);
+      for (const auto* v : {&r.final_poses, &r.truth}) {
+        if (i < v->size())
+          f << ',' << (*v)[i].x << ',' << (*v)[i].y << ',' << rad2deg((*v)[i].yaw);
+        else
+          f << ",,,";
+      }
+      f << '\n';
+    }
+  });
+}
+
+void write_events_jsonl(const std::string& path, const ExplorationResult& r) {
+  write_file_atomic(path, [&](std::ostream& f) {
+    for (const auto& e : r.events)
+      f << nlohmann::json{{"step", e.step},
+                          {"time_s", e.time_s},
+                          {"mode", e.mode},
+                          {"type", to_string(e.type)},
+                          {"detail", e.detail}}
+               .dump()
+        << '\n';
+  });
+}
+
+}  // namespace gridnbv

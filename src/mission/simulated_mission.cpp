@@ -1,0 +1,109 @@
+#include "gridnbv/mission/simulated_mission.hpp"
+
+#include <filesystem>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/eval/coverage.hpp"
+#include "gridnbv/grid/ros_map.hpp"
+#include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/io/png.hpp"
+#include "gridnbv/mission/report_json.hpp"
+#include "gridnbv/render/coverage_image.hpp"
+#include "gridnbv/render/error_images.hpp"
+#include "gridnbv/render/step_images.hpp"
+#include "gridnbv/sim/simulated_robot.hpp"
+#include "gridnbv/sim/start_poses.hpp"
+#include "gridnbv/world/load.hpp"
+
+namespace gridnbv {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Pose2 start_pose(const MissionOptions& o, const World& w, const RayCaster& rc) {
+  if (o.start) return *o.start;
+  // Without a start in the world (meshes, SDF): the inside spot farthest from any surface.
+  const auto s = interior_start(w, rc);
+  if (!s)
+    throw Error(o.world,
+                "the world has no start pose and no enclosed floor to start on: give --start "
+                "x,y,yaw_deg");
+  return *s;
+}
+
+// Sec. V-A: the merged model against the ground-truth surface, and its picture.
+void evaluate(MissionReport& r, std::vector<PointCloud>&& clouds, const World& w,
+              const EvalSettings& s, const std::string& dir) {
+  const PointCloud merged = merge_model(clouds, s.merge_resolution_m);
+  clouds.clear();
+  clouds.shrink_to_fit();
+  if (merged.empty()) return;
+  const SurfaceDistance surface(w.mesh);
+  ModelErrorResult me = evaluate_model(merged, w, surface, s, "model");
+  write_png((fs::path(dir) / "model_error.png").string(),
+            render_error_top_view(merged, me.distances, w, s));
+  me.distances = {};
+  r.model_error = std::move(me);
+}
+
+// The map, the trajectory, the events, the model and its error, the summary.
+void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
+                   const World& w, const Config& c, const std::string& dir) {
+  auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
+  std::vector<PointCloud> model = ex.map().world_clouds();  // world frame, by the final poses
+  write_ply_points(file("model.ply"), model);
+  write_ros_map(ex.grid(), file("map.yaml"));
+  ex.grid().save(file("grid.gnbv"));  // for gridnbv plan
+  write_png(file("coverage.png"), render_coverage(cov, ex.grid()));
+  write_trajectory_csv(file("trajectory.csv"), r.exploration);
+  write_events_jsonl(file("events.jsonl"), r.exploration);
+  evaluate(r, std::move(model), w, c.evaluation, dir);
+  r.doors_found = find_doors(ex.grid(), c.doors).size();
+  const nlohmann::json s = summary_json(r);
+  write_file_atomic(file("summary.json"), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
+}
+
+}  // namespace
+
+MissionReport run_simulated_mission(
+    const MissionOptions& o, const Config& c,
+    const std::function<void(const StepView&, const CoveragePoint&)>& progress) {
+  const World w = load_world(o.world, c.world_load());
+  const RayCaster rc(w.mesh);
+  MissionReport r;
+  r.world = o.world, r.world_name = w.name, r.seed = c.sim.seed;
+  r.planner = c.explorer.planner, r.pose_source = c.explorer.pose_source;
+  r.evaluation = c.evaluation;
+  r.start = start_pose(o, w, rc);
+  std::error_code ec;
+  fs::create_directories(o.images ? fs::path(o.out_dir) / "steps" : fs::path(o.out_dir), ec);
+  if (ec) throw Error(o.out_dir, "cannot create folder: " + ec.message());
+
+  const RosiScanner scanner(c.scanner);
+  SimulatedRobot robot(w, rc, scanner, r.start, c.sim);
+  if (robot.collides({r.start.x, r.start.y}))
+    throw Error("--start",
+                "the start pose collides with the world (inside a wall or too close to it)");
+  CoverageReference cov(w, rc, r.start, c.coverage());
+  StepImages images(o.out_dir, c.doors);
+  Explorer ex(robot, c.exploration());
+  r.exploration = ex.run([&](const StepView& v) {
+    const CoveragePoint p{v.so_far.scans, robot.clock_s(), v.so_far.path_length_m,
+                          cov.floor_coverage(v.grid()), cov.add_model_points(v.new_points)};
+    r.coverage_curve.push_back(p);
+    if (progress) progress(v, p);
+    if (o.images) images.add(v.so_far.scans, v.grid(), v.decision, v.pose);
+  });
+  images.write_animation();
+  r.floor_coverage = r.coverage_curve.empty() ? 0.0 : r.coverage_curve.back().floor;
+  r.wall_coverage = cov.wall_coverage();
+  r.reachable_floor_m2 = cov.reachable_floor_m2();
+  r.wall_samples = cov.wall_samples();
+  r.trajectory = trajectory_error(r.exploration.final_poses, r.exploration.truth);
+  write_outputs(r, ex, cov, w, c, o.out_dir);
+  return r;
+}
+
+}  // namespace gridnbv
