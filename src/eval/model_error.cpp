@@ -170,4 +170,17 @@ ModelErrorResult evaluate_model(const PointCloud& model, const World& world,
   return r;
 }
 
+std::vector<ErrorStats> shifted_errors(const PointCloud& model, const SurfaceDistance& surface,
+                                       const std::vector<double>& offsets_m, int axis,
+                                       const EvalSettings& s) {
+  if (axis < 0 || axis > 2) throw Error("offsets", "the axis must be 0, 1 or 2 (x, y, z)");
+  std::vector<ErrorStats> out;
+  for (const double off : offsets_m) {
+    PointCloud shifted = model;
+    for (auto& p : shifted.points) p[axis] += static_cast<float>(off);
+    out.push_back(error_stats(surface.signed_distances(shifted.points, s.threads), s.within_m));
+  }
+  return out;
+}
+
 }  // namespace gridnbv

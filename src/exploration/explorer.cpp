@@ -240,10 +240,12 @@ void Explorer::run_views() {
   while (step_ < s_.explorer.max_steps) {
     ++step_;
     ++r_.decisions;
+    ViewRequest request;
+    request.robot = pose_.estimate();
     ViewPlan d;
     {
       const Stopwatch sw(r_.planning_s);
-      d = planner_->decide(map_, {.robot = pose_.estimate()});
+      d = planner_->decide(map_, request);
     }
     if (d.outcome == ViewPlan::Outcome::kDone) {
       r_.finished = true;

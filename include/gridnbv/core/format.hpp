@@ -8,5 +8,7 @@ namespace gridnbv {
 
 // "(x, y)" with three significant digits.
 std::string fmt_xy(const Vec2& p);
+// "h:mm:ss", rounded to the second.
+std::string fmt_hms(double seconds);
 
 }  // namespace gridnbv

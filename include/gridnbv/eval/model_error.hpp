@@ -47,4 +47,10 @@ ModelErrorResult evaluate_model(const PointCloud& model, const World& world,
                                 const SurfaceDistance& surface, const EvalSettings& s,
                                 const std::string& name = "model");
 
+// Table I (Sec. V-A): the same model's error, shifted by each offset along `axis` (0: x, 1: y,
+// 2: z).
+std::vector<ErrorStats> shifted_errors(const PointCloud& model, const SurfaceDistance& surface,
+                                       const std::vector<double>& offsets_m, int axis,
+                                       const EvalSettings& s);
+
 }  // namespace gridnbv
