@@ -22,7 +22,6 @@ find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(PNG REQUIRED)
@@ -43,19 +42,38 @@ if(GRIDNBV_SANITIZE)
   target_link_options(gridnbv_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-file(GLOB_RECURSE GRIDNBV_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(gridnbv ${GRIDNBV_SOURCES})
-target_include_directories(gridnbv PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_include_directories(gridnbv SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(gridnbv
-  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE gridnbv_flags embree nanoflann::nanoflann Ceres::ceres assimp::assimp tinyxml2::tinyxml2 PNG::PNG PkgConfig::STB OpenMP::OpenMP_CXX GIF::GIF ${OCTOMAP_LIBRARIES})
+# The layers, bottom to top (docs/architecture.md). A layer names the layers it includes.
+include(cmake/GridnbvLayers.cmake)
+gridnbv_layer(core PUBLIC Eigen3::Eigen)
+gridnbv_layer(io DEPS core PRIVATE PNG::PNG GIF::GIF yaml-cpp)
+gridnbv_layer(world DEPS core io
+              PRIVATE embree assimp::assimp tinyxml2::tinyxml2 yaml-cpp PkgConfig::STB)
+gridnbv_layer(sensor DEPS core world)
+gridnbv_layer(registration DEPS core PRIVATE nanoflann::nanoflann Ceres::ceres)
+gridnbv_layer(grid DEPS core io)
+gridnbv_layer(mapping DEPS core grid PRIVATE ${OCTOMAP_LIBRARIES})
+target_include_directories(gridnbv_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+gridnbv_layer(planning DEPS core grid mapping PRIVATE OpenMP::OpenMP_CXX)
+gridnbv_layer(exploration DEPS core grid mapping planning registration)
+gridnbv_layer(eval DEPS core grid world PRIVATE embree OpenMP::OpenMP_CXX)
+gridnbv_layer(sim DEPS core exploration sensor world)
+gridnbv_layer(render DEPS core eval grid io planning world PRIVATE PkgConfig::STB)
+gridnbv_layer(config DEPS core eval exploration io sensor sim world PRIVATE yaml-cpp)
+gridnbv_layer(mission DEPS config core eval exploration grid io render sim world
+              PUBLIC nlohmann_json::nlohmann_json)
+gridnbv_layer(benchmark DEPS config core eval io planning sim world
+              PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+
+# The whole library, for the CLI, the tests and the benchmarks.
+add_library(gridnbv INTERFACE)
+list(TRANSFORM GRIDNBV_LAYERS PREPEND gridnbv_ OUTPUT_VARIABLE GRIDNBV_LAYER_TARGETS)
+target_link_libraries(gridnbv INTERFACE ${GRIDNBV_LAYER_TARGETS})
 
 add_executable(gridnbv_cli)
 file(GLOB GRIDNBV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/gridnbv/*.cpp)
 target_sources(gridnbv_cli PRIVATE ${GRIDNBV_CLI_SOURCES})
 set_target_properties(gridnbv_cli PROPERTIES OUTPUT_NAME gridnbv)
-target_link_libraries(gridnbv_cli PRIVATE gridnbv gridnbv_flags CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(gridnbv_cli PRIVATE gridnbv gridnbv_flags CLI11::CLI11)
 
 if(GRIDNBV_BUILD_TESTS)
   enable_testing()
@@ -71,6 +89,36 @@ if(GRIDNBV_BUILD_TESTS)
   target_link_libraries(gridnbv_tests PRIVATE gridnbv gridnbv_flags GTest::gtest GTest::gtest_main)
   add_dependencies(gridnbv_tests gridnbv_cli)
   gtest_discover_tests(gridnbv_tests DISCOVERY_TIMEOUT 60)
+
+  # The layers hold: an upward include fails to build, and docs/architecture.md shows the build's
+  # layer table.
+  add_library(gridnbv_upward_probe OBJECT EXCLUDE_FROM_ALL cmake/upward_include_probe.cpp)
+  target_link_libraries(gridnbv_upward_probe PRIVATE gridnbv_grid)
+  add_test(NAME Layers.AnUpwardIncludeFailsToBuild
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target gridnbv_upward_probe)
+  set_tests_properties(Layers.AnUpwardIncludeFailsToBuild PROPERTIES
+    PASS_REGULAR_EXPRESSION "gridnbv/exploration/explorer.hpp: No such file or directory")
+  get_property(GRIDNBV_LAYER_TABLE GLOBAL PROPERTY GRIDNBV_LAYER_TABLE)
+  add_test(NAME Layers.TheArchitectureDocShowsTheBuildsLayers
+           COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/architecture.md
+                   "-DTABLE=${GRIDNBV_LAYER_TABLE}" -P ${CMAKE_SOURCE_DIR}/cmake/check_layer_docs.cmake)
+
+  # Every C++ file as .clang-format has it (make deps installs clang-format).
+  file(GLOB_RECURSE GRIDNBV_FORMATTED CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/src/*.hpp
+       ${CMAKE_SOURCE_DIR}/include/*.hpp ${CMAKE_SOURCE_DIR}/apps/*.cpp
+       ${CMAKE_SOURCE_DIR}/apps/*.hpp ${CMAKE_SOURCE_DIR}/tests/*.cpp
+       ${CMAKE_SOURCE_DIR}/tests/*.hpp ${CMAKE_SOURCE_DIR}/bench/*.cpp
+       ${CMAKE_SOURCE_DIR}/bench/*.hpp ${CMAKE_SOURCE_DIR}/cmake/*.cpp)
+  find_program(GRIDNBV_CLANG_FORMAT NAMES clang-format clang-format-14)
+  if(GRIDNBV_CLANG_FORMAT)
+    add_test(NAME Format.EveryFileIsClangFormatted
+             COMMAND ${GRIDNBV_CLANG_FORMAT} --dry-run --Werror ${GRIDNBV_FORMATTED})
+  else()
+    add_test(NAME Format.EveryFileIsClangFormatted
+             COMMAND ${CMAKE_COMMAND} -E echo "clang-format not found: make deps installs it")
+    set_tests_properties(Format.EveryFileIsClangFormatted PROPERTIES WILL_FAIL TRUE)
+  endif()
 endif()
 
 if(GRIDNBV_BUILD_BENCH)

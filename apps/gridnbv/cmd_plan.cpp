@@ -32,7 +32,9 @@ void register_plan(CLI::App& app) {
     const Pose2 robot = parse_pose(*pose, "--pose");
     const NavGrid g = NavGrid::load(*dir + "/grid.gnbv");
     const RegionType region = *parsed;
-    const ViewPlan d = plan_strand_view(g, {robot, region}, c.planner);
+    ViewRequest request;
+    request.robot = robot, request.region = region;
+    const ViewPlan d = plan_strand_view(g, request, c.planner);
     nlohmann::json j;
     j["robot"] = {{"x", robot.x}, {"y", robot.y}, {"yaw_deg", rad2deg(robot.yaw)}};
     j["region_type"] = *type;

@@ -50,10 +50,10 @@ struct ExplorerSettings {
 // explorer is built from it (config/ builds one from the YAML tree).
 struct ExplorationSettings {
   ExplorerSettings explorer;
-  GridSettings grid;             // Sec. II
-  DoorSettings doors;            // Sec. IV
-  RegionTypeSettings regions;    // room vs floor, Sec. IV
-  PlannerSettings planners;      // Sec. III and the baselines
+  GridSettings grid;               // Sec. II
+  DoorSettings doors;              // Sec. IV
+  RegionTypeSettings regions;      // room vs floor, Sec. IV
+  PlannerSettings planners;        // Sec. III and the baselines
   LocalizerSettings registration;  // Sec. I, for pose source registration
   void validate() const;
 };

@@ -1,0 +1,20 @@
+# cmake -DDOC=docs/architecture.md -DTABLE="core: ;io: core;..." -P check_layer_docs.cmake
+# The layer table of docs/architecture.md (rows "| `layer` | ... | `dep`, `dep` |") must name the
+# same layers, in the same order, with the same dependencies as the build (GridnbvLayers.cmake).
+file(STRINGS ${DOC} lines REGEX "^\\| `[a-z]+` \\|")
+set(doc_table "")
+foreach(line IN LISTS lines)
+  string(REGEX MATCH "^\\| `([a-z]+)` \\|" _ "${line}")
+  set(name ${CMAKE_MATCH_1})
+  string(REGEX REPLACE "^.*\\|([^|]*)\\|[ ]*$" "\\1" last "${line}")
+  string(REGEX MATCHALL "`[a-z]+`" deps "${last}")
+  list(TRANSFORM deps REPLACE "`" "")
+  list(JOIN deps " " deps)
+  list(APPEND doc_table "${name}: ${deps}")
+endforeach()
+if(NOT "${doc_table}" STREQUAL "${TABLE}")
+  string(REPLACE ";" "\n  " want "${TABLE}")
+  string(REPLACE ";" "\n  " have "${doc_table}")
+  message(FATAL_ERROR "${DOC}: the layer table differs from the build's.\nBuild:\n  ${want}\nDoc:\n  ${have}")
+endif()
+message(STATUS "${DOC}: the layer table matches the build (${TABLE})")
