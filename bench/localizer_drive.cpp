@@ -12,14 +12,11 @@
 #include "gridnbv/registration/localizer.hpp"
 #include "icp_pair.hpp"
 using namespace gridnbv;
-// A drive through the lab: room A ring, out of its door, along the corridor and back; an image
-// every metre; odometry 5 % / 2 deg per m. Prints the ATE of odometry alone and of the localiser.
-int main(int argc, char** argv) {
-  const World w = load_world("builtin:lab");
-  const RayCaster rc(w.mesh);
-  const RosiScanner sc;
+
+namespace {
+
+LocalizerSettings settings_from(int argc, char** argv, bool& verbose) {
   LocalizerSettings ls;
-  bool verbose = false;  // every image's registrations
   for (int a = 1; a + 1 < argc; a += 2) {
     std::string k = argv[a];
     double v = atof(argv[a + 1]);
@@ -37,8 +34,12 @@ int main(int argc, char** argv) {
                                     : IcpAssociation::kRefineProjective;
     if (k == "verbose") verbose = v != 0;
   }
-  ScanLocalizer loc(ls, sc.settings().T_base_sensor());
-  // Waypoints (truth): room A centre, door (3.55, 2.0), corridor y = 1.0 to x = 17, back to x = 4.
+  return ls;
+}
+
+// The true poses: room A's ring at its centre, its door (3.55, 2.0), the corridor y = 1.0 to
+// x = 17 and back to x = 4, an image every metre.
+std::vector<Pose2> drive() {
   std::vector<Pose2> truth;
   truth.push_back({1.5, 4.0, 0.0});
   for (int k = 1; k < 4; ++k) truth.push_back({1.5, 4.0, deg2rad(90.0 * k)});
@@ -56,8 +57,12 @@ int main(int argc, char** argv) {
   go({3.55, 1.0});
   go({17.0, 1.0});
   go({4.0, 1.2});
-  // The odometry increments, 5 % of distance and 2 deg per metre (plus 0.5 % of each turn), drawn
-  // once.
+  return truth;
+}
+
+// The odometry increments, 5 % of distance and 2 deg per metre (plus 0.5 % of each turn), drawn
+// once.
+std::vector<Pose2> odometry_increments(const std::vector<Pose2>& truth) {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> N(0, 1);
   std::vector<Pose2> incs(truth.size());
@@ -68,6 +73,35 @@ int main(int argc, char** argv) {
     inc.yaw += deg2rad(2.0) * d * N(rng) + 0.005 * inc.yaw * N(rng);
     incs[i] = inc;
   }
+  return incs;
+}
+
+// The registration edges more than 2 cm or 0.2 deg off the truth.
+void print_bad_edges(const ScanLocalizer& loc, const std::vector<Pose2>& truth) {
+  for (const auto& e : loc.graph().edges()) {
+    if (!e.loop) continue;  // registration edges only
+    const Pose2 t = relative_pose(truth[e.i], truth[e.j]);
+    const double et = std::hypot(e.T_i_j.x - t.x, e.T_i_j.y - t.y),
+                 ea = rad2deg(std::abs(wrap_angle(e.T_i_j.yaw - t.yaw)));
+    if (et > 0.02 || ea > 0.2) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(e.information.topLeftCorner<2, 2>());
+      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j,
+             "reg", et, ea, e.T_i_j.x - t.x, e.T_i_j.y - t.y, es.eigenvalues()(0),
+             es.eigenvalues()(1));
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  bool verbose = false;  // every image's registrations
+  ScanLocalizer loc(settings_from(argc, argv, verbose), sc.settings().T_base_sensor());
+  const std::vector<Pose2> truth = drive();
+  const std::vector<Pose2> incs = odometry_increments(truth);
   Pose2 odo = truth[0];
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (i > 0) odo = compose(odo, incs[i]);
@@ -88,18 +122,7 @@ int main(int argc, char** argv) {
     se += e * e;
     if (argc % 2 == 0) printf("%zu %.3f %.3f e %.3f\n", i, truth[i].x, truth[i].y, e);
   }
-  for (const auto& e : loc.graph().edges()) {
-    if (!e.loop) continue;  // registration edges only
-    const Pose2 t = relative_pose(truth[e.i], truth[e.j]);
-    const double et = std::hypot(e.T_i_j.x - t.x, e.T_i_j.y - t.y),
-                 ea = rad2deg(std::abs(wrap_angle(e.T_i_j.yaw - t.yaw)));
-    if (et > 0.02 || ea > 0.2) {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(e.information.topLeftCorner<2, 2>());
-      printf("edge %d-%d %s: err %.3f m %.2f deg  (dx %.3f dy %.3f) info eig %.3g %.3g\n", e.i, e.j,
-             "reg", et, ea, e.T_i_j.x - t.x, e.T_i_j.y - t.y, es.eigenvalues()(0),
-             es.eigenvalues()(1));
-    }
-  }
+  print_bad_edges(loc, truth);
   const auto& st = loc.stats();
   printf(
       "images %zu ATE odometry %.3f m, localiser %.4f m (worst %.3f); accepted %d failed %d loops "

@@ -42,6 +42,30 @@ bool wall_in_cell(const RayCaster& rc, const Vec3f& o, float floor_z, float robo
   return false;
 }
 
+// The cells reachable 8-connected from (sx, sy) through cells of clearance >= r3.
+std::vector<std::uint8_t> flood(int sx, int sy, const std::vector<int>& clearance, int r3, int w,
+                                int h) {
+  std::vector<std::uint8_t> centre(static_cast<std::size_t>(w) * h, 0);
+  if (!(sx >= 0 && sy >= 0 && sx < w && sy < h)) return centre;
+  std::deque<std::size_t> q{static_cast<std::size_t>(sy) * w + sx};
+  centre[q.front()] = 1;
+  while (!q.empty()) {
+    const std::size_t i = q.front();
+    q.pop_front();
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
+        if (centre[j] || clearance[j] < r3) continue;
+        centre[j] = 1;
+        q.push_back(j);
+      }
+  }
+  return centre;
+}
+
 }  // namespace
 
 CoverageReference::CoverageReference(const World& world, const RayCaster& rc, const Pose2& start,
@@ -53,6 +77,16 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
   h_ = static_cast<int>(std::ceil(b.size().y() / s_.cell_m));
   const std::size_t n = static_cast<std::size_t>(w_) * h_;
   std::vector<std::uint8_t> floor(n, 0), not_floor(n, 1);
+  find_floor(world, rc, floor, not_floor);
+  find_reach(start, floor, not_floor);
+  sample_walls(world, rc);
+}
+
+// Floor cells at the main floor's level, nothing in the column up to robot height, inside the
+// building; not_floor is cleared where the robot may also stand (no thin wall in the cell).
+void CoverageReference::find_floor(const World& world, const RayCaster& rc,
+                                   std::vector<std::uint8_t>& floor,
+                                   std::vector<std::uint8_t>& not_floor) const {
   const float probe = static_cast<float>(world.floor_z_m + s_.robot_height_m +
                                          0.01);  // a box as tall as the robot is hit
   for (int y = 0; y < h_; ++y)
@@ -77,42 +111,33 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
         continue;
       not_floor[static_cast<std::size_t>(y) * w_ + x] = 0;
     }
-  // Where the robot's centre may be: at least the radius from anything that is not floor.
+}
+
+// Where the robot's centre may be (at least the radius from anything that is not floor), flooded
+// from the start, grown back by the radius across floor only: floor behind a thin wall (the inside
+// of a pillar drawn as an outline, the gap between a window's two lines) is no closer for being
+// near.
+void CoverageReference::find_reach(const Pose2& start, const std::vector<std::uint8_t>& floor,
+                                   const std::vector<std::uint8_t>& not_floor) {
+  const std::size_t n = floor.size();
   const int r3 = static_cast<int>(std::round(3.0 * s_.robot_radius_m / s_.cell_m));
-  const auto clearance = chamfer_distance(not_floor, w_, h_);
-  std::vector<std::uint8_t> centre(n, 0);
   const int sx = static_cast<int>((start.x - origin_.x()) / s_.cell_m),
             sy = static_cast<int>((start.y - origin_.y()) / s_.cell_m);
-  if (sx >= 0 && sy >= 0 && sx < w_ && sy < h_) {
-    std::deque<std::size_t> q{static_cast<std::size_t>(sy) * w_ + sx};
-    centre[q.front()] = 1;
-    while (!q.empty()) {
-      const std::size_t i = q.front();
-      q.pop_front();
-      const int x = static_cast<int>(i % w_), y = static_cast<int>(i / w_);
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-          const std::size_t j = static_cast<std::size_t>(ny) * w_ + nx;
-          if (centre[j] || clearance[j] < r3) continue;
-          centre[j] = 1;
-          q.push_back(j);
-        }
-    }
-  }
-  // Grown back by the radius across floor only: floor behind a thin wall (the inside of a pillar
-  // drawn as an outline, the gap between a window's two lines) is no closer for being near.
+  const std::vector<std::uint8_t> centre =
+      flood(sx, sy, chamfer_distance(not_floor, w_, h_), r3, w_, h_);
   std::vector<std::uint8_t> passable(n);
   for (std::size_t i = 0; i < n; ++i) passable[i] = floor[i] && !not_floor[i];
   const auto grown = geodesic_distance(centre, passable, w_, h_, r3);
   reach_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (floor[i] && grown[i] <= r3) reach_[i] = 1, ++reachable_cells_;
+}
 
-  // Wall and furniture samples.
+// Wall and furniture samples: vertical faces every sample_m, exposed and facing reachable floor;
+// samples closer than half a step are one (shared triangle edges).
+void CoverageReference::sample_walls(const World& world, const RayCaster& rc) {
   const float h = static_cast<float>(s_.sample_m);
-  const float ceiling = static_cast<float>(b.max.z());
+  const float ceiling = static_cast<float>(world.bounds().max.z());
   for (const auto& t : world.mesh.triangles) {
     const Vec3f a = world.mesh.vertices[t[0]], e1 = world.mesh.vertices[t[1]] - a,
                 e2 = world.mesh.vertices[t[2]] - a;
@@ -134,7 +159,6 @@ CoverageReference::CoverageReference(const World& world, const RayCaster& rc, co
         samples_.push_back(p);
       }
   }
-  // Samples closer than half a sample step are one sample (shared triangle edges).
   const float inv = 1.0f / (0.5f * h);
   std::unordered_map<std::uint64_t, std::uint32_t> dedupe;
   std::vector<Vec3f> unique;

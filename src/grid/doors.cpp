@@ -105,19 +105,17 @@ GridDoor make_door(const NavGrid& g, const Shape& s, bool lintel, int cells,
   return d;
 }
 
-}  // namespace
+// An opening's width lies between the robot's and a door's, and it is no deeper than a wall.
+bool door_shaped(const NavGrid& g, const Shape& sh, const DoorSettings& s) {
+  return sh.length >= s.robot_width_m && sh.length <= s.door_max_width_m &&
+         sh.depth <= s.max_wall_thickness_m + g.cell_m() && has_jambs(g, sh);
+}
 
-std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
-  s.validate();
-  std::vector<GridDoor> doors;
-  if (g.empty()) return doors;
-  const double cm = g.cell_m();
-  auto width_ok = [&](double w) { return w >= s.robot_width_m && w <= s.door_max_width_m; };
-
-  // Openings with a lintel (Sec. IV): high obstacle and no low one, with floor seen below (a wall
-  // whose lower part hides behind a cupboard also shows only its top, but no floor). Cells
-  // without floor within two cells of such a cell join it: the floor right under a lintel is
-  // seen only sparsely, and a door must not fall apart into pieces.
+// Openings with a lintel (Sec. IV): high obstacle and no low one, with floor seen below (a wall
+// whose lower part hides behind a cupboard also shows only its top, but no floor), bordering a
+// wall. Cells without floor within two cells of such a cell join it: the floor right under a
+// lintel is seen only sparsely, and a door must not fall apart into pieces.
+void find_lintel_doors(const NavGrid& g, const DoorSettings& s, std::vector<GridDoor>& doors) {
   auto bare_lintel = [&](int x, int y) {
     return g.has_high_obstacle(x, y) && !g.has_low_obstacle(x, y);
   };
@@ -137,14 +135,15 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
           borders_wall = g.is_wall(p.x() + dx, p.y() + dy);
     if (!borders_wall) continue;
     const Shape sh = shape_of(g, c);
-    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh))
-      continue;
-    doors.push_back(make_door(g, sh, true, static_cast<int>(c.size()), s));
+    if (door_shaped(g, sh, s))
+      doors.push_back(make_door(g, sh, true, static_cast<int>(c.size()), s));
   }
+}
 
-  if (!s.find_openings_without_lintel) return doors;
-  // Beyond the paper: gaps between walls as wide as a door, no deeper than a wall, with ground in
-  // them and nothing overhead. Marked per row and per column, then grouped.
+// Cells of gaps between walls as wide as a door, with ground in them and nothing overhead,
+// marked per row and per column.
+std::vector<std::uint8_t> gap_cells(const NavGrid& g, const DoorSettings& s) {
+  const double cm = g.cell_m();
   std::vector<std::uint8_t> cand(static_cast<std::size_t>(g.width()) * g.height(), 0);
   const int min_px = static_cast<int>(std::ceil(s.robot_width_m / cm - 1e-9));
   const int max_px = static_cast<int>(std::floor(s.door_max_width_m / cm + 1e-9));
@@ -175,23 +174,38 @@ std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
           for (int j = k0; j < k; ++j) cand[g.index(at(line, j).x(), at(line, j).y())] = 1;
       }
   }
+  return cand;
+}
+
+// Beyond the paper: openings without a lintel, no deeper than a wall, with free space on both
+// sides (a corridor is deeper than a wall, a pocket is closed); none within 0.5 m of a door found.
+void find_gap_doors(const NavGrid& g, const DoorSettings& s, std::vector<GridDoor>& doors) {
+  const std::vector<std::uint8_t> cand = gap_cells(g, s);
+  auto ground_at = [&](const Vec2& p) {
+    const auto q = g.cell_of(p);
+    return q && g.is_ground(q->x(), q->y());
+  };
   for (const Cells& c : cell_groups(g, [&](int x, int y) { return cand[g.index(x, y)] != 0; })) {
     const Shape sh = shape_of(g, c);
-    if (!width_ok(sh.length) || sh.depth > s.max_wall_thickness_m + cm || !has_jambs(g, sh))
-      continue;
-    // Free space on both sides: a corridor is deeper than a wall, a pocket is closed.
-    auto ground_at = [&](const Vec2& p) {
-      const auto q = g.cell_of(p);
-      return q && g.is_ground(q->x(), q->y());
-    };
+    if (!door_shaped(g, sh, s)) continue;
     int free_sides = 0;
     for (const double side : {-1.0, 1.0})
-      free_sides += ground_at(sh.center + sh.normal * side * (0.5 * sh.depth + cm));
+      free_sides += ground_at(sh.center + sh.normal * side * (0.5 * sh.depth + g.cell_m()));
     if (free_sides < 2) continue;
     bool duplicate = false;
     for (const auto& d : doors) duplicate = duplicate || (d.center - sh.center).norm() < 0.5;
     if (!duplicate) doors.push_back(make_door(g, sh, false, static_cast<int>(c.size()), s));
   }
+}
+
+}  // namespace
+
+std::vector<GridDoor> find_doors(const NavGrid& g, const DoorSettings& s) {
+  s.validate();
+  std::vector<GridDoor> doors;
+  if (g.empty()) return doors;
+  find_lintel_doors(g, s, doors);
+  if (s.find_openings_without_lintel) find_gap_doors(g, s, doors);
   return doors;
 }
 

@@ -237,6 +237,19 @@ std::size_t NavGrid::mark_unexplored(std::span<const Vec2> pts, GridFlag flag) {
 
 InsertStats NavGrid::insert(const PointCloud& pc) {
   InsertStats st;
+  const std::size_t touched = bin_points(pc, st);
+  st.cells_touched = touched;
+  if (touched > 0) reclassify(touched, st);
+  return st;
+}
+
+// The points into their cells' heights and bins; returns the cells touched (their state before,
+// in before_). A touched cell marks cells a slope baseline away for a recheck, which reads as far
+// again: so every touched cell lies at least `guard` cells inside the grid, and the offsets need
+// no bounds checks. A point outside the grid or within the guard band of its edge grows it once to
+// hold all the points still to come (plus the band and the margin), and the cells already touched
+// are re-addressed; so there is no separate bounds pass in the common case.
+std::size_t NavGrid::bin_points(const PointCloud& pc, InsertStats& st) {
   const std::uint8_t* ret = pc.returned.empty() ? nullptr : pc.returned.data();
   // A returned point with finite coordinates (|v| < 1e7 is false for NaN and infinities).
   auto usable = [&](std::size_t i) {
@@ -260,11 +273,6 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     cells = cells_.data();
   };
   refresh();
-  // A touched cell marks cells a slope baseline away for a recheck, which reads as far again: so
-  // every touched cell lies at least `guard` cells inside the grid, and the offsets need no bounds
-  // checks. A point outside the grid or within the guard band of its edge grows it once to hold
-  // all the points still to come (plus the band and the margin), and the cells already touched
-  // are re-addressed; so there is no separate bounds pass in the common case.
   const float guard = static_cast<float>(2 * slope_cells_ + 2);
   const double guard_m = guard * s_.cell_m;
   auto grow_for_rest = [&](std::size_t from) {
@@ -310,20 +318,24 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
     const float b = (p.z() - z0) * inv_bin;
     if (b >= 0.0f && b < static_cast<float>(kBins)) c.bins |= 1ull << static_cast<int>(b);
   }
-  st.cells_touched = n_before;
-  if (n_before == 0) return st;
+  return n_before;
+}
 
-  // Re-read the touched cells; a change of a cell's ground marks its neighbours (and the cells a
-  // slope baseline away) for a recheck. Touched cells lie the guard band inside the grid, so the
-  // offsets need no bounds checks; marked cells are then swept in memory order.
+// Re-reads the touched cells; a change of a cell's ground marks its neighbours (and the cells a
+// slope baseline away) for a recheck. Touched cells lie the guard band inside the grid, so the
+// offsets need no bounds checks; marked cells are then swept in memory order.
+void NavGrid::reclassify(std::size_t touched, InsertStats& st) {
+  const std::uint32_t w = static_cast<std::uint32_t>(width_),
+                      h = static_cast<std::uint32_t>(height_);
+  GridCell* cells = cells_.data();
   const std::int64_t sw = width_, sk = slope_cells_;
   const std::int64_t around[13] = {-sw - 1, -sw,    -sw + 1, -1,  0,       1,       sw - 1,
                                    sw,      sw + 1, sk,      -sk, sk * sw, -sk * sw};
   constexpr std::uint16_t kShape =
       kExplored | kGround | kHasFloor | kLowObstacle;  // what neighbours read
   std::uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
-  for (std::size_t k = 0; k < n_before; ++k) {
-    const Before& b = before[k];
+  for (std::size_t k = 0; k < touched; ++k) {
+    const Before& b = before_[k];
     GridCell& c = cells[b.idx];
     c.flags &= ~kTouched;
     st.cells_newly_explored += !(b.flags & kExplored);
@@ -338,7 +350,7 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
       y_hi = std::max(y_hi, iy);
     }
   }
-  if (x_lo > x_hi) return st;
+  if (x_lo > x_hi) return;
   const std::uint32_t k = static_cast<std::uint32_t>(sk);
   for (std::uint32_t y = y_lo - k; y <= y_hi + k; ++y)
     for (std::uint32_t i = y * w + x_lo - k, end = y * w + x_hi + k; i <= end; ++i) {
@@ -347,12 +359,6 @@ InsertStats NavGrid::insert(const PointCloud& pc) {
       recheck(i);
       ++st.cells_rechecked;
     }
-  return st;
-}
-
-void NavGrid::rebuild(std::span<const PointCloud> clouds) {
-  clear();
-  for (const auto& c : clouds) insert(c);
 }
 
 namespace {

@@ -124,41 +124,40 @@ double decode(const unsigned char* p, const PcdField& f) {
   }
 }
 
-}  // namespace
-
-CloudReadResult read_pcd(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
-  const auto file_size = std::filesystem::file_size(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open");
+struct PcdHeader {
   std::vector<PcdField> fields;
-  std::vector<int> sizes, counts;
-  std::vector<char> types;
   std::uint64_t width = 0, height = 1, points = 0;
   bool have_points = false;
-  std::string data, line;
+  std::string data;  // ascii, binary or binary_compressed
+  std::size_t stride = 0;
+};
+
+// A header line's count; Error naming the keyword otherwise.
+std::uint64_t count_of(const std::string& path, const std::string& kw, const std::string& tok) {
+  if (tok.empty() || tok.size() > 15 || tok.find_first_not_of("0123456789") != std::string::npos)
+    throw Error(path, kw + ": '" + tok + "' is not a count");
+  return std::stoull(tok);
+}
+
+// The header lines up to DATA, as read (sizes, types and counts per field in `h` and the vectors).
+void read_header_lines(std::ifstream& in, const std::string& path, PcdHeader& h,
+                       std::vector<int>& sizes, std::vector<int>& counts,
+                       std::vector<char>& types) {
+  std::string line;
   int header_lines = 0;
-  while (data.empty()) {
+  while (h.data.empty()) {
     if (!std::getline(in, line)) throw Error(path, "truncated header (no DATA line)");
     if (++header_lines > 1000) throw Error(path, "not a PCD file (no DATA line in 1000 lines)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
-    std::string kw;
+    std::string kw, tok;
     ls >> kw;
-    auto num = [&](const std::string& tok) -> std::uint64_t {
-      if (tok.empty() || tok.size() > 15 ||
-          tok.find_first_not_of("0123456789") != std::string::npos)
-        throw Error(path, kw + ": '" + tok + "' is not a count");
-      return std::stoull(tok);
-    };
-    std::string tok;
     if (kw == "VERSION" || kw == "VIEWPOINT") continue;
     if (kw == "FIELDS" || kw == "COLUMNS") {
-      while (ls >> tok) fields.push_back({tok});
+      while (ls >> tok) h.fields.push_back({tok});
     } else if (kw == "SIZE") {
-      while (ls >> tok) sizes.push_back(static_cast<int>(num(tok)));
+      while (ls >> tok) sizes.push_back(static_cast<int>(count_of(path, kw, tok)));
     } else if (kw == "TYPE") {
       while (ls >> tok) {
         if (tok.size() != 1 || std::string("FIU").find(tok[0]) == std::string::npos)
@@ -166,34 +165,34 @@ CloudReadResult read_pcd(const std::string& path) {
         types.push_back(tok[0]);
       }
     } else if (kw == "COUNT") {
-      while (ls >> tok) counts.push_back(static_cast<int>(num(tok)));
-    } else if (kw == "WIDTH") {
+      while (ls >> tok) counts.push_back(static_cast<int>(count_of(path, kw, tok)));
+    } else if (kw == "WIDTH" || kw == "HEIGHT" || kw == "POINTS") {
       ls >> tok;
-      width = num(tok);
-    } else if (kw == "HEIGHT") {
-      ls >> tok;
-      height = num(tok);
-    } else if (kw == "POINTS") {
-      ls >> tok;
-      points = num(tok);
-      have_points = true;
+      (kw == "WIDTH" ? h.width : kw == "HEIGHT" ? h.height : h.points) = count_of(path, kw, tok);
+      h.have_points = h.have_points || kw == "POINTS";
     } else if (kw == "DATA") {
-      ls >> data;
-      if (data != "ascii" && data != "binary" && data != "binary_compressed")
-        throw Error(path, "unknown DATA format '" + data + "'");
+      ls >> h.data;
+      if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed")
+        throw Error(path, "unknown DATA format '" + h.data + "'");
     } else {
       throw Error(path,
                   header_lines == 1 ? "not a PCD file" : "unknown header line '" + line + "'");
     }
   }
-  if (fields.empty()) throw Error(path, "no FIELDS line");
-  if (sizes.size() != fields.size()) throw Error(path, "SIZE does not give one size per field");
-  if (types.size() != fields.size()) throw Error(path, "TYPE does not give one type per field");
-  if (!counts.empty() && counts.size() != fields.size())
+}
+
+PcdHeader read_header(std::ifstream& in, const std::string& path) {
+  PcdHeader h;
+  std::vector<int> sizes, counts;
+  std::vector<char> types;
+  read_header_lines(in, path, h, sizes, counts, types);
+  if (h.fields.empty()) throw Error(path, "no FIELDS line");
+  if (sizes.size() != h.fields.size()) throw Error(path, "SIZE does not give one size per field");
+  if (types.size() != h.fields.size()) throw Error(path, "TYPE does not give one type per field");
+  if (!counts.empty() && counts.size() != h.fields.size())
     throw Error(path, "COUNT does not give one count per field");
-  std::size_t stride = 0;
-  for (std::size_t k = 0; k < fields.size(); ++k) {
-    auto& f = fields[k];
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    auto& f = h.fields[k];
     f.size = sizes[k];
     f.type = types[k];
     f.count = counts.empty() ? 1 : counts[k];
@@ -203,103 +202,132 @@ CloudReadResult read_pcd(const std::string& path) {
       throw Error(path, "field '" + f.name + "' has unknown type " + std::string(1, f.type) +
                             std::to_string(f.size));
     if (f.count < 1 || f.count > 4096) throw Error(path, "field '" + f.name + "' has a bad COUNT");
-    stride += static_cast<std::size_t>(f.size) * f.count;
+    h.stride += static_cast<std::size_t>(f.size) * f.count;
   }
-  if (height != 0 && width > (1ull << 40) / height) throw Error(path, "WIDTH x HEIGHT too large");
-  if (points > (1ull << 40)) throw Error(path, "POINTS too large");
-  if (!have_points) points = width * height;
-  if (width * height != points)
-    throw Error(path, "WIDTH x HEIGHT (" + std::to_string(width * height) +
-                          ") differs from POINTS (" + std::to_string(points) + ")");
+  if (h.height != 0 && h.width > (1ull << 40) / h.height)
+    throw Error(path, "WIDTH x HEIGHT too large");
+  if (h.points > (1ull << 40)) throw Error(path, "POINTS too large");
+  if (!h.have_points) h.points = h.width * h.height;
+  if (h.width * h.height != h.points)
+    throw Error(path, "WIDTH x HEIGHT (" + std::to_string(h.width * h.height) +
+                          ") differs from POINTS (" + std::to_string(h.points) + ")");
+  return h;
+}
 
-  // Columns: every value of a COUNT > 1 field is one column; only the first of each is used.
-  std::vector<std::string> names;
+// DATA ascii: a line a point; every value of a COUNT > 1 field is one column, only the first of
+// each is used.
+void read_ascii(std::ifstream& in, const std::string& path, const PcdHeader& h,
+                std::uint64_t remaining, detail::CloudAssembler& cloud) {
   std::vector<int> col_of_field;
-  for (const auto& f : fields) {
-    col_of_field.push_back(static_cast<int>(names.size()));
-    names.push_back(f.name);
-    for (int c = 1; c < f.count; ++c) names.push_back("_");
+  std::size_t columns = 0;
+  for (const auto& f : h.fields) {
+    col_of_field.push_back(static_cast<int>(columns));
+    columns += static_cast<std::size_t>(f.count);
   }
+  if (h.points > (remaining + 1) / (2 * columns))
+    throw Error(
+        path, "header promises " + std::to_string(h.points) + " points, more than the file holds");
+  cloud.reserve(h.points);
+  std::vector<double> vals(columns), row(h.fields.size());
+  std::string line;
+  for (std::uint64_t i = 0; i < h.points; ++i) {
+    if (!std::getline(in, line))
+      throw Error(
+          path, "truncated: " + std::to_string(i) + " of " + std::to_string(h.points) + " points");
+    std::istringstream ls(line);
+    for (std::size_t k = 0; k < columns; ++k) {
+      std::string tok;
+      if (!(ls >> tok)) throw Error(path, "point " + std::to_string(i) + " has too few values");
+      char* end = nullptr;
+      vals[k] = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || (*end != '\0' && *end != '\r'))
+        throw Error(path, "point " + std::to_string(i) + ": '" + tok + "' is not a number");
+    }
+    for (std::size_t f = 0; f < h.fields.size(); ++f) row[f] = vals[col_of_field[f]];
+    cloud.add(row.data());
+  }
+}
+
+// DATA binary: the rows as stored.
+std::vector<unsigned char> read_binary(std::ifstream& in, const std::string& path,
+                                       const PcdHeader& h, std::uint64_t remaining) {
+  if (h.points > remaining / h.stride)
+    throw Error(path, "header promises " + std::to_string(h.points) + " points of " +
+                          std::to_string(h.stride) + " bytes, the file holds " +
+                          std::to_string(remaining) + " bytes of data");
+  std::vector<unsigned char> buf(h.points * h.stride);
+  if (!in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
+    throw Error(path, "truncated binary data");
+  return buf;
+}
+
+// DATA binary_compressed: LZF of the fields stored one after another (all x, then all y, ...),
+// decoded and interleaved into rows.
+std::vector<unsigned char> read_compressed(std::ifstream& in, const std::string& path,
+                                           const PcdHeader& h, std::uint64_t remaining) {
+  std::uint32_t sizes[2];
+  if (!in.read(reinterpret_cast<char*>(sizes), 8)) throw Error(path, "truncated compressed header");
+  const std::uint64_t csize = sizes[0], usize = sizes[1];
+  if (usize != h.points * h.stride)
+    throw Error(path, "compressed data decodes to " + std::to_string(usize) + " bytes, " +
+                          std::to_string(h.points) + " points need " +
+                          std::to_string(h.points * h.stride));
+  if (csize > remaining - 8)
+    throw Error(path, "compressed size " + std::to_string(csize) + " exceeds the file");
+  // LZF expands at most ~100x; anything claiming more is corrupt, not a reason to allocate.
+  if (usize > csize * 128 + 1024) throw Error(path, "implausible compression ratio (corrupt file)");
+  std::vector<unsigned char> comp(csize);
+  if (!in.read(reinterpret_cast<char*>(comp.data()), static_cast<std::streamsize>(csize)))
+    throw Error(path, "truncated compressed data");
+  std::vector<unsigned char> soa(usize);
+  if (usize > 0 && !lzf_decompress(comp.data(), csize, soa.data(), usize))
+    throw Error(path, "corrupt LZF data");
+  std::vector<unsigned char> buf(usize);
+  std::size_t soa_off = 0, row_off = 0;
+  for (const auto& f : h.fields) {
+    const std::size_t fs = static_cast<std::size_t>(f.size) * f.count;
+    for (std::uint64_t i = 0; i < h.points; ++i)
+      std::memcpy(buf.data() + i * h.stride + row_off, soa.data() + soa_off + i * fs, fs);
+    soa_off += fs * h.points;
+    row_off += fs;
+  }
+  return buf;
+}
+
+void add_rows(const std::vector<unsigned char>& buf, const PcdHeader& h,
+              detail::CloudAssembler& cloud) {
+  cloud.reserve(h.points);
+  std::vector<double> row(h.fields.size());
+  for (std::uint64_t i = 0; i < h.points; ++i) {
+    const unsigned char* p = buf.data() + i * h.stride;
+    for (std::size_t f = 0; f < h.fields.size(); ++f) {
+      row[f] = decode(p, h.fields[f]);
+      p += static_cast<std::size_t>(h.fields[f].size) * h.fields[f].count;
+    }
+    cloud.add(row.data());
+  }
+}
+
+}  // namespace
+
+CloudReadResult read_pcd(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  const auto file_size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open");
+  const PcdHeader h = read_header(in, path);
   CloudReadResult res;
   std::vector<std::string> used_names;
-  for (const auto& f : fields) used_names.push_back(f.name);
+  for (const auto& f : h.fields) used_names.push_back(f.name);
   detail::CloudAssembler cloud(path, used_names, res.ignored_fields);
-  std::vector<double> row(fields.size());
   const std::uint64_t remaining = file_size - static_cast<std::uint64_t>(in.tellg());
-
-  if (data == "ascii") {
-    if (points > (remaining + 1) / (2 * names.size()))
-      throw Error(
-          path, "header promises " + std::to_string(points) + " points, more than the file holds");
-    cloud.reserve(points);
-    std::vector<double> vals(names.size());
-    for (std::uint64_t i = 0; i < points; ++i) {
-      if (!std::getline(in, line))
-        throw Error(
-            path, "truncated: " + std::to_string(i) + " of " + std::to_string(points) + " points");
-      std::istringstream ls(line);
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        std::string tok;
-        if (!(ls >> tok)) throw Error(path, "point " + std::to_string(i) + " has too few values");
-        char* end = nullptr;
-        vals[k] = std::strtod(tok.c_str(), &end);
-        if (end == tok.c_str() || (*end != '\0' && *end != '\r'))
-          throw Error(path, "point " + std::to_string(i) + ": '" + tok + "' is not a number");
-      }
-      for (std::size_t f = 0; f < fields.size(); ++f) row[f] = vals[col_of_field[f]];
-      cloud.add(row.data());
-    }
-  } else {
-    std::vector<unsigned char> buf;
-    if (data == "binary") {
-      if (points > remaining / stride)
-        throw Error(path, "header promises " + std::to_string(points) + " points of " +
-                              std::to_string(stride) + " bytes, the file holds " +
-                              std::to_string(remaining) + " bytes of data");
-      buf.resize(points * stride);
-      if (!in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
-        throw Error(path, "truncated binary data");
-    } else {
-      std::uint32_t sizes2[2];
-      if (!in.read(reinterpret_cast<char*>(sizes2), 8))
-        throw Error(path, "truncated compressed header");
-      const std::uint64_t csize = sizes2[0], usize = sizes2[1];
-      if (usize != points * stride)
-        throw Error(path, "compressed data decodes to " + std::to_string(usize) + " bytes, " +
-                              std::to_string(points) + " points need " +
-                              std::to_string(points * stride));
-      if (csize > remaining - 8)
-        throw Error(path, "compressed size " + std::to_string(csize) + " exceeds the file");
-      // LZF expands at most ~100x; anything claiming more is corrupt, not a reason to allocate.
-      if (usize > csize * 128 + 1024)
-        throw Error(path, "implausible compression ratio (corrupt file)");
-      std::vector<unsigned char> comp(csize);
-      if (!in.read(reinterpret_cast<char*>(comp.data()), static_cast<std::streamsize>(csize)))
-        throw Error(path, "truncated compressed data");
-      std::vector<unsigned char> soa(usize);
-      if (usize > 0 && !lzf_decompress(comp.data(), csize, soa.data(), usize))
-        throw Error(path, "corrupt LZF data");
-      // Fields are stored one after another (all x, then all y, ...): interleave.
-      buf.resize(usize);
-      std::size_t soa_off = 0, row_off = 0;
-      for (const auto& f : fields) {
-        const std::size_t fs = static_cast<std::size_t>(f.size) * f.count;
-        for (std::uint64_t i = 0; i < points; ++i)
-          std::memcpy(buf.data() + i * stride + row_off, soa.data() + soa_off + i * fs, fs);
-        soa_off += fs * points;
-        row_off += fs;
-      }
-    }
-    cloud.reserve(points);
-    for (std::uint64_t i = 0; i < points; ++i) {
-      const unsigned char* p = buf.data() + i * stride;
-      for (std::size_t f = 0; f < fields.size(); ++f) {
-        row[f] = decode(p, fields[f]);
-        p += static_cast<std::size_t>(fields[f].size) * fields[f].count;
-      }
-      cloud.add(row.data());
-    }
-  }
+  if (h.data == "ascii")
+    read_ascii(in, path, h, remaining, cloud);
+  else
+    add_rows(h.data == "binary" ? read_binary(in, path, h, remaining)
+                                : read_compressed(in, path, h, remaining),
+             h, cloud);
   res.cloud = cloud.finish();
   return res;
 }

@@ -79,154 +79,191 @@ double decode(const unsigned char* p, int size, char kind, bool swap) {
   }
 }
 
-}  // namespace
-
-CloudReadResult read_ply(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
-  const auto file_size = std::filesystem::file_size(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open");
+// The file being read, a line at a time in the header and in ascii data.
+struct PlyInput {
+  explicit PlyInput(const std::string& p) : path(p), in(p, std::ios::binary) {
+    std::error_code ec;
+    file_size = std::filesystem::file_size(p, ec);
+  }
+  std::string path;
+  std::ifstream in;
+  std::uint64_t file_size = 0;
   std::string line;
-  auto next_line = [&]() -> bool {
+  bool next_line() {
     if (!std::getline(in, line)) return false;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
-  };
-  if (!next_line() || line != "ply") throw Error(path, "not a PLY file (no 'ply' magic line)");
+  }
+};
+
+struct PlyHeader {
   std::string format;
   std::vector<PlyElement> elements;
+};
+
+PlyElement element_line(const PlyInput& f, std::istringstream& ls) {
+  PlyElement e;
+  std::string count;
+  ls >> e.name >> count;
+  if (e.name.empty() || count.empty() || count.find_first_not_of("0123456789") != std::string::npos)
+    throw Error(f.path, "bad element line '" + f.line + "'");
+  if (count.size() > 18) throw Error(f.path, "element count '" + count + "' too large");
+  e.count = std::stoull(count);
+  return e;
+}
+
+PlyProperty property_line(const PlyInput& f, std::istringstream& ls) {
+  PlyProperty p;
+  std::string type;
+  ls >> type;
+  if (type == "list") {
+    std::string ct, it;
+    ls >> ct >> it >> p.name;
+    p.is_list = true;
+    if (!ply_type(ct, p.count_size, p.count_kind) || p.count_kind == 'f')
+      throw Error(f.path, "unknown list count type '" + ct + "'");
+    if (!ply_type(it, p.type_size, p.kind))
+      throw Error(f.path, "unknown property type '" + it + "'");
+  } else {
+    ls >> p.name;
+    if (!ply_type(type, p.type_size, p.kind))
+      throw Error(f.path, "unknown property type '" + type + "' of property '" + p.name + "'");
+  }
+  if (p.name.empty()) throw Error(f.path, "property without a name");
+  return p;
+}
+
+PlyHeader read_header(PlyInput& f) {
+  if (!f.next_line() || f.line != "ply")
+    throw Error(f.path, "not a PLY file (no 'ply' magic line)");
+  PlyHeader h;
   bool ended = false;
   int header_lines = 1;
-  while (next_line()) {
-    if (++header_lines > 10000) throw Error(path, "PLY header too long");
-    std::istringstream ls(line);
+  while (!ended && f.next_line()) {
+    if (++header_lines > 10000) throw Error(f.path, "PLY header too long");
+    std::istringstream ls(f.line);
     std::string kw;
     ls >> kw;
     if (kw.empty() || kw == "comment" || kw == "obj_info") continue;
     if (kw == "end_header") {
       ended = true;
-      break;
-    }
-    if (kw == "format") {
-      ls >> format;
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        throw Error(path, "unknown PLY format '" + format + "'");
+    } else if (kw == "format") {
+      ls >> h.format;
+      if (h.format != "ascii" && h.format != "binary_little_endian" &&
+          h.format != "binary_big_endian")
+        throw Error(f.path, "unknown PLY format '" + h.format + "'");
     } else if (kw == "element") {
-      PlyElement e;
-      std::string count;
-      ls >> e.name >> count;
-      if (e.name.empty() || count.empty() ||
-          count.find_first_not_of("0123456789") != std::string::npos)
-        throw Error(path, "bad element line '" + line + "'");
-      if (count.size() > 18) throw Error(path, "element count '" + count + "' too large");
-      e.count = std::stoull(count);
-      elements.push_back(e);
+      h.elements.push_back(element_line(f, ls));
     } else if (kw == "property") {
-      if (elements.empty()) throw Error(path, "property before any element");
-      PlyProperty p;
-      std::string type;
-      ls >> type;
-      if (type == "list") {
-        std::string ct, it;
-        ls >> ct >> it >> p.name;
-        p.is_list = true;
-        if (!ply_type(ct, p.count_size, p.count_kind) || p.count_kind == 'f')
-          throw Error(path, "unknown list count type '" + ct + "'");
-        if (!ply_type(it, p.type_size, p.kind))
-          throw Error(path, "unknown property type '" + it + "'");
-      } else {
-        ls >> p.name;
-        if (!ply_type(type, p.type_size, p.kind))
-          throw Error(path, "unknown property type '" + type + "' of property '" + p.name + "'");
-      }
-      if (p.name.empty()) throw Error(path, "property without a name");
-      elements.back().props.push_back(p);
+      if (h.elements.empty()) throw Error(f.path, "property before any element");
+      h.elements.back().props.push_back(property_line(f, ls));
     } else {
-      throw Error(path, "unknown header line '" + line + "'");
+      throw Error(f.path, "unknown header line '" + f.line + "'");
     }
   }
-  if (!ended) throw Error(path, "truncated header (no end_header)");
-  if (format.empty()) throw Error(path, "no format line");
-  const bool ascii = format == "ascii", swap = format == "binary_big_endian";
-  const auto vit = std::find_if(elements.begin(), elements.end(),
+  if (!ended) throw Error(f.path, "truncated header (no end_header)");
+  if (h.format.empty()) throw Error(f.path, "no format line");
+  return h;
+}
+
+// Skips an element before the vertices.
+void skip_element(PlyInput& f, const PlyElement& e, bool ascii, bool swap) {
+  const std::string truncated = "truncated in element '" + e.name + "'";
+  for (std::uint64_t i = 0; i < e.count; ++i) {
+    if (ascii) {
+      if (!f.next_line()) throw Error(f.path, truncated);
+      continue;
+    }
+    for (const auto& p : e.props) {
+      std::uint64_t n = 1;
+      if (p.is_list) {
+        unsigned char b[8];
+        if (!f.in.read(reinterpret_cast<char*>(b), p.count_size)) throw Error(f.path, truncated);
+        n = static_cast<std::uint64_t>(decode(b, p.count_size, p.count_kind, swap));
+      }
+      if (n > f.file_size) throw Error(f.path, truncated);
+      f.in.seekg(static_cast<std::streamoff>(n * p.type_size), std::ios::cur);
+      if (!f.in || static_cast<std::uint64_t>(f.in.tellg()) > f.file_size)
+        throw Error(f.path, truncated);
+    }
+  }
+}
+
+void read_ascii_vertices(PlyInput& f, const PlyElement& v, std::uint64_t remaining,
+                         detail::CloudAssembler& cloud) {
+  const std::uint64_t n = v.count;
+  const std::size_t k_max = v.props.size();
+  // Each ascii vertex takes at least two bytes per property.
+  if (n > (remaining + 1) / (2 * k_max))
+    throw Error(f.path,
+                "header promises " + std::to_string(n) + " vertices, more than the file holds");
+  cloud.reserve(n);
+  std::vector<double> row(k_max);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    if (!f.next_line())
+      throw Error(f.path,
+                  "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " vertices");
+    std::istringstream ls(f.line);
+    for (std::size_t k = 0; k < k_max; ++k) {
+      std::string tok;
+      if (!(ls >> tok)) throw Error(f.path, "vertex " + std::to_string(i) + " has too few values");
+      char* end = nullptr;
+      row[k] = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0')
+        throw Error(f.path, "vertex " + std::to_string(i) + ": '" + tok + "' is not a number");
+    }
+    cloud.add(row.data());
+  }
+}
+
+void read_binary_vertices(PlyInput& f, const PlyElement& v, std::uint64_t remaining, bool swap,
+                          detail::CloudAssembler& cloud) {
+  const std::uint64_t n = v.count;
+  std::size_t stride = 0;
+  for (const auto& p : v.props) stride += p.type_size;
+  if (n > remaining / stride)
+    throw Error(f.path, "header promises " + std::to_string(n) + " vertices of " +
+                            std::to_string(stride) + " bytes, the file holds " +
+                            std::to_string(remaining) + " bytes of data");
+  std::vector<unsigned char> buf(n * stride);
+  if (!f.in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
+    throw Error(f.path, "truncated vertex data");
+  cloud.reserve(n);
+  std::vector<double> row(v.props.size());
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const unsigned char* p = buf.data() + i * stride;
+    for (std::size_t k = 0; k < v.props.size(); ++k) {
+      row[k] = decode(p, v.props[k].type_size, v.props[k].kind, swap);
+      p += v.props[k].type_size;
+    }
+    cloud.add(row.data());
+  }
+}
+
+}  // namespace
+
+CloudReadResult read_ply(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  PlyInput f(path);
+  if (!f.in) throw Error(path, "cannot open");
+  const PlyHeader h = read_header(f);
+  const bool ascii = h.format == "ascii", swap = h.format == "binary_big_endian";
+  const auto vit = std::find_if(h.elements.begin(), h.elements.end(),
                                 [](const PlyElement& e) { return e.name == "vertex"; });
-  if (vit == elements.end()) throw Error(path, "no vertex element");
+  if (vit == h.elements.end()) throw Error(path, "no vertex element");
   for (const auto& p : vit->props)
     if (p.is_list) throw Error(path, "vertex property '" + p.name + "' is a list");
-
-  const std::uint64_t remaining = file_size - static_cast<std::uint64_t>(in.tellg());
+  const std::uint64_t remaining = f.file_size - static_cast<std::uint64_t>(f.in.tellg());
   CloudReadResult res;
   std::vector<std::string> names;
   for (const auto& p : vit->props) names.push_back(p.name);
   detail::CloudAssembler cloud(path, names, res.ignored_fields);
-  std::vector<double> row(names.size());
-
-  // Skips the elements before the vertices.
-  for (auto e = elements.begin(); e != vit; ++e) {
-    for (std::uint64_t i = 0; i < e->count; ++i) {
-      if (ascii) {
-        if (!next_line()) throw Error(path, "truncated in element '" + e->name + "'");
-        continue;
-      }
-      for (const auto& p : e->props) {
-        std::uint64_t n = 1;
-        if (p.is_list) {
-          unsigned char b[8];
-          if (!in.read(reinterpret_cast<char*>(b), p.count_size))
-            throw Error(path, "truncated in element '" + e->name + "'");
-          n = static_cast<std::uint64_t>(decode(b, p.count_size, p.count_kind, swap));
-        }
-        if (n > file_size) throw Error(path, "truncated in element '" + e->name + "'");
-        in.seekg(static_cast<std::streamoff>(n * p.type_size), std::ios::cur);
-        if (!in || static_cast<std::uint64_t>(in.tellg()) > file_size)
-          throw Error(path, "truncated in element '" + e->name + "'");
-      }
-    }
-  }
-
-  const std::uint64_t n = vit->count;
-  if (ascii) {
-    // Each ascii vertex takes at least two bytes per property.
-    if (n > (remaining + 1) / (2 * names.size()))
-      throw Error(path,
-                  "header promises " + std::to_string(n) + " vertices, more than the file holds");
-    cloud.reserve(n);
-    for (std::uint64_t i = 0; i < n; ++i) {
-      if (!next_line())
-        throw Error(path,
-                    "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " vertices");
-      std::istringstream ls(line);
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        std::string tok;
-        if (!(ls >> tok)) throw Error(path, "vertex " + std::to_string(i) + " has too few values");
-        char* end = nullptr;
-        row[k] = std::strtod(tok.c_str(), &end);
-        if (end == tok.c_str() || *end != '\0')
-          throw Error(path, "vertex " + std::to_string(i) + ": '" + tok + "' is not a number");
-      }
-      cloud.add(row.data());
-    }
-  } else {
-    std::size_t stride = 0;
-    for (const auto& p : vit->props) stride += p.type_size;
-    if (n > remaining / stride)
-      throw Error(path, "header promises " + std::to_string(n) + " vertices of " +
-                            std::to_string(stride) + " bytes, the file holds " +
-                            std::to_string(remaining) + " bytes of data");
-    std::vector<unsigned char> buf(n * stride);
-    if (!in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size())))
-      throw Error(path, "truncated vertex data");
-    cloud.reserve(n);
-    for (std::uint64_t i = 0; i < n; ++i) {
-      const unsigned char* p = buf.data() + i * stride;
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        row[k] = decode(p, vit->props[k].type_size, vit->props[k].kind, swap);
-        p += vit->props[k].type_size;
-      }
-      cloud.add(row.data());
-    }
-  }
+  for (auto e = h.elements.begin(); e != vit; ++e) skip_element(f, *e, ascii, swap);
+  if (ascii)
+    read_ascii_vertices(f, *vit, remaining, cloud);
+  else
+    read_binary_vertices(f, *vit, remaining, swap, cloud);
   res.cloud = cloud.finish();
   return res;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nanoflann.hpp>
+#include <optional>
 
 #include "gridnbv/core/error.hpp"
 
@@ -309,53 +310,63 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
   normals_.assign(points_.size(), Vec3f::Zero());
   const float r2 = static_cast<float>(s.normal_radius_m * s.normal_radius_m);
   const auto inv_planarity = static_cast<float>(1.0 / s.normal_planarity);
-  constexpr int kMax = 16;
-  Vec3f nb[kMax];
-  if (structured_) {
-    // Normals from the depth image's own neighbours: a 3 x 3 window of lines and beams around
-    // each kept point, three apart, those within normal_radius_m (no search needed).
-    thread_local std::vector<std::int32_t> at;
-    at.assign(static_cast<std::size_t>(lines) * beams, -1);
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-      if (cloud.is_return(i))
-        at[static_cast<std::size_t>(cloud.line[i]) * beams + cloud.beam[i]] =
-            static_cast<std::int32_t>(i);
-    // A window two beams apart where the wider one spans no plane: a door jamb's 15 cm face seen
-    // from a few metres, whose normal is the only fix along a corridor. (Adjacent beams, one
-    // apart, give normals too noisy: 2 mm instead of 1.3 mm on bench_icp's pair.)
-    for (std::size_t k = 0; k < kept.size(); ++k) {
-      const std::uint32_t i = raw_of[kept[k]];
-      const int l = cloud.line[i], b = cloud.beam[i];
-      const Vec3f& p = cloud.points[i];
-      Vec3f nv = Vec3f::Zero();
-      for (int step = 3; step >= 2 && nv.squaredNorm() < 0.5f; --step) {
-        int n = 0;
-        for (int dl = -step; dl <= step; dl += step)
-          for (int db = -step; db <= step; db += step) {
-            const int ll = l + dl, bb = b + db;
-            if (ll < 0 || bb < 0 || ll >= lines || bb >= beams) continue;
-            const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
-            if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2)
-              nb[n++] = cloud.points[static_cast<std::size_t>(j)];
-          }
-        nv = fit_normal(nb, n, inv_planarity);
-      }
-      if (nv.dot(p) > 0) nv = -nv;  // towards the sensor at the origin
-      normals_[k] = nv;
-    }
-  } else {
-    // No image structure (a recorded cloud): the nearest thinned points.
-    std::uint32_t idx[16];
-    float d2[16];
-    for (std::size_t i = 0; i < points_.size(); ++i) {
-      const std::size_t found = tree_->index.knnSearch(points_[i].data(), 16, idx, d2);
+  if (structured_)
+    image_normals(cloud, lines, beams, kept, raw_of, r2, inv_planarity);
+  else
+    cloud_normals(r2, inv_planarity);
+}
+
+// Normals from the depth image's own neighbours: a 3 x 3 window of lines and beams around each
+// kept point, three apart, those within normal_radius_m (no search needed). A window two beams
+// apart where the wider one spans no plane: a door jamb's 15 cm face seen from a few metres, whose
+// normal is the only fix along a corridor. (Adjacent beams, one apart, give normals too noisy:
+// 2 mm instead of 1.3 mm on bench_icp's pair.)
+void ScanFeatures::image_normals(const PointCloud& cloud, int lines, int beams,
+                                 const std::vector<std::size_t>& kept,
+                                 const std::vector<std::uint32_t>& raw_of, float r2,
+                                 float inv_planarity) {
+  thread_local std::vector<std::int32_t> at;
+  at.assign(static_cast<std::size_t>(lines) * beams, -1);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.is_return(i))
+      at[static_cast<std::size_t>(cloud.line[i]) * beams + cloud.beam[i]] =
+          static_cast<std::int32_t>(i);
+  Vec3f nb[16];
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const std::uint32_t i = raw_of[kept[k]];
+    const int l = cloud.line[i], b = cloud.beam[i];
+    const Vec3f& p = cloud.points[i];
+    Vec3f nv = Vec3f::Zero();
+    for (int step = 3; step >= 2 && nv.squaredNorm() < 0.5f; --step) {
       int n = 0;
-      for (std::size_t k = 0; k < found; ++k)
-        if (d2[k] <= r2) nb[n++] = points_[idx[k]];
-      Vec3f nv = fit_normal(nb, n, inv_planarity);
-      if (nv.dot(points_[i]) > 0) nv = -nv;
-      normals_[i] = nv;
+      for (int dl = -step; dl <= step; dl += step)
+        for (int db = -step; db <= step; db += step) {
+          const int ll = l + dl, bb = b + db;
+          if (ll < 0 || bb < 0 || ll >= lines || bb >= beams) continue;
+          const std::int32_t j = at[static_cast<std::size_t>(ll) * beams + bb];
+          if (j >= 0 && (cloud.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2)
+            nb[n++] = cloud.points[static_cast<std::size_t>(j)];
+        }
+      nv = fit_normal(nb, n, inv_planarity);
     }
+    if (nv.dot(p) > 0) nv = -nv;  // towards the sensor at the origin
+    normals_[k] = nv;
+  }
+}
+
+// No image structure (a recorded cloud): the nearest thinned points.
+void ScanFeatures::cloud_normals(float r2, float inv_planarity) {
+  Vec3f nb[16];
+  std::uint32_t idx[16];
+  float d2[16];
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const std::size_t found = tree_->index.knnSearch(points_[i].data(), 16, idx, d2);
+    int n = 0;
+    for (std::size_t k = 0; k < found; ++k)
+      if (d2[k] <= r2) nb[n++] = points_[idx[k]];
+    Vec3f nv = fit_normal(nb, n, inv_planarity);
+    if (nv.dot(points_[i]) > 0) nv = -nv;
+    normals_[i] = nv;
   }
 }
 
@@ -586,124 +597,125 @@ Iso3 svd_step(const std::vector<std::pair<Vec3, Vec3>>& pairs) {
 
 }  // namespace
 
-IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target, const Iso3& T_init,
-                         const IcpSettings& s) {
-  IcpResult r;
-  r.T_target_source = T_init;
-  if (!T_init.matrix().allFinite())
-    throw Error("registration", "the initial transform is not finite");
-  if (!target.is_target()) throw Error("registration", "the target was prepared as a source only");
-  if (source.sample().size() < static_cast<std::size_t>(s.min_inliers) ||
-      target.points().size() < static_cast<std::size_t>(s.min_inliers)) {
-    r.failure = "too few points (source " + std::to_string(source.sample().size()) + ", target " +
-                std::to_string(target.points().size()) + ")";
-    return r;
-  }
-  const bool plane = s.method == IcpMethod::kPointToPlane;
-  const bool projective = s.association == IcpAssociation::kProjective && target.projective();
-  // refine_projective: the k-d tree while the threshold shrinks and until an update at its floor
-  // is small (forgiving of the guess), then the image grid, where the pose is close and most of
-  // the searches are. Switching at the floor alone left a start 10 deg off stuck 0.44 deg from
-  // the truth with a third of the sample matched (the grid's rotational basin is narrower).
-  const bool refine_projective =
-      s.association == IcpAssociation::kRefineProjective && target.projective();
-  bool fine = false;  // an update at the floor was small: the whole sample (and refine_projective's
-                      // grid) from now on
-  // Sec. I: silhouettes first (if the image has enough of them), then silhouettes and the sample.
-  const bool use_sil = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
-  double thr = s.max_correspondence_m;
-  bool use_sil_now = use_sil;
-  Iso3 T = T_init;
+namespace {
+
+// The iterations' state.
+struct IcpRun {
+  IcpRun(const ScanFeatures& src, const ScanFeatures& dst, const IcpSettings& settings)
+      : source(src), target(dst), s(settings) {}
+  const ScanFeatures& source;
+  const ScanFeatures& target;
+  const IcpSettings& s;
+  bool plane = true;
+  bool projective = false;         // association projective (and the target has the geometry)
+  bool refine_projective = false;  // association refine_projective (...)
+  bool use_sil_now = false;        // the silhouettes first (Sec. I)
+  // An update at the threshold's floor was small: the whole sample (and refine_projective's grid)
+  // from now on.
+  bool fine = false;
+  double thr = 1.0;
+  Iso3 T = Iso3::Identity();
   // The sample's share of the last pass at the final threshold: when the iterations converge
   // there, it is the final figures' pass (the update after it is below the convergence limits).
   Pass last_sample;
   bool have_last = false;
   std::vector<int> sil_match, sample_match;  // the last k-d matches: the next searches' hints
+  bool sample_projective() const { return projective || (refine_projective && fine); }
+};
+
+// One pass: the silhouettes, and unless `silhouettes_only` the sample (Sec. I: silhouettes first,
+// then more and more detail). Returns whether the whole sample was associated.
+bool associate_pass(IcpRun& run, Pass& p, bool silhouettes_only, bool at_floor) {
+  const IcpSettings& s = run.s;
+  const float thr = static_cast<float>(run.thr);
+  const float bf = run.thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin)
+                                                           : kNoBackFaceTest;
+  associate(run.source.silhouettes(), run.target, run.T, thr, !run.plane, p, false, bf,
+            run.sil_match);
+  run.have_last = false;
+  if (silhouettes_only) return false;
+  Pass ps;
+  const std::size_t stride = run.fine ? 1 : static_cast<std::size_t>(s.coarse_sample_stride);
+  associate(run.source.sample(), run.target, run.T, thr, !run.plane, ps, run.sample_projective(),
+            bf, run.sample_match, stride);
+  p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
+  p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
+  const bool full = stride == 1;
+  run.have_last = at_floor && full;  // the final figures need the whole sample
+  if (run.have_last) run.last_sample = std::move(ps);
+  return full;
+}
+
+// The update: damped (Levenberg-Marquardt) point-to-plane normal equations, so that a direction
+// the data hardly fixes (along a corridor) stays put instead of sliding, and the iterations
+// converge and the remapping applies; or the SVD of the pairs. None where the data fixes none.
+std::optional<Iso3> solve_step(const Pass& p, bool plane) {
+  if (plane) {
+    const Mat6 A = p.H + 1e-3 * p.H.trace() / 6.0 * Mat6::Identity();
+    const Vec6 x = A.ldlt().solve(-p.b);
+    if (!x.allFinite()) return std::nullopt;
+    return exp_se3(x);
+  }
+  if (p.pairs.size() < 3) return std::nullopt;
+  return svd_step(p.pairs);
+}
+
+// The update's translation and rotation. Convergence counts the translation the data fixes:
+// along a corridor's weak direction the estimate may creep forever, and it is remapped to the
+// guess at the end anyway.
+std::pair<double, double> update_size(const Iso3& step, const Pass& p, bool plane, double weak) {
+  Vec3 t_step = step.translation();
+  if (plane) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(p.H.topLeftCorner<3, 3>());
+    for (int k = 0; k < 3; ++k)
+      if (es.eigenvalues()(2) > 0 &&
+          std::max(0.0, es.eigenvalues()(k)) / es.eigenvalues()(2) < weak)
+        t_step -= es.eigenvectors().col(k) * es.eigenvectors().col(k).dot(t_step);
+  }
+  return {t_step.norm(), Eigen::AngleAxisd(step.linear()).angle()};
+}
+
+// The iterations, the threshold shrinking from max to min_correspondence_m.
+void iterate(IcpRun& run, IcpResult& r) {
+  const IcpSettings& s = run.s;
   for (int it = 0; it < s.max_iterations; ++it) {
-    const bool silhouettes_only = use_sil_now && it < s.silhouette_iterations;
-    const bool at_floor = thr <= s.min_correspondence_m * 1.0001;
-    bool full_pass = false;  // the whole sample was associated
+    const bool silhouettes_only = run.use_sil_now && it < s.silhouette_iterations;
+    const bool at_floor = run.thr <= s.min_correspondence_m * 1.0001;
     Pass p;
-    const float bf = thr <= s.back_face_below_m * 1.0001 ? static_cast<float>(s.back_face_margin)
-                                                         : kNoBackFaceTest;
-    associate(source.silhouettes(), target, T, static_cast<float>(thr), !plane, p, false, bf,
-              sil_match);
-    have_last = false;
-    if (!silhouettes_only) {  // detail: the silhouettes and the sample
-      Pass ps;
-      const std::size_t stride = fine ? 1 : static_cast<std::size_t>(s.coarse_sample_stride);
-      associate(source.sample(), target, T, static_cast<float>(thr), !plane, ps,
-                projective || (refine_projective && fine), bf, sample_match, stride);
-      p.matched += ps.matched, p.inliers += ps.inliers, p.sq += ps.sq, p.H += ps.H, p.b += ps.b;
-      p.pairs.insert(p.pairs.end(), ps.pairs.begin(), ps.pairs.end());
-      full_pass = stride == 1;
-      have_last = at_floor && full_pass;  // the final figures need the whole sample
-      if (have_last) last_sample = std::move(ps);
-    }
+    const bool full_pass = associate_pass(run, p, silhouettes_only, at_floor);
     r.iterations = it + 1;
     if (p.inliers < 6 && silhouettes_only) {  // the silhouettes found nothing: go on with detail
-      use_sil_now = false;
+      run.use_sil_now = false;
       continue;
     }
     if (p.inliers < 6) break;
-    Iso3 step;
-    if (plane) {
-      // Damped (Levenberg-Marquardt): a direction the data hardly fixes (along a corridor) stays
-      // put instead of sliding, so the iterations converge and the remapping below applies.
-      const Mat6 A = p.H + 1e-3 * p.H.trace() / 6.0 * Mat6::Identity();
-      const Vec6 x = A.ldlt().solve(-p.b);
-      if (!x.allFinite()) break;
-      step = exp_se3(x);
-    } else {
-      if (p.pairs.size() < 3) break;
-      step = svd_step(p.pairs);
-    }
-    T = step * T;
-    // Convergence counts the translation the data fixes: along a corridor's weak direction the
-    // estimate may creep forever, and it is remapped to the guess at the end anyway.
-    Vec3 t_step = step.translation();
-    if (plane) {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(p.H.topLeftCorner<3, 3>());
-      for (int k = 0; k < 3; ++k)
-        if (es.eigenvalues()(2) > 0 &&
-            std::max(0.0, es.eigenvalues()(k)) / es.eigenvalues()(2) < s.weak_constraint)
-          t_step -= es.eigenvectors().col(k) * es.eigenvectors().col(k).dot(t_step);
-    }
-    const double dt = t_step.norm();
-    const double dr = Eigen::AngleAxisd(step.linear()).angle();
+    const std::optional<Iso3> step = solve_step(p, run.plane);
+    if (!step) break;
+    run.T = *step * run.T;
+    const auto [dt, dr] = update_size(*step, p, run.plane, s.weak_constraint);
     if (full_pass && at_floor && dt < s.converged_translation_m &&
         dr < deg2rad(s.converged_rotation_deg)) {
       r.converged = true;
       break;
     }
     if (!silhouettes_only && at_floor && dt < kRefineSwitchM && dr < deg2rad(kRefineSwitchDeg))
-      fine = true;
-    thr = std::max(s.min_correspondence_m, thr * s.shrink);
+      run.fine = true;
+    run.thr = std::max(s.min_correspondence_m, run.thr * s.shrink);
   }
-  r.T_target_source = T;
-  // The final figures at the final threshold over the whole sample.
-  Pass fin;
-  if (r.converged && have_last)
-    fin = std::move(last_sample);
-  else
-    associate(source.sample(), target, T, static_cast<float>(s.min_correspondence_m), !plane, fin,
-              projective || (refine_projective && fine), static_cast<float>(s.back_face_margin),
-              sample_match);
-  r.inliers = fin.inliers;
-  r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
-  r.rms_m = fin.inliers ? std::sqrt(fin.sq / static_cast<double>(fin.inliers)) : 0.0;
-  const double var = std::max(r.rms_m * r.rms_m, 0.005 * 0.005);
-  r.information = fin.H / var;
+}
+
+// Degeneracy (a corridor: walls, floor and ceiling fix all but the direction along it): the
+// translation the data does not fix is taken from the initial guess, not from the data, and the
+// information says so (solution remapping, Zhang et al. 2016). Correspondences slid along a
+// corridor otherwise look like a good fit.
+void remap_weak_directions(IcpResult& r, Iso3& T, const Iso3& T_init, const Pass& fin,
+                           double weak) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> et(fin.H.topLeftCorner<3, 3>());
   const Vec3 ev = et.eigenvalues();
   r.constraint = ev(2) > 0 ? std::max(0.0, ev(0)) / ev(2) : 0.0;
-  // Degeneracy (a corridor: walls, floor and ceiling fix all but the direction along it): the
-  // translation the data does not fix is taken from the initial guess, not from the data, and the
-  // information says so (solution remapping, Zhang et al. 2016). Correspondences slid along a
-  // corridor otherwise look like a good fit.
   const Eigen::Matrix3d V = et.eigenvectors();
   for (int k = 0; k < 3; ++k) {
-    if (ev(2) > 0 && std::max(0.0, ev(k)) / ev(2) >= s.weak_constraint) continue;
+    if (ev(2) > 0 && std::max(0.0, ev(k)) / ev(2) >= weak) continue;
     const Vec3 dir = V.col(k);
     // The correction's component along dir (in the target frame), undone.
     const Vec3 along = dir * dir.dot(T.translation() - T_init.translation());
@@ -715,8 +727,11 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
         Eigen::Matrix<double, 6, 6>::Identity() - u * u.transpose();
     r.information = Pr * r.information * Pr;
   }
-  r.T_target_source = T;
-  const Iso3 corr = T_init.inverse() * T;
+}
+
+// Why the result is not accepted ("" when it is): a result failing any test is reported.
+std::string acceptance_failure(const IcpResult& r, const Iso3& T_init, const IcpSettings& s) {
+  const Iso3 corr = T_init.inverse() * r.T_target_source;
   const double corr_m = corr.translation().norm(),
                corr_deg = rad2deg(Eigen::AngleAxisd(corr.linear()).angle());
   char why[160] = "";
@@ -734,11 +749,55 @@ IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target,
   else if (corr_m > s.max_correction_m || corr_deg > s.max_correction_deg)
     std::snprintf(why, sizeof(why), "diverged (%.2f m, %.1f deg from the initial guess)", corr_m,
                   corr_deg);
-  else if (r.weak_directions >=
-           2)  // the floor alone, or one wall: the heading rests on little more
+  else if (r.weak_directions >= 2)  // the floor alone, or one wall: the heading rests on little
     std::snprintf(why, sizeof(why), "degenerate: %d of 3 translations unconstrained",
                   r.weak_directions);
-  r.failure = why;
+  return why;
+}
+
+}  // namespace
+
+IcpResult register_scans(const ScanFeatures& source, const ScanFeatures& target, const Iso3& T_init,
+                         const IcpSettings& s) {
+  IcpResult r;
+  r.T_target_source = T_init;
+  if (!T_init.matrix().allFinite())
+    throw Error("registration", "the initial transform is not finite");
+  if (!target.is_target()) throw Error("registration", "the target was prepared as a source only");
+  if (source.sample().size() < static_cast<std::size_t>(s.min_inliers) ||
+      target.points().size() < static_cast<std::size_t>(s.min_inliers)) {
+    r.failure = "too few points (source " + std::to_string(source.sample().size()) + ", target " +
+                std::to_string(target.points().size()) + ")";
+    return r;
+  }
+  IcpRun run(source, target, s);
+  run.plane = s.method == IcpMethod::kPointToPlane;
+  run.projective = s.association == IcpAssociation::kProjective && target.projective();
+  // refine_projective: the k-d tree while the threshold shrinks and until an update at its floor
+  // is small (forgiving of the guess), then the image grid, where the pose is close and most of
+  // the searches are. Switching at the floor alone left a start 10 deg off stuck 0.44 deg from
+  // the truth with a third of the sample matched (the grid's rotational basin is narrower).
+  run.refine_projective = s.association == IcpAssociation::kRefineProjective && target.projective();
+  run.use_sil_now = source.silhouettes().size() >= 30 && s.silhouette_iterations > 0;
+  run.thr = s.max_correspondence_m;
+  run.T = T_init;
+  iterate(run, r);
+  // The final figures at the final threshold over the whole sample.
+  Pass fin;
+  if (r.converged && run.have_last)
+    fin = std::move(run.last_sample);
+  else
+    associate(source.sample(), target, run.T, static_cast<float>(s.min_correspondence_m),
+              !run.plane, fin, run.sample_projective(), static_cast<float>(s.back_face_margin),
+              run.sample_match);
+  r.inliers = fin.inliers;
+  r.overlap = static_cast<double>(fin.matched) / static_cast<double>(source.sample().size());
+  r.rms_m = fin.inliers ? std::sqrt(fin.sq / static_cast<double>(fin.inliers)) : 0.0;
+  const double var = std::max(r.rms_m * r.rms_m, 0.005 * 0.005);
+  r.information = fin.H / var;
+  remap_weak_directions(r, run.T, T_init, fin, s.weak_constraint);
+  r.T_target_source = run.T;
+  r.failure = acceptance_failure(r, T_init, s);
   r.accepted = r.failure.empty();
   return r;
 }

@@ -143,74 +143,8 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
   return out;
 }
 
-LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
-  using clock = std::chrono::steady_clock;
-  LocalizeResult out;
-  const auto t0 = clock::now();
-  ScanFeatures f(cloud, s_.icp);
-  ++stats_.images;
-  if (graph_.nodes().empty()) {
-    graph_.add_node(odom);
-    footprints_.push_back({footprint(f, odom), odom});
-    drift_m_.push_back(0.0);
-    drift_rad_.push_back(0.0);
-    unregistered_.push_back(false);  // the map frame
-    features_.push_back(std::move(f));
-    odometry_.push_back(odom);
-    out.pose = odom;
-    return out;
-  }
-  // The odometry increment from the last image, applied to its corrected pose.
-  const int k_prev = static_cast<int>(graph_.nodes().size()) - 1;
-  const Pose2 inc = relative_pose(odometry_.back(), odom);
-  const Pose2 predicted = compose(graph_.node(k_prev), inc);
-  const int k = graph_.add_node(predicted);
-  {
-    const double d = std::hypot(inc.x, inc.y);
-    const double sxy = std::max(s_.min_sigma_m, s_.odom_sigma_share * d);
-    const double syaw =
-        std::max(deg2rad(s_.min_sigma_deg), deg2rad(s_.odom_yaw_sigma_deg_per_m) * d +
-                                                s_.odom_yaw_sigma_share * std::abs(inc.yaw));
-    PoseEdge e{k_prev, k, inc,
-               Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(),
-               false};
-    graph_.add_edge(e);
-  }
-  // References: the earlier images sharing most of the new one's footprint (overlap on the grid).
-  const auto fp = footprint(f, predicted);
-  std::vector<std::pair<double, int>> ranked;
-  const double reach = 2.0 * s_.max_image_reach_m;
-  for (int j = 0; j < k; ++j) {
-    const Pose2 pj = graph_.node(j);
-    if (std::hypot(pj.x - predicted.x, pj.y - predicted.y) > reach) continue;
-    // Footprints are cached, and refreshed when the graph has moved their image.
-    auto& c = footprints_[static_cast<std::size_t>(j)];
-    if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m ||
-        std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
-      c = {footprint(features_[static_cast<std::size_t>(j)], pj), pj};
-    const auto& other = c.cells;
-    std::vector<std::uint64_t> both;
-    std::set_intersection(fp.begin(), fp.end(), other.begin(), other.end(),
-                          std::back_inserter(both));
-    const double share =
-        fp.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(fp.size());
-    if (share >= s_.min_reference_overlap) ranked.emplace_back(share, j);
-  }
-  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
-    return a.first > b.first || (a.first == b.first && a.second > b.second);
-  });
-  if (ranked.empty()) ++stats_.no_reference;
-  // The odometry increment's uncertainty gates the registrations (3 sigma and a margin): ICP
-  // caught in a wrong minimum (a room turned by a wall's angle) lands far outside it.
-  // The gate grows with the odometry driven since the last image a well-constrained
-  // registration fixed (a corridor's images fix only part of the pose).
-  const double d_inc = std::hypot(inc.x, inc.y);
-  const double sig_m = drift_m_.back() + s_.odom_sigma_share * d_inc;
-  const double sig_rad = drift_rad_.back() + deg2rad(s_.odom_yaw_sigma_deg_per_m) * d_inc +
-                         s_.odom_yaw_sigma_share * std::abs(inc.yaw);
-  const double gate_m = 3.0 * sig_m + 0.15;
-  const double gate_rad = 3.0 * sig_rad + deg2rad(2.0);
-  bool fixed = false;  // a registration without weak directions was accepted
+struct ScanLocalizer::Step {
+  // A registration that passed its own tests and the odometry gate, before the vote.
   struct Candidate {
     int j;
     Pose2 meas;
@@ -219,95 +153,215 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     double rms;
     bool full;  // no weak direction
   };
+  explicit Step(ScanFeatures&& features) : f(std::move(features)) {}
+  ScanFeatures f;
+  LocalizeResult out;
+  int k_prev = 0, k = 0;
+  Pose2 inc, predicted;
+  std::vector<std::uint64_t> fp;               // the new image's footprint at the prediction
+  std::vector<std::pair<double, int>> ranked;  // references: (overlap, image), best first
+  double sig_m = 0, sig_rad = 0;               // the prediction's uncertainty
+  double gate_m = 0, gate_rad = 0;
   std::vector<Candidate> cands;
-  auto refuse = [&](const std::string& why, const std::string& note) {
-    ++out.failed, ++stats_.failed;
-    out.failure = why;
-    out.detail += note;
-  };
+  bool fixed = false;  // a registration without weak directions was accepted
+};
+
+LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ScanFeatures f(cloud, s_.icp);
+  ++stats_.images;
+  if (graph_.nodes().empty()) return add_first(std::move(f), odom);
+  Step st(std::move(f));
+  add_odometry_node(st, odom);
+  rank_references(st);
   // From the odometry guess, and when every registration failed from there, from guesses turned
   // by yaw_retry_deg steps within the gate: a long drive's heading drift (2 deg per metre) or a
   // large turn leaves the guess beyond ICP's rotational basin (about 20 deg), and an image left on
   // odometry draws its walls that far off into the map.
-  auto try_references = [&](double yaw_offset) {
-    const Iso3 T_w_s_pred =
-        to_iso3({predicted.x, predicted.y, predicted.yaw + yaw_offset}) * T_base_sensor_;
-    for (std::size_t n = 0; n < ranked.size() && n < static_cast<std::size_t>(s_.max_references);
-         ++n) {
-      const int j = ranked[n].second;
-      const Iso3 T_w_r = to_iso3(graph_.node(j)) * T_base_sensor_;
-      const IcpResult r = register_scans(f, features_[static_cast<std::size_t>(j)],
-                                         T_w_r.inverse() * T_w_s_pred, s_.icp);
-      {
-        const Iso3 corr = (T_w_r.inverse() * T_w_s_pred).inverse() * r.T_target_source;
-        char line[384];  // the longest detail, a turned guess and a failure, is about 230
-        std::snprintf(line, sizeof(line),
-                      "%simage %d (overlap %.0f%%%s): %s, %d it, rms %.4f m, match %.0f%%, "
-                      "constraint %.3f (%d weak), correction %.3f m %.2f deg",
-                      out.detail.empty() ? "" : "; ", j + 1, 100 * ranked[n].first,
-                      yaw_offset == 0.0 ? "" : (", guess turned " + fmt_deg(yaw_offset)).c_str(),
-                      r.accepted ? "accepted" : r.failure.c_str(), r.iterations, r.rms_m,
-                      100 * r.overlap, r.constraint, r.weak_directions, corr.translation().norm(),
-                      rad2deg(Eigen::AngleAxisd(corr.linear()).angle()));
-        out.detail += line;
-      }
-      if (!r.accepted) {
-        refuse(r.failure, "");
-        continue;
-      }
-      // From a turned guess only a registration fixing the whole pose counts: a corridor's view
-      // through a door slid into a wrong heading from there and drove the robot into a wall.
-      if (yaw_offset != 0.0 && r.weak_directions > 0) {
-        refuse("weak after a turned guess", " (weak from a turned guess: refused)");
-        continue;
-      }
-      // The base-to-base motion the registration measured.
-      const Pose2 meas = planar(T_base_sensor_ * r.T_target_source * T_base_sensor_.inverse());
-      const Pose2 world = compose(graph_.node(j), meas);
-      if (std::hypot(world.x - predicted.x, world.y - predicted.y) > gate_m ||
-          std::abs(wrap_angle(world.yaw - predicted.yaw)) > gate_rad) {
-        refuse("outside the odometry gate", " (outside the odometry gate: refused)");
-        continue;
-      }
-      const auto ju = static_cast<std::size_t>(j);
-      const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see vote_registrations
-      cands.push_back({j,
-                       meas,
-                       {world, loose * drift_m_[ju], loose * drift_rad_[ju]},
-                       planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)),
-                       r.rms_m,
-                       r.weak_directions == 0});
-    }
-  };
-  try_references(0.0);
+  try_references(st, 0.0);
   const double step = deg2rad(s_.yaw_retry_deg);
   bool retried = false;
-  for (int k = 1; cands.empty() && ranked.size() >= 2 && step > 0 && k * step <= gate_rad; ++k)
+  for (int k = 1; st.cands.empty() && st.ranked.size() >= 2 && step > 0 && k * step <= st.gate_rad;
+       ++k)
     for (double sign : {1.0, -1.0})
-      if (cands.empty()) try_references(sign * k * step), retried = true;
+      if (st.cands.empty()) try_references(st, sign * k * step), retried = true;
+  vote_and_add_edges(st, retried);
+  optimize(st, t0);
+  footprints_.push_back({st.fp, st.predicted});
+  drift_m_.push_back(st.fixed ? 0.0 : st.sig_m);
+  st.out.drift_m = drift_m_.back();
+  unregistered_.push_back(st.out.registrations == 0);
+  drift_rad_.push_back(
+      st.fixed ? 0.0 : (st.out.registrations > 0 ? deg2rad(s_.min_sigma_deg) : st.sig_rad));
+  features_.push_back(std::move(st.f));
+  odometry_.push_back(odom);
+  return st.out;
+}
+
+LocalizeResult ScanLocalizer::add_first(ScanFeatures&& f, const Pose2& odom) {
+  graph_.add_node(odom);
+  footprints_.push_back({footprint(f, odom), odom});
+  drift_m_.push_back(0.0);
+  drift_rad_.push_back(0.0);
+  unregistered_.push_back(false);  // the map frame
+  features_.push_back(std::move(f));
+  odometry_.push_back(odom);
+  LocalizeResult out;
+  out.pose = odom;
+  return out;
+}
+
+// The odometry increment from the last image, applied to its corrected pose: the new node, its
+// odometry edge, and the gate. The odometry increment's uncertainty gates the registrations (3
+// sigma and a margin): ICP caught in a wrong minimum (a room turned by a wall's angle) lands far
+// outside it. The gate grows with the odometry driven since the last image a well-constrained
+// registration fixed (a corridor's images fix only part of the pose).
+void ScanLocalizer::add_odometry_node(Step& st, const Pose2& odom) {
+  st.k_prev = static_cast<int>(graph_.nodes().size()) - 1;
+  st.inc = relative_pose(odometry_.back(), odom);
+  st.predicted = compose(graph_.node(st.k_prev), st.inc);
+  st.k = graph_.add_node(st.predicted);
+  const double d = std::hypot(st.inc.x, st.inc.y);
+  const double sxy = std::max(s_.min_sigma_m, s_.odom_sigma_share * d);
+  const double syaw =
+      std::max(deg2rad(s_.min_sigma_deg), deg2rad(s_.odom_yaw_sigma_deg_per_m) * d +
+                                              s_.odom_yaw_sigma_share * std::abs(st.inc.yaw));
+  graph_.add_edge(
+      {st.k_prev, st.k, st.inc,
+       Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(), false});
+  st.sig_m = drift_m_.back() + s_.odom_sigma_share * d;
+  st.sig_rad = drift_rad_.back() + deg2rad(s_.odom_yaw_sigma_deg_per_m) * d +
+               s_.odom_yaw_sigma_share * std::abs(st.inc.yaw);
+  st.gate_m = 3.0 * st.sig_m + 0.15;
+  st.gate_rad = 3.0 * st.sig_rad + deg2rad(2.0);
+}
+
+// References: the earlier images sharing most of the new one's footprint (overlap on the grid).
+void ScanLocalizer::rank_references(Step& st) {
+  st.fp = footprint(st.f, st.predicted);
+  const double reach = 2.0 * s_.max_image_reach_m;
+  for (int j = 0; j < st.k; ++j) {
+    const Pose2 pj = graph_.node(j);
+    if (std::hypot(pj.x - st.predicted.x, pj.y - st.predicted.y) > reach) continue;
+    // Footprints are cached, and refreshed when the graph has moved their image.
+    auto& c = footprints_[static_cast<std::size_t>(j)];
+    if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m ||
+        std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
+      c = {footprint(features_[static_cast<std::size_t>(j)], pj), pj};
+    std::vector<std::uint64_t> both;
+    std::set_intersection(st.fp.begin(), st.fp.end(), c.cells.begin(), c.cells.end(),
+                          std::back_inserter(both));
+    const double share =
+        st.fp.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(st.fp.size());
+    if (share >= s_.min_reference_overlap) st.ranked.emplace_back(share, j);
+  }
+  std::sort(st.ranked.begin(), st.ranked.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second > b.second);
+  });
+  if (st.ranked.empty()) ++stats_.no_reference;
+}
+
+void ScanLocalizer::refuse(LocalizeResult& out, const std::string& why, const std::string& note) {
+  ++out.failed, ++stats_.failed;
+  out.failure = why;
+  out.detail += note;
+}
+
+namespace {
+
+// One line of LocalizeResult::detail: a registration tried and its outcome.
+std::string registration_line(bool first, int j, double overlap, double yaw_offset,
+                              const IcpResult& r, const Iso3& T_guess) {
+  const Iso3 corr = T_guess.inverse() * r.T_target_source;
+  char line[384];  // the longest detail, a turned guess and a failure, is about 230
+  std::snprintf(line, sizeof(line),
+                "%simage %d (overlap %.0f%%%s): %s, %d it, rms %.4f m, match %.0f%%, "
+                "constraint %.3f (%d weak), correction %.3f m %.2f deg",
+                first ? "" : "; ", j + 1, 100 * overlap,
+                yaw_offset == 0.0 ? "" : (", guess turned " + fmt_deg(yaw_offset)).c_str(),
+                r.accepted ? "accepted" : r.failure.c_str(), r.iterations, r.rms_m, 100 * r.overlap,
+                r.constraint, r.weak_directions, corr.translation().norm(),
+                rad2deg(Eigen::AngleAxisd(corr.linear()).angle()));
+  return line;
+}
+
+}  // namespace
+
+// The new image against its best references, from the prediction turned by `yaw_offset`: the
+// registrations that pass their tests and the gate become candidates.
+void ScanLocalizer::try_references(Step& st, double yaw_offset) {
+  const Pose2& p = st.predicted;
+  const Iso3 T_w_s_pred = to_iso3({p.x, p.y, p.yaw + yaw_offset}) * T_base_sensor_;
+  for (std::size_t n = 0; n < st.ranked.size() && n < static_cast<std::size_t>(s_.max_references);
+       ++n) {
+    const int j = st.ranked[n].second;
+    const Iso3 T_w_r = to_iso3(graph_.node(j)) * T_base_sensor_;
+    const Iso3 T_guess = T_w_r.inverse() * T_w_s_pred;
+    const IcpResult r =
+        register_scans(st.f, features_[static_cast<std::size_t>(j)], T_guess, s_.icp);
+    st.out.detail +=
+        registration_line(st.out.detail.empty(), j, st.ranked[n].first, yaw_offset, r, T_guess);
+    if (!r.accepted) {
+      refuse(st.out, r.failure, "");
+      continue;
+    }
+    // From a turned guess only a registration fixing the whole pose counts: a corridor's view
+    // through a door slid into a wrong heading from there and drove the robot into a wall.
+    if (yaw_offset != 0.0 && r.weak_directions > 0) {
+      refuse(st.out, "weak after a turned guess", " (weak from a turned guess: refused)");
+      continue;
+    }
+    // The base-to-base motion the registration measured.
+    const Pose2 meas = planar(T_base_sensor_ * r.T_target_source * T_base_sensor_.inverse());
+    const Pose2 world = compose(graph_.node(j), meas);
+    if (std::hypot(world.x - p.x, world.y - p.y) > st.gate_m ||
+        std::abs(wrap_angle(world.yaw - p.yaw)) > st.gate_rad) {
+      refuse(st.out, "outside the odometry gate", " (outside the odometry gate: refused)");
+      continue;
+    }
+    const auto ju = static_cast<std::size_t>(j);
+    const double loose = unregistered_[ju] ? 3.0 : 0.0;  // see vote_registrations
+    st.cands.push_back({j,
+                        meas,
+                        {world, loose * drift_m_[ju], loose * drift_rad_[ju]},
+                        planar_information(r, s_.min_sigma_m, deg2rad(s_.min_sigma_deg)),
+                        r.rms_m,
+                        r.weak_directions == 0});
+  }
+}
+
+// The candidates' vote (vote_registrations): the winners become loop edges, the rest are refused.
+void ScanLocalizer::vote_and_add_edges(Step& st, bool retried) {
   std::vector<RegistrationVote> votes;
-  for (const auto& c : cands) votes.push_back(c.vote);
+  for (const auto& c : st.cands) votes.push_back(c.vote);
   const VoteOutcome vote =
-      vote_registrations(votes, predicted, retried, std::max(s_.min_sigma_m, sig_m),
-                         std::max(deg2rad(s_.min_sigma_deg), sig_rad));
+      vote_registrations(votes, st.predicted, retried, std::max(s_.min_sigma_m, st.sig_m),
+                         std::max(deg2rad(s_.min_sigma_deg), st.sig_rad));
+  LocalizeResult& out = st.out;
   if (!vote.refused_all.empty()) out.detail += "; " + vote.refused_all + ": refused";
-  for (std::size_t n = 0; n < cands.size(); ++n) {
-    const Candidate& c = cands[n];
+  for (std::size_t n = 0; n < st.cands.size(); ++n) {
+    const Step::Candidate& c = st.cands[n];
     if (!vote.kept[n]) {
       if (!vote.refused_all.empty())
-        refuse(vote.refused_all, "");
+        refuse(out, vote.refused_all, "");
       else
-        refuse("disagrees with the other registrations",
+        refuse(out, "disagrees with the other registrations",
                "; image " + std::to_string(c.j + 1) + " disagrees with the others: refused");
       continue;
     }
-    graph_.add_edge({c.j, k, c.meas, c.info, true});
+    graph_.add_edge({c.j, st.k, c.meas, c.info, true});
     unregistered_[static_cast<std::size_t>(c.j)] = false;  // this edge ties it to the map now
-    fixed = fixed || c.full;
+    st.fixed = st.fixed || c.full;
     ++out.registrations, ++stats_.accepted;
     stats_.rms_sum_m += c.rms;
-    if (c.j != k_prev) ++stats_.loop_edges;
+    if (c.j != st.k_prev) ++stats_.loop_edges;
   }
+}
+
+// The graph optimised when a registration was accepted; how far earlier images moved.
+void ScanLocalizer::optimize(Step& st, std::chrono::steady_clock::time_point t0) {
+  using clock = std::chrono::steady_clock;
+  LocalizeResult& out = st.out;
   const auto t1 = clock::now();
   const std::vector<Pose2> before = graph_.nodes();
   if (out.registrations > 0) {
@@ -315,24 +369,16 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
     ++stats_.optimizations;
   }
   const auto t2 = clock::now();
-  for (int j = 0; j < k; ++j)
+  for (int j = 0; j < st.k; ++j)
     out.max_change_m = std::max(
         out.max_change_m, std::hypot(graph_.node(j).x - before[static_cast<std::size_t>(j)].x,
                                      graph_.node(j).y - before[static_cast<std::size_t>(j)].y));
   out.rebuild = out.max_change_m > s_.rebuild_change_m;
-  out.pose = graph_.node(k);
+  out.pose = graph_.node(st.k);
   out.icp_s = std::chrono::duration<double>(t1 - t0).count();
   out.graph_s = std::chrono::duration<double>(t2 - t1).count();
   stats_.icp_s += out.icp_s;
   stats_.graph_s += out.graph_s;
-  footprints_.push_back({fp, predicted});
-  drift_m_.push_back(fixed ? 0.0 : sig_m);
-  out.drift_m = drift_m_.back();
-  unregistered_.push_back(out.registrations == 0);
-  drift_rad_.push_back(fixed ? 0.0 : (out.registrations > 0 ? deg2rad(s_.min_sigma_deg) : sig_rad));
-  features_.push_back(std::move(f));
-  odometry_.push_back(odom);
-  return out;
 }
 
 }  // namespace gridnbv

@@ -262,6 +262,84 @@ Mask inside_mask(const OccupancyPlan& p, const std::vector<int>& wall_dist, doub
 
 }  // namespace
 
+namespace {
+
+// A rectangle of cells (inclusive) as an oriented box from z0 to z1.
+void add_cells(TriangleMesh& mesh, const OccupancyPlan& p, const Rect& rc, double z0, double z1) {
+  const double res = p.resolution_m;
+  const Vec2 c = p.cell_center(0.5 * (rc.c0 + rc.c1), 0.5 * (rc.r0 + rc.r1));
+  Iso3 T = Iso3::Identity();
+  T.translation() = Vec3(c.x(), c.y(), 0.5 * (z0 + z1));
+  T.linear() = Eigen::AngleAxisd(p.origin_yaw, Vec3::UnitZ()).toRotationMatrix();
+  mesh.add_box(
+      T, Vec3(0.5 * (rc.c1 - rc.c0 + 1) * res, 0.5 * (rc.r1 - rc.r0 + 1) * res, 0.5 * (z1 - z0)));
+}
+
+// Door-wide gaps: a lintel over each (unless doors are as high as the walls) and its semantics.
+void add_doors(World& world, const OccupancyPlan& p, const FloorPlanSettings& s) {
+  const Eigen::Rotation2Dd R(p.origin_yaw);
+  for (const Gap& g : find_door_gaps(p, s)) {
+    const Vec2 c = p.cell_center(0.5 * (g.box.c0 + g.box.c1), 0.5 * (g.box.r0 + g.box.r1));
+    bool duplicate = false;
+    for (const Door& d : world.doors) duplicate = duplicate || (d.center - c).norm() < 0.3;
+    if (duplicate) continue;
+    if (s.door_height_m < s.wall_height_m)
+      add_cells(world.mesh, p, g.box, s.door_height_m, s.wall_height_m);
+    Door d;
+    d.center = c;
+    // An opening along the image's rows sits in a wall running along x: its normal is y.
+    d.normal = R * (g.horizontal ? Vec2::UnitY() : Vec2::UnitX());
+    d.width_m = (g.horizontal ? g.box.c1 - g.box.c0 + 1 : g.box.r1 - g.box.r0 + 1) * p.resolution_m;
+    d.height_m = s.door_height_m;
+    d.has_lintel = s.door_height_m < s.wall_height_m;
+    world.doors.push_back(d);
+  }
+}
+
+// Floor (normal up) and ceiling (normal down) over the whole plan.
+void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, double ceiling_m) {
+  const double res = p.resolution_m;
+  const Eigen::Rotation2Dd R(p.origin_yaw);
+  const Vec2 a = p.origin, b = p.origin + R * Vec2(p.width * res, 0),
+             c = p.origin + R * Vec2(p.width * res, p.height * res),
+             d = p.origin + R * Vec2(0, p.height * res);
+  const auto v = [](const Vec2& xy, double z) {
+    return Vec3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()), static_cast<float>(z));
+  };
+  mesh.add_quad(v(a, 0), v(b, 0), v(c, 0), v(d, 0));
+  if (ceiling_m > 0)
+    mesh.add_quad(v(a, ceiling_m), v(d, ceiling_m), v(c, ceiling_m), v(b, ceiling_m));
+}
+
+// The building's inside, its floor area, and the start: the inside cell farthest from any wall.
+void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& walls,
+                          double seal_gaps_below_m) {
+  const double res = p.resolution_m;
+  const auto dist = chamfer_distance(walls, p.width, p.height);
+  const Mask inside = inside_mask(p, dist, seal_gaps_below_m);
+  const auto n_inside = std::count(inside.begin(), inside.end(), 1);
+  world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
+  // Walls count as inside too (so coverage may ask about the cells next to them).
+  world.inside = {p.width, p.height, res, p.origin_yaw, p.origin, inside};
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (walls[i]) world.inside.inside[i] = 1;
+  if (n_inside == 0) {
+    world.notes.push_back(
+        "no free space is enclosed by walls: the plan has no inside, so no start");
+    return;
+  }
+  std::size_t best = 0;
+  int best_d = -1;
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (inside[i] && dist[i] > best_d) best_d = dist[i], best = i;
+  const Vec2 sp =
+      p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
+  world.start = Pose2{sp.x(), sp.y(), 0.0};
+  world.notes.push_back("start chosen by rule: the inside cell farthest from any wall");
+}
+
+}  // namespace
+
 World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
                        const std::string& name) {
   if (input.width <= 0 || input.height <= 0) throw Error(name, "empty plan");
@@ -272,77 +350,13 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   close_diagonal_gaps(p);
   World world;
   world.name = name;
-  const double res = p.resolution_m;
-  const Eigen::Rotation2Dd R(p.origin_yaw);
-
-  // A rectangle of cells (inclusive) as an oriented box from z0 to z1.
-  auto add_cells = [&](const Rect& rc, double z0, double z1) {
-    const Vec2 c = p.cell_center(0.5 * (rc.c0 + rc.c1), 0.5 * (rc.r0 + rc.r1));
-    Iso3 T = Iso3::Identity();
-    T.translation() = Vec3(c.x(), c.y(), 0.5 * (z0 + z1));
-    T.linear() = Eigen::AngleAxisd(p.origin_yaw, Vec3::UnitZ()).toRotationMatrix();
-    world.mesh.add_box(
-        T, Vec3(0.5 * (rc.c1 - rc.c0 + 1) * res, 0.5 * (rc.r1 - rc.r0 + 1) * res, 0.5 * (z1 - z0)));
-  };
-
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
   for (const Rect& rc : rectangles_of(walls, p.width, p.height))
-    add_cells(rc, 0.0, s.wall_height_m);
-
-  for (const Gap& g : find_door_gaps(p, s)) {
-    const Vec2 c = p.cell_center(0.5 * (g.box.c0 + g.box.c1), 0.5 * (g.box.r0 + g.box.r1));
-    bool duplicate = false;
-    for (const Door& d : world.doors) duplicate = duplicate || (d.center - c).norm() < 0.3;
-    if (duplicate) continue;
-    if (s.door_height_m < s.wall_height_m) add_cells(g.box, s.door_height_m, s.wall_height_m);
-    Door d;
-    d.center = c;
-    // An opening along the image's rows sits in a wall running along x: its normal is y.
-    d.normal = R * (g.horizontal ? Vec2::UnitY() : Vec2::UnitX());
-    d.width_m = (g.horizontal ? g.box.c1 - g.box.c0 + 1 : g.box.r1 - g.box.r0 + 1) * res;
-    d.height_m = s.door_height_m;
-    d.has_lintel = s.door_height_m < s.wall_height_m;
-    world.doors.push_back(d);
-  }
-
-  // Floor (normal up) and ceiling (normal down) over the whole plan.
-  const Vec2 a = p.origin, b = p.origin + R * Vec2(p.width * res, 0),
-             c = p.origin + R * Vec2(p.width * res, p.height * res),
-             d = p.origin + R * Vec2(0, p.height * res);
-  const auto v = [](const Vec2& xy, double z) {
-    return Vec3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()), static_cast<float>(z));
-  };
-  world.mesh.add_quad(v(a, 0), v(b, 0), v(c, 0), v(d, 0));
-  if (s.ceiling_height_m > 0) {
-    const double zc = s.ceiling_height_m;
-    world.mesh.add_quad(v(a, zc), v(d, zc), v(c, zc), v(b, zc));
-  }
-
-  Mask walls_only(p.cells.size());
-  for (std::size_t i = 0; i < walls_only.size(); ++i)
-    walls_only[i] = p.cells[i] == OccupancyPlan::kOccupied;
-  const auto dist = chamfer_distance(walls_only, p.width, p.height);
-  const Mask inside = inside_mask(p, dist, s.seal_gaps_below_m);
-  const auto n_inside = std::count(inside.begin(), inside.end(), 1);
-  world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
-  // Walls count as inside too (so coverage may ask about the cells next to them).
-  world.inside = {p.width, p.height, res, p.origin_yaw, p.origin, inside};
-  for (std::size_t i = 0; i < inside.size(); ++i)
-    if (p.cells[i] == OccupancyPlan::kOccupied) world.inside.inside[i] = 1;
-  if (n_inside == 0) {
-    world.notes.push_back(
-        "no free space is enclosed by walls: the plan has no inside, so no start");
-  } else {
-    std::size_t best = 0;
-    int best_d = -1;
-    for (std::size_t i = 0; i < inside.size(); ++i)
-      if (inside[i] && dist[i] > best_d) best_d = dist[i], best = i;
-    const Vec2 sp =
-        p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
-    world.start = Pose2{sp.x(), sp.y(), 0.0};
-    world.notes.push_back("start chosen by rule: the inside cell farthest from any wall");
-  }
+    add_cells(world.mesh, p, rc, 0.0, s.wall_height_m);
+  add_doors(world, p, s);
+  add_floor_and_ceiling(world.mesh, p, s.ceiling_height_m);
+  set_inside_and_start(world, p, walls, s.seal_gaps_below_m);
   return world;
 }
 

@@ -40,6 +40,91 @@ std::vector<Vec2> parse_polygon(const Reader& r, const YAML::Node& n, const std:
   return poly;
 }
 
+DoorSpec parse_door(const Reader& r, const YAML::Node& n, const std::string& w,
+                    const DoorSpec& defaults) {
+  r.check_keys(n, {"center", "width_m", "height_m"}, w);
+  DoorSpec d = defaults;
+  d.center = r.get_vec2(n, "center", w);
+  d.width_m = r.get_double(n, "width_m", w, d.width_m);
+  d.height_m = r.get_double(n, "height_m", w, d.height_m);
+  if (d.width_m <= 0) r.fail(w + ".width_m", "must be > 0");
+  if (d.height_m <= 0) r.fail(w + ".height_m", "must be > 0");
+  return d;
+}
+
+BoxSpec parse_box(const Reader& r, const YAML::Node& n, const std::string& w, std::size_t i) {
+  r.check_keys(n, {"name", "min", "max", "yaw_deg"}, w);
+  if (!n["min"] || !n["max"]) r.fail(w, "needs min: [x, y, z] and max: [x, y, z]");
+  const Vec3 lo = r.to_vec3(n["min"], w + ".min");
+  const Vec3 hi = r.to_vec3(n["max"], w + ".max");
+  if ((hi - lo).minCoeff() <= 0) r.fail(w, "max must exceed min in x, y and z");
+  BoxSpec b;
+  b.name = r.get_string(n, "name", w, "box " + std::to_string(i));
+  b.center = 0.5 * (lo + hi).head<2>();
+  b.size = (hi - lo).head<2>();
+  b.z_min_m = lo.z();
+  b.z_max_m = hi.z();
+  b.yaw = deg2rad(r.get_double(n, "yaw_deg", w, 0.0));
+  return b;
+}
+
+FloorRegionSpec parse_floor_region(const Reader& r, const YAML::Node& n, const std::string& w,
+                                   std::size_t i) {
+  r.check_keys(n, {"name", "polygon", "z_m"}, w);
+  FloorRegionSpec f;
+  f.name = r.get_string(n, "name", w, "region " + std::to_string(i));
+  f.polygon = parse_polygon(r, n, w);
+  f.z_m = r.get_double(n, "z_m", w);
+  return f;
+}
+
+RampSpec parse_ramp(const Reader& r, const YAML::Node& n, const std::string& w, std::size_t i) {
+  r.check_keys(n, {"name", "start", "end", "width_m", "z_start_m", "z_end_m"}, w);
+  RampSpec p;
+  p.name = r.get_string(n, "name", w, "ramp " + std::to_string(i));
+  p.start = r.get_vec2(n, "start", w);
+  p.end = r.get_vec2(n, "end", w);
+  p.width_m = r.get_double(n, "width_m", w);
+  p.z_start_m = r.get_double(n, "z_start_m", w);
+  p.z_end_m = r.get_double(n, "z_end_m", w);
+  if ((p.end - p.start).norm() < 1e-3) r.fail(w, "start and end coincide");
+  if (p.width_m <= 0) r.fail(w + ".width_m", "must be > 0");
+  if (p.z_start_m * p.z_end_m < 0)
+    r.fail(w, "z_start_m and z_end_m must lie on the same side of the main floor (z = 0)");
+  return p;
+}
+
+Room parse_room(const Reader& r, const YAML::Node& n, const std::string& w, std::size_t i) {
+  r.check_keys(n, {"name", "type", "polygon"}, w);
+  Room room;
+  room.name = r.get_string(n, "name", w, "room " + std::to_string(i));
+  const std::string type = r.get_string(n, "type", w, "room");
+  const auto parsed = parse_enum<RegionType>(type);
+  if (!parsed) r.fail(w + ".type", "must be 'room' or 'floor', got '" + type + "'");
+  room.type = *parsed;
+  room.polygon = parse_polygon(r, n, w);
+  return room;
+}
+
+void parse_defaults(const Reader& r, const YAML::Node& d, WallSpec& wall, DoorSpec& door) {
+  r.check_keys(d, {"wall_height_m", "wall_thickness_m", "door_height_m", "door_width_m"},
+               "defaults");
+  wall.height_m = r.get_double(d, "wall_height_m", "defaults", wall.height_m);
+  wall.thickness_m = r.get_double(d, "wall_thickness_m", "defaults", wall.thickness_m);
+  door.height_m = r.get_double(d, "door_height_m", "defaults", door.height_m);
+  door.width_m = r.get_double(d, "door_width_m", "defaults", door.width_m);
+}
+
+// Every item of the list `key` (if present) parsed by `parse(node, "key[i]", i)` into `out`.
+template <class T, class Parse>
+void parse_list(const Reader& r, const YAML::Node& root, const char* key, std::vector<T>& out,
+                Parse parse) {
+  const YAML::Node n = root[key];
+  if (!n) return;
+  if (!n.IsSequence()) r.fail(key, "expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(parse(n[i], Reader::index(key, i), i));
+}
+
 }  // namespace
 
 WorldSpec parse_world_spec(const std::string& text, const std::string& source) {
@@ -53,108 +138,28 @@ WorldSpec parse_world_spec(const std::string& text, const std::string& source) {
   if (!root["gridnbv_world"]) r.fail("gridnbv_world", "missing (the format version, 1)");
   if (r.to_int(root["gridnbv_world"], "gridnbv_world") != 1)
     r.fail("gridnbv_world", "unsupported version (this build reads version 1)");
-
   WorldSpec spec;
   spec.source = source;
   spec.name = r.get_string(root, "name", "", "world");
   spec.ceiling_height_m = r.get_double(root, "ceiling_height_m", "", spec.ceiling_height_m);
   if (spec.ceiling_height_m < 0) r.fail("ceiling_height_m", "must be >= 0 (0: no ceiling)");
-
   WallSpec wall_defaults;
   DoorSpec door_defaults;
-  if (const auto d = root["defaults"]) {
-    r.check_keys(d, {"wall_height_m", "wall_thickness_m", "door_height_m", "door_width_m"},
-                 "defaults");
-    wall_defaults.height_m = r.get_double(d, "wall_height_m", "defaults", wall_defaults.height_m);
-    wall_defaults.thickness_m =
-        r.get_double(d, "wall_thickness_m", "defaults", wall_defaults.thickness_m);
-    door_defaults.height_m = r.get_double(d, "door_height_m", "defaults", door_defaults.height_m);
-    door_defaults.width_m = r.get_double(d, "door_width_m", "defaults", door_defaults.width_m);
-  }
-
-  auto seq = [&](const char* key) {
-    const YAML::Node n = root[key];
-    if (n && !n.IsSequence()) r.fail(key, "expected a list");
-    return n;
-  };
-  if (const auto ws = seq("walls"))
-    for (std::size_t i = 0; i < ws.size(); ++i)
-      spec.walls.push_back(parse_wall(r, ws[i], Reader::index("walls", i), wall_defaults));
-
-  if (const auto ds = seq("doors"))
-    for (std::size_t i = 0; i < ds.size(); ++i) {
-      const std::string w = Reader::index("doors", i);
-      r.check_keys(ds[i], {"center", "width_m", "height_m"}, w);
-      DoorSpec d = door_defaults;
-      d.center = r.get_vec2(ds[i], "center", w);
-      d.width_m = r.get_double(ds[i], "width_m", w, d.width_m);
-      d.height_m = r.get_double(ds[i], "height_m", w, d.height_m);
-      if (d.width_m <= 0) r.fail(w + ".width_m", "must be > 0");
-      if (d.height_m <= 0) r.fail(w + ".height_m", "must be > 0");
-      spec.doors.push_back(d);
-    }
-
-  if (const auto bs = seq("boxes"))
-    for (std::size_t i = 0; i < bs.size(); ++i) {
-      const std::string w = Reader::index("boxes", i);
-      r.check_keys(bs[i], {"name", "min", "max", "yaw_deg"}, w);
-      if (!bs[i]["min"] || !bs[i]["max"]) r.fail(w, "needs min: [x, y, z] and max: [x, y, z]");
-      const Vec3 lo = r.to_vec3(bs[i]["min"], w + ".min");
-      const Vec3 hi = r.to_vec3(bs[i]["max"], w + ".max");
-      if ((hi - lo).minCoeff() <= 0) r.fail(w, "max must exceed min in x, y and z");
-      BoxSpec b;
-      b.name = r.get_string(bs[i], "name", w, "box " + std::to_string(i));
-      b.center = 0.5 * (lo + hi).head<2>();
-      b.size = (hi - lo).head<2>();
-      b.z_min_m = lo.z();
-      b.z_max_m = hi.z();
-      b.yaw = deg2rad(r.get_double(bs[i], "yaw_deg", w, 0.0));
-      spec.boxes.push_back(b);
-    }
-
-  if (const auto fs = seq("floor_regions"))
-    for (std::size_t i = 0; i < fs.size(); ++i) {
-      const std::string w = Reader::index("floor_regions", i);
-      r.check_keys(fs[i], {"name", "polygon", "z_m"}, w);
-      FloorRegionSpec f;
-      f.name = r.get_string(fs[i], "name", w, "region " + std::to_string(i));
-      f.polygon = parse_polygon(r, fs[i], w);
-      f.z_m = r.get_double(fs[i], "z_m", w);
-      spec.floor_regions.push_back(f);
-    }
-
-  if (const auto rs = seq("ramps"))
-    for (std::size_t i = 0; i < rs.size(); ++i) {
-      const std::string w = Reader::index("ramps", i);
-      r.check_keys(rs[i], {"name", "start", "end", "width_m", "z_start_m", "z_end_m"}, w);
-      RampSpec p;
-      p.name = r.get_string(rs[i], "name", w, "ramp " + std::to_string(i));
-      p.start = r.get_vec2(rs[i], "start", w);
-      p.end = r.get_vec2(rs[i], "end", w);
-      p.width_m = r.get_double(rs[i], "width_m", w);
-      p.z_start_m = r.get_double(rs[i], "z_start_m", w);
-      p.z_end_m = r.get_double(rs[i], "z_end_m", w);
-      if ((p.end - p.start).norm() < 1e-3) r.fail(w, "start and end coincide");
-      if (p.width_m <= 0) r.fail(w + ".width_m", "must be > 0");
-      if (p.z_start_m * p.z_end_m < 0)
-        r.fail(w, "z_start_m and z_end_m must lie on the same side of the main floor (z = 0)");
-      spec.ramps.push_back(p);
-    }
-
-  if (const auto rooms = seq("rooms"))
-    for (std::size_t i = 0; i < rooms.size(); ++i) {
-      const std::string w = Reader::index("rooms", i);
-      r.check_keys(rooms[i], {"name", "type", "polygon"}, w);
-      Room room;
-      room.name = r.get_string(rooms[i], "name", w, "room " + std::to_string(i));
-      const std::string type = r.get_string(rooms[i], "type", w, "room");
-      const auto parsed = parse_enum<RegionType>(type);
-      if (!parsed) r.fail(w + ".type", "must be 'room' or 'floor', got '" + type + "'");
-      room.type = *parsed;
-      room.polygon = parse_polygon(r, rooms[i], w);
-      spec.rooms.push_back(room);
-    }
-
+  if (const auto d = root["defaults"]) parse_defaults(r, d, wall_defaults, door_defaults);
+  using N = const YAML::Node&;
+  using W = const std::string&;
+  parse_list(r, root, "walls", spec.walls,
+             [&](N n, W w, std::size_t) { return parse_wall(r, n, w, wall_defaults); });
+  parse_list(r, root, "doors", spec.doors,
+             [&](N n, W w, std::size_t) { return parse_door(r, n, w, door_defaults); });
+  parse_list(r, root, "boxes", spec.boxes,
+             [&](N n, W w, std::size_t i) { return parse_box(r, n, w, i); });
+  parse_list(r, root, "floor_regions", spec.floor_regions,
+             [&](N n, W w, std::size_t i) { return parse_floor_region(r, n, w, i); });
+  parse_list(r, root, "ramps", spec.ramps,
+             [&](N n, W w, std::size_t i) { return parse_ramp(r, n, w, i); });
+  parse_list(r, root, "rooms", spec.rooms,
+             [&](N n, W w, std::size_t i) { return parse_room(r, n, w, i); });
   if (const auto s = root["start"]) {
     r.check_keys(s, {"x", "y", "yaw_deg"}, "start");
     spec.start = Pose2{r.get_double(s, "x", "start"), r.get_double(s, "y", "start"),

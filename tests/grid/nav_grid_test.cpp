@@ -140,7 +140,7 @@ TEST(NavGrid, RampsUnderTheSlopeLimitStayDrivable) {
   }
 }
 
-TEST(NavGrid, IncrementalInsertionEqualsOneBatchAndRebuild) {
+TEST(NavGrid, IncrementalInsertionEqualsOneBatchAndClearedAgain) {
   PointCloud a, b;
   fill(a, 0, 0, 3, 3, {0.0});
   fill(a, 1, 1, 1.2, 1.2, {0.4});
@@ -160,8 +160,9 @@ TEST(NavGrid, IncrementalInsertionEqualsOneBatchAndRebuild) {
   batch.insert(ab);
   NavGrid rebuilt;
   rebuilt.insert(b);
-  const PointCloud both[] = {a, b};
-  rebuilt.rebuild(both);
+  rebuilt.clear();
+  rebuilt.insert(a);
+  rebuilt.insert(b);
   // Same attributes at every place (the extents may differ: growth depends on the order).
   for (const NavGrid* g : {&batch, &rebuilt}) {
     std::size_t compared = 0;

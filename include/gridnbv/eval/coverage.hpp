@@ -55,6 +55,11 @@ class CoverageReference {
   }
 
  private:
+  void find_floor(const World& world, const RayCaster& rc, std::vector<std::uint8_t>& floor,
+                  std::vector<std::uint8_t>& not_floor) const;
+  void find_reach(const Pose2& start, const std::vector<std::uint8_t>& floor,
+                  const std::vector<std::uint8_t>& not_floor);
+  void sample_walls(const World& world, const RayCaster& rc);
   CoverageSettings s_;
   Vec2 origin_ = Vec2::Zero();
   int w_ = 0, h_ = 0;

@@ -85,8 +85,6 @@ class NavGrid {
   // Marks unexplored cells a view was chosen to see and did not (hidden in 3D: behind clutter,
   // under furniture): the next views' beams pass them, so no view aims at them again.
   std::size_t mark_unseen(std::span<const Vec2> cells);
-  // Clears and inserts all clouds again (after a loop closure moved their poses); void marks go.
-  void rebuild(std::span<const PointCloud> world_clouds);
   void clear();
   // Grows the grid now to cover [lo, hi] (plus the margin), e.g. a building's known extent, so
   // later insertions there allocate nothing.
@@ -147,6 +145,8 @@ class NavGrid {
 
  private:
   void grow_to(const Vec2& lo, const Vec2& hi);
+  std::size_t bin_points(const PointCloud& pc, InsertStats& st);
+  void reclassify(std::size_t touched, InsertStats& st);
   std::size_t mark_unexplored(std::span<const Vec2> pts, GridFlag flag);
   void classify(GridCell& c) const;
   void recheck(std::size_t i);

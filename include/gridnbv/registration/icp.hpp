@@ -137,6 +137,10 @@ class ScanFeatures {
                           const std::vector<std::uint32_t>& raw_of,
                           const std::vector<std::uint32_t>& cube_of);
   int pixel_of(const Vec3f& q) const;  // line * beams + beam, or -1 outside the image
+  void image_normals(const PointCloud& cloud, int lines, int beams,
+                     const std::vector<std::size_t>& kept, const std::vector<std::uint32_t>& raw_of,
+                     float r2, float inv_planarity);
+  void cloud_normals(float r2, float inv_planarity);
 };
 
 // Silhouettes of a depth image (indices into `cloud`): returns whose range differs from a

@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -87,7 +88,15 @@ class ScanLocalizer {
   const LocalizerStats& stats() const { return stats_; }
 
  private:
+  struct Step;  // a new image on its way into the graph (localizer.cpp)
   std::vector<std::uint64_t> footprint(const ScanFeatures& f, const Pose2& base) const;
+  LocalizeResult add_first(ScanFeatures&& f, const Pose2& odometry);
+  void add_odometry_node(Step& st, const Pose2& odometry);
+  void rank_references(Step& st);
+  void try_references(Step& st, double yaw_offset);
+  void vote_and_add_edges(Step& st, bool retried);
+  void refuse(LocalizeResult& out, const std::string& why, const std::string& note);
+  void optimize(Step& st, std::chrono::steady_clock::time_point t0);
   LocalizerSettings s_;
   Iso3 T_base_sensor_;
   PoseGraph graph_;

@@ -1,0 +1,97 @@
+#include "gridnbv/mapping/map_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gridnbv/sensor/rosi.hpp"
+#include "gridnbv/world/load.hpp"
+
+namespace gridnbv {
+namespace {
+
+struct Images {
+  World world = load_world("builtin:lab");
+  RayCaster rc{world.mesh};
+  RosiScanner sc;
+  PointCloud at(const Pose2& p, std::uint64_t seed) {
+    return sc.scan(rc, sc.sensor_pose(p, world.floor_z_m), seed).cloud;  // sensor frame
+  }
+};
+
+// The map after a loop closure is the map built from every image at the corrected poses, and a
+// view's unseen marks stay.
+TEST(MapModel, ARebuildEqualsTheMapBuiltAtTheCorrectedPoses) {
+  Images im;
+  const Pose2 a{1.5, 4.0, 0.0}, b{2.2, 3.2, 1.0}, c{2.8, 4.6, -2.0};
+  const Pose2 b_off{b.x + 0.12, b.y - 0.05, b.yaw + 0.02};  // b as odometry had it
+  const PointCloud ia = im.at(a, 1), ib = im.at(b, 2), ic = im.at(c, 3);
+  const Vec2 hidden(26.025, 12.025);  // a cell no image sees (outside the building)
+  const Iso3 T_bs = im.sc.settings().T_base_sensor();
+
+  MapModel m(GridSettings{}, T_bs);
+  m.add(ia, a);
+  m.add(ib, b_off);
+  m.mark_unseen(std::vector<Vec2>{hidden});
+  const PoseUpdate corrected{{a, b, c}, true};
+  const std::size_t before = m.grid().count_explored();
+  const MapUpdate up = m.add(ic, c, &corrected);
+  EXPECT_TRUE(up.rebuilt);
+  EXPECT_EQ(m.rebuilds(), 1);
+  EXPECT_EQ(up.cells_newly_explored, m.grid().count_explored() - before);
+
+  MapModel fresh(GridSettings{}, T_bs);
+  fresh.add(ia, a);
+  fresh.add(ib, b);
+  fresh.add(ic, c);
+  fresh.mark_unseen(std::vector<Vec2>{hidden});
+  const NavGrid& g = m.grid();
+  const NavGrid& f = fresh.grid();
+  std::size_t compared = 0;
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x) {
+      const auto q = g.cell_of(f.cell_center(x, y));
+      if (!q) {
+        ASSERT_FALSE(f.is_explored(x, y));
+        continue;
+      }
+      ASSERT_EQ(f.cell(x, y).flags, g.cell(q->x(), q->y()).flags) << x << ", " << y;
+      compared += f.is_explored(x, y);
+    }
+  EXPECT_GT(compared, 1000u);
+  const auto h = g.cell_of(hidden);
+  ASSERT_TRUE(h);
+  EXPECT_TRUE(g.is_unseen(h->x(), h->y()));
+  // The model follows the poses too.
+  const auto clouds = m.world_clouds(), expected = fresh.world_clouds();
+  ASSERT_EQ(clouds.size(), 3u);
+  for (std::size_t i = 0; i < clouds.size(); ++i) {
+    ASSERT_EQ(clouds[i].size(), expected[i].size());
+    for (std::size_t k = 0; k < clouds[i].size(); k += 97)
+      EXPECT_LT((clouds[i].points[k] - expected[i].points[k]).norm(), 1e-4f);
+  }
+}
+
+// What the map model keeps: returns only (the model), the no-returns' floor crossings as void
+// cells, and a volumetric map only when asked for one.
+TEST(MapModel, KeepsTheReturnsAndAVolumeOnlyWhenAsked) {
+  Images im;
+  const Iso3 T_bs = im.sc.settings().T_base_sensor();
+  const PointCloud img = im.at({10.0, 1.0, 0.0}, 4);  // along the corridor: no-returns
+  ASSERT_LT(img.count_returns(), img.size());
+  MapModel plain(GridSettings{}, T_bs);
+  const MapUpdate up = plain.add(img, {10.0, 1.0, 0.0});
+  EXPECT_EQ(plain.volume(), nullptr);
+  EXPECT_EQ(plain.last_points().size(), img.count_returns());
+  EXPECT_EQ(plain.world_clouds().front().size(), img.count_returns());
+  EXPECT_EQ(up.cells_newly_explored, plain.grid().count_explored());
+  EXPECT_EQ(plain.images(), 1u);
+  MapModel with_volume(GridSettings{}, T_bs, VolumetricMapSettings{});
+  with_volume.add(img, {10.0, 1.0, 0.0});
+  ASSERT_NE(with_volume.volume(), nullptr);
+  EXPECT_GT(with_volume.volume()->leaf_count(), 0u);
+  const auto rev = with_volume.revision();
+  with_volume.mark_unseen(std::vector<Vec2>{{30.0, 30.0}});
+  EXPECT_NE(with_volume.revision(), rev);  // a plan made before is stale
+}
+
+}  // namespace
+}  // namespace gridnbv
