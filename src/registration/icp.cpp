@@ -112,8 +112,8 @@ Vec3f fit_normal(const Vec3f* nb, int n, float inv_planarity) {
   if (n < 5) return Vec3f::Zero();
   // One pass, about the first point (floats keep the spread of a few centimetres that way); the
   // scale of C does not matter to the normal or the plane test.
-  // Scalar sums: Eigen's 3 x 3 outer product went through the stack, narrow stores read back
-  // wide, and the stalled store forwarding was 60 % of this function.
+  // Scalar sums: Eigen's 3 x 3 outer product goes through the stack, and its narrow stores read
+  // back wide stall store forwarding.
   float sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   for (int i = 1; i < n; ++i) {
     const float dx = nb[i].x() - nb[0].x(), dy = nb[i].y() - nb[0].y(), dz = nb[i].z() - nb[0].z();
@@ -187,8 +187,8 @@ std::vector<std::size_t> thin_to_resolution(const std::vector<Vec3f>& pts, doubl
   std::uint32_t* const out = cube_of ? cube_of->data() : nullptr;
   std::uint64_t last_key = CubeTable::kEmpty;
   std::uint32_t last_cube = 0;
-  // The current run of points in one cube, in scalars: an Eigen::Vector4f built per point went
-  // through the stack and stalled store forwarding (a third of this function).
+  // The current run of points in one cube, in scalars: an Eigen::Vector4f built per point goes
+  // through the stack and stalls store forwarding.
   float rx = 0, ry = 0, rz = 0, rn = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Vec3f& p = pts[i];
@@ -319,8 +319,7 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
 // Normals from the depth image's own neighbours: a 3 x 3 window of lines and beams around each
 // kept point, three apart, those within normal_radius_m (no search needed). A window two beams
 // apart where the wider one spans no plane: a door jamb's 15 cm face seen from a few metres, whose
-// normal is the only fix along a corridor. (Adjacent beams, one apart, give normals too noisy:
-// 2 mm instead of 1.3 mm on bench_icp's pair.)
+// normal is the only fix along a corridor. (Adjacent beams, one apart, give normals too noisy.)
 void ScanFeatures::image_normals(const PointCloud& cloud, int lines, int beams,
                                  const std::vector<std::size_t>& kept,
                                  const std::vector<std::uint32_t>& raw_of, float r2,
@@ -373,9 +372,9 @@ void ScanFeatures::cloud_normals(float r2, float inv_planarity) {
 namespace {
 constexpr float kPi = static_cast<float>(M_PI);
 // (phi, alpha) of a direction under the RoSi model, phi in [0, pi): see ScanFeatures::Projection.
-// atan2 to 2e-6 rad (a ten-thousandth of a RoSi pixel) in a third of libm's time, which was a
-// third of a registration on bench_icp: a polynomial on [0, 1] (Abramowitz & Stegun 4.4.49's form),
-// then the octant. Plain float arithmetic: the same on every machine.
+// atan2 to 2e-6 rad (a ten-thousandth of a RoSi pixel), cheaper than libm's (two per pixel lookup
+// on ICP's hot path): a polynomial on [0, 1] (Abramowitz & Stegun 4.4.49's form), then the
+// octant. Plain float arithmetic: the same on every machine.
 inline float fast_atan2(float y, float x) {
   const float ax = std::abs(x), ay = std::abs(y);
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
@@ -465,8 +464,7 @@ int ScanFeatures::pixel_of(const Vec3f& q) const {
 }
 
 int ScanFeatures::projected(const Vec3f& q, float max_dist, float* dist2) const {
-  // One pixel: the nearest of it and its neighbours costs 1.4 to 1.6 times as much on bench_icp and
-  // was no better on the lab missions (docs/registration.md).
+  // One pixel: the nearest of it and its neighbours costs more and was no better in missions.
   if (!proj_.valid) return -1;
   const int px = pixel_of(q);
   if (px < 0) return -1;

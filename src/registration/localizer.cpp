@@ -59,10 +59,8 @@ Eigen::Matrix3d planar_information(const IcpResult& r, double min_sigma_m, doubl
   // The floor grows along a weakly fixed direction (a corridor with a door frame in view): there
   // the fit rests on a few surfaces, and its error is their modelling error (a jamb matched a few
   // cm off), which more points on them do not average away, not the range noise the information
-  // counts. sigma = min_sigma * 0.02 / share of the strongest, at least min_sigma: at a share of
-  // 0.009, 2.2 cm (a corridor pair 6.7 cm off along x was trusted to 1.5 cm with the square root;
-  // 16 lab missions with 0.5 % odometry: walls median 99.3 % against 93.7 %, ATE 3.3 cm
-  // against 3.9).
+  // counts. sigma = min_sigma * 0.02 / share of the strongest, at least min_sigma (at a share of
+  // 0.009, 2.2 cm; the square root trusted a corridor pair 6.7 cm off to 1.5 cm).
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(info.topLeftCorner<2, 2>());
   const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(0.0);
   Eigen::Matrix3d floor = Eigen::Matrix3d::Zero();
@@ -111,8 +109,7 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
       std::any_of(v.begin(), v.end(), [](const RegistrationVote& c) { return c.tol_m == 0.0; });
   auto counts = [&](const RegistrationVote& c) { return !any_anchored || c.tol_m == 0.0; };
   // Ties go to the group nearest the prediction (a slide by a door's spacing is the usual wrong
-  // one), in heading too: of two lone registrations 3.7 and 6.4 deg from the prediction, the
-  // second won on position alone (6 mm against 2 cm) and left a lab image 10 deg off.
+  // one), in heading too (on position alone a registration 6.4 deg off beat one 3.7 deg off).
   std::size_t best = 0, best_n = 0;
   double best_off = 1e18;
   for (std::size_t a = 0; a < v.size(); ++a) {
@@ -124,15 +121,15 @@ VoteOutcome vote_registrations(const std::vector<RegistrationVote>& v, const Pos
                    wrap_angle(v[a].world.yaw - predicted.yaw) / sigma_rad);
     if (n > best_n || (n == best_n && off < best_off)) best = a, best_n = n, best_off = off;
   }
-  // From a turned guess ICP may settle in a wrong minimum next to it (a 10 deg turn accepted at
-  // 2.5 cm rms rotated a wing of building 31): two registrations must agree on it.
+  // From a turned guess ICP may settle in a wrong minimum next to it (one accepted at 2.5 cm rms
+  // rotated a wing of a building): two registrations must agree on it.
   if (turned_guess && best_n < 2) {
     out.refused_all = "from a turned guess one registration alone";
     return out;
   }
   // A lone well-registered reference that a reference on odometry alone contradicts beyond that
-  // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump of
-  // the hospital plan's robot, from a reference seen at 31 % match, won over the image before it).
+  // one's drift: one of the two registrations is wrong, and nothing says which (a 54 cm jump from
+  // a reference matched at 31 % won over the image before it).
   if (any_anchored && best_n == 1 &&
       std::any_of(v.begin(), v.end(),
                   [&](const RegistrationVote& c) { return c.tol_m > 0.0 && !agree(v[best], c); })) {

@@ -39,10 +39,9 @@ struct IcpSettings {
   // O(1); refine_projective (the default): the k-d tree while the threshold shrinks and until
   // an update at min_correspondence_m is small (forgiving of the guess), projective from there,
   // where the pose is close and most searches are (a pixel lookup also refuses points hidden from
-  // the target's sensor). On the lab missions it beat the k-d tree with 5 % and with 0.5 %
-  // odometry (docs/registration.md); on bench_icp's pair it is 16 % faster. Projective lookups
-  // need a target with image structure (its line/beam geometry is recovered from the image and
-  // checked); recorded clouds without it, and the silhouettes, always use the k-d tree.
+  // the target's sensor). Projective lookups need a target with image structure (its line/beam
+  // geometry is recovered from the image and checked); recorded clouds without it, and the
+  // silhouettes, always use the k-d tree.
   IcpAssociation association = IcpAssociation::kRefineProjective;
   double target_resolution_m = 0.1;   // the target (reference) image thinned to this (centroids)
   double source_resolution_m = 0.15;  // the source image's sample thinned to this
@@ -50,10 +49,9 @@ struct IcpSettings {
                                       // range) makes the nearer point a silhouette
   int silhouette_iterations = 6;      // first iterations: silhouettes only
   // Every n-th sample point until an update at min_correspondence_m is small (the coarse phase,
-  // where refine_projective searches the k-d tree), then the whole sample. The coarse phase
-  // finds the basin, the fine one the accuracy: at 4 registering bench_icp's prepared pair takes
-  // 1.3 instead of 3.4 ms, with the same error (docs/registration.md). 1: the whole sample
-  // throughout.
+  // where refine_projective searches the k-d tree), then the whole sample: the coarse phase
+  // finds the basin, the fine one the accuracy, and the final figures come from the whole sample.
+  // 1: the whole sample throughout.
   int coarse_sample_stride = 4;
   int max_iterations = 40;
   double max_correspondence_m = 1.0;  // first iteration's threshold; it shrinks each iteration
@@ -61,12 +59,11 @@ struct IcpSettings {
   double shrink = 0.7;
   double normal_radius_m = 0.5;  // neighbours a normal is fitted to
   // A window is a plane (has a normal) when its smallest covariance eigenvalue is at most this
-  // share of the middle one. At 0.2 a window across a door jamb's corner, seen from a few metres,
-  // passed with a normal tilted halfway between the two faces, and biased the one fix a corridor
-  // image has along the corridor by a centimetre or more per image (docs/registration.md).
+  // share of the middle one. Strict, because a window across a door jamb's corner passes a looser
+  // test with a normal tilted between the two faces, and biases the one fix a corridor image has
+  // along the corridor.
   double normal_planarity = 0.05;
-  // An update smaller than both ends the iterations. (5e-4 m and 0.01 deg save a pass on
-  // bench_icp's pair, but lost lab missions their 3 cm ATE: docs/registration.md.)
+  // An update smaller than both ends the iterations (looser limits cost the missions' accuracy).
   double converged_translation_m = 1e-4;
   double converged_rotation_deg = 5e-3;
   // Acceptance: a result failing any of these is reported, never silently accepted.
