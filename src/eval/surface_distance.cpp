@@ -3,10 +3,10 @@
 #include <embree3/rtcore.h>
 #include <omp.h>
 
-#include <cstring>
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
+#include "world/embree_scene.hpp"
 
 namespace gridnbv {
 
@@ -41,13 +41,9 @@ struct Triangles {
 }  // namespace
 
 struct SurfaceDistance::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
+  explicit Impl(const TriangleMesh& mesh) : embree(mesh, RTC_BUILD_QUALITY_MEDIUM) {}
+  EmbreeScene embree;  // Embree's default build quality
   Triangles t;
-  ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
 };
 
 namespace {
@@ -90,35 +86,19 @@ bool on_triangle(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) {
   if (mesh.empty()) throw Error("surface distance", "the ground-truth mesh has no triangles");
-  Impl& im = *impl_;
-  Triangles& m = im.t;
-  im.device = rtcNewDevice("verbose=0");
-  if (!im.device) throw Error("embree", "cannot create a device");
-  im.scene = rtcNewScene(im.device);
-  RTCGeometry geom = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
-    std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
-                                                             RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                                             mesh.triangles.size()));
+  impl_ = std::make_unique<Impl>(mesh);
+  Triangles& m = impl_->t;
   const std::size_t nt = mesh.triangles.size();
   m.a.resize(nt), m.b.resize(nt), m.c.resize(nt), m.n.resize(nt);
   for (std::size_t i = 0; i < nt; ++i) {
     const auto& t = mesh.triangles[i];
-    for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(t[k]);
     m.a[i] = mesh.vertices[t[0]], m.b[i] = mesh.vertices[t[1]], m.c[i] = mesh.vertices[t[2]];
     const Vec3f cr = (m.b[i] - m.a[i]).cross(m.c[i] - m.a[i]);
     const float len = cr.norm();
     m.n[i] = len > 0 ? Vec3f(cr / len) : Vec3f::Zero();  // a degenerate triangle gives no sign
   }
-  rtcCommitGeometry(geom);
-  rtcAttachGeometry(im.scene, geom);
-  rtcReleaseGeometry(geom);
-  rtcCommitScene(im.scene);
 }
 
 SurfaceDistance::~SurfaceDistance() = default;
@@ -130,7 +110,7 @@ double SurfaceDistance::signed_distance(const Vec3f& p, int* triangle) const {
   pq.radius = std::numeric_limits<float>::infinity();
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
-  rtcPointQuery(impl_->scene, &pq, &ctx, on_triangle, &q);
+  rtcPointQuery(impl_->embree.scene, &pq, &ctx, on_triangle, &q);
   if (triangle) *triangle = q.best_tri;
   return q.best_signed;
 }

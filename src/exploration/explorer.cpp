@@ -15,26 +15,6 @@
 
 namespace gridnbv {
 
-const char* to_string(Mode m) {
-  switch (m) {
-    case Mode::kMakeFirstScan:
-      return "MakeFirstScan";
-    case Mode::kFastRoomScan:
-      return "FastRoomScan";
-    case Mode::kExploreRoom:
-      return "ExploreRoom";
-    case Mode::kExploreFloor:
-      return "ExploreFloor";
-    case Mode::kFindNewRoom:
-      return "FindNewRoom";
-    case Mode::kFinished:
-      return "Finished";
-    case Mode::kPlanner:
-      return "Planner";
-  }
-  return "?";
-}
-
 namespace {
 const ExplorationSettings& validated(const ExplorationSettings& s) {
   s.validate();

@@ -2,42 +2,21 @@
 
 #include <embree3/rtcore.h>
 
-#include <cstring>
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
+#include "world/embree_scene.hpp"
 
 namespace gridnbv {
 
 struct RayCaster::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
+  explicit Impl(const TriangleMesh& mesh) : embree(mesh, RTC_BUILD_QUALITY_HIGH) {}
+  EmbreeScene embree;
 };
 
-RayCaster::RayCaster(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const TriangleMesh& mesh) {
   if (mesh.empty()) throw Error("ray caster", "the mesh has no triangles");
-  impl_->device = rtcNewDevice("verbose=0");
-  if (!impl_->device) throw Error("embree", "cannot create a device");
-  impl_->scene = rtcNewScene(impl_->device);
-  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
-    std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
-  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
-                                                           RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                                           mesh.triangles.size()));
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-    for (int k = 0; k < 3; ++k) t[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
-  rtcCommitGeometry(geom);
-  rtcAttachGeometry(impl_->scene, geom);
-  rtcReleaseGeometry(geom);
-  rtcCommitScene(impl_->scene);
+  impl_ = std::make_unique<Impl>(mesh);
 }
 
 RayCaster::~RayCaster() = default;
@@ -69,7 +48,7 @@ void RayCaster::cast(const Vec3f& o, const Vec3f* dirs, std::size_t n, float max
       rh.ray.time[k] = 0.0f;
       rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect16(valid, impl_->scene, &ctx, &rh);
+    rtcIntersect16(valid, impl_->embree.scene, &ctx, &rh);
     for (std::size_t k = 0; k < m; ++k)
       out[base + k] = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID ? inf : rh.ray.tfar[k];
   }
@@ -89,7 +68,7 @@ float RayCaster::cast_one(const Vec3f& o, const Vec3f& d, float max_range, int* 
   rh.ray.tfar = max_range;
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &ctx, &rh);
+  rtcIntersect1(impl_->embree.scene, &ctx, &rh);
   const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
   if (triangle) *triangle = hit ? static_cast<int>(rh.hit.primID) : -1;
   return hit ? rh.ray.tfar : std::numeric_limits<float>::infinity();

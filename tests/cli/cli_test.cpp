@@ -28,6 +28,11 @@ CliRun run_cli(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// One simulated depth image of the lab from `pose` (x,y,yaw_deg), in the sensor frame.
+int scan_lab(const std::string& pose, const std::string& file) {
+  return run_cli("scan --world builtin:lab --pose " + pose + " --frame sensor --out " + file).code;
+}
+
 TEST(Cli, WorldInfoAsJson) {
   const CliRun r = run_cli("world --world builtin:lab --json");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -68,14 +73,8 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
 
 TEST(Cli, GridFromRecordedCloudsWithPoses) {
   test::TempDir tmp;
-  ASSERT_EQ(
-      run_cli("scan --world builtin:lab --pose 10,1,0 --frame sensor --out " + tmp.file("a.ply"))
-          .code,
-      0);
-  ASSERT_EQ(
-      run_cli("scan --world builtin:lab --pose 10,1,180 --frame sensor --out " + tmp.file("b.pcd"))
-          .code,
-      0);
+  ASSERT_EQ(scan_lab("10,1,0", tmp.file("a.ply")), 0);
+  ASSERT_EQ(scan_lab("10,1,180", tmp.file("b.pcd")), 0);
   test::write_text(tmp.file("poses.csv"),
                    "x,y,z,roll_deg,pitch_deg,yaw_deg\n10,1,0.8,0,0,0\n10,1,0.8,0,0,180\n");
   const CliRun r = run_cli("grid --cloud " + tmp.file("a.ply") + " " + tmp.file("b.pcd") +
@@ -179,14 +178,8 @@ TEST(Cli, ExploreWritesEveryProduct) {
 
 TEST(Cli, RegisterTwoScans) {
   test::TempDir tmp;
-  ASSERT_EQ(
-      run_cli("scan --world builtin:lab --pose 1.5,4,0 --frame sensor --out " + tmp.file("a.pcd"))
-          .code,
-      0);
-  ASSERT_EQ(
-      run_cli("scan --world builtin:lab --pose 1.7,4.1,8 --frame sensor --out " + tmp.file("b.ply"))
-          .code,
-      0);
+  ASSERT_EQ(scan_lab("1.5,4,0", tmp.file("a.pcd")), 0);
+  ASSERT_EQ(scan_lab("1.7,4.1,8", tmp.file("b.ply")), 0);
   const CliRun r = run_cli("register --source " + tmp.file("b.ply") + " --target " +
                            tmp.file("a.pcd") + " --init 0.1,0,0,5");
   ASSERT_EQ(r.code, 0) << r.out;

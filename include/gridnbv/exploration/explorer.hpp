@@ -26,7 +26,17 @@ enum class Mode {
   kFinished,
   kPlanner
 };
-const char* to_string(Mode m);
+inline std::span<const EnumName<Mode>> names_of(Mode) {
+  static constexpr EnumName<Mode> kNames[] = {{Mode::kMakeFirstScan, "MakeFirstScan"},
+                                              {Mode::kFastRoomScan, "FastRoomScan"},
+                                              {Mode::kExploreRoom, "ExploreRoom"},
+                                              {Mode::kExploreFloor, "ExploreFloor"},
+                                              {Mode::kFindNewRoom, "FindNewRoom"},
+                                              {Mode::kFinished, "Finished"},
+                                              {Mode::kPlanner, "Planner"}};
+  return kNames;
+}
+inline const char* to_string(Mode m) { return enum_name(m); }
 
 // After every depth image: the map, the new image (world frame, by the pose estimate), the view
 // that led there (may be null), and the result so far.
