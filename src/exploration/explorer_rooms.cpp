@@ -21,8 +21,7 @@ void Explorer::run_rooms() {
     ++step_;
     const Mode mode =
         rooms_.region == RegionType::kFloor ? Mode::kExploreFloor : Mode::kExploreRoom;
-    RegionMap regions;
-    ViewPlan d = decide_in_region(regions);
+    auto [regions, d] = decide_in_region();
     const bool good =
         d.path.reachable && d.quality >= e.min_quality && rooms_.stall < e.stall_views;
     if (!good) {
@@ -59,13 +58,23 @@ void Explorer::run_rooms() {
   r_.finish_reason = "step limit reached (" + std::to_string(e.max_steps) + " steps)";
 }
 
-// The next view in the region the robot is in (Sec. IV: room by room), bounded by walls and
-// doors; `regions` receives the segmentation.
-ViewPlan Explorer::decide_in_region(RegionMap& regions) {
+// No view twice from the same spot: a view whose unknown cells stay unknown (hidden in 3D) would
+// otherwise be taken again and again.
+bool Explorer::fresh_spot(const Eigen::Vector2i& c) const {
+  const Vec2 p = grid().cell_center(c.x(), c.y());
+  const double spacing = s_.explorer.min_view_spacing_m;
+  return std::none_of(r_.trajectory.begin(), r_.trajectory.end(),
+                      [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < spacing; });
+}
+
+// The map's regions, bounded by walls and doors, and the next view in the one the robot is in
+// (Sec. IV: room by room).
+Explorer::RegionDecision Explorer::decide_in_region() {
   const Pose2 est = pose_.estimate();
   ++r_.decisions;
   const Stopwatch sw(r_.planning_s);
-  regions = segment_regions(grid(), find_doors(grid(), s_.doors));
+  RegionDecision out{segment_regions(grid(), find_doors(grid(), s_.doors)), {}};
+  const RegionMap& regions = out.regions;
   int here = -1;
   // Stopped at the edge of a doorway, the robot stands on the door's barrier: its region is
   // then the side it is on (without a region, the views of every region would be open to it,
@@ -73,20 +82,11 @@ ViewPlan Explorer::decide_in_region(RegionMap& regions) {
   if (const auto cell = grid().cell_of({est.x, est.y}))
     here = region_near(regions, cell->x(), cell->y(),
                        static_cast<int>(std::ceil(0.5 / grid().cell_m())));
-  // No view twice from the same spot: a view whose unknown cells stay unknown (hidden in 3D)
-  // would otherwise be taken again and again.
-  const NavGrid& g = grid();
-  const double spacing = s_.explorer.min_view_spacing_m;
-  const auto& views = r_.trajectory;
-  const auto fresh = [&g, spacing, &views](const Eigen::Vector2i& c) {
-    const Vec2 p = g.cell_center(c.x(), c.y());
-    return std::none_of(views.begin(), views.end(),
-                        [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < spacing; });
-  };
   const auto in_region = [&](const Eigen::Vector2i& c) {
-    return fresh(c) && (here < 0 || regions.at(c.x(), c.y()) == here);
+    return fresh_spot(c) && (here < 0 || regions.at(c.x(), c.y()) == here);
   };
-  return planner_->decide(map_, {est, rooms_.region, in_region});
+  out.view = planner_->decide(map_, {est, rooms_.region, in_region});
+  return out;
 }
 
 // No new room: back to an unfinished region, if a view anywhere is still worth it; in a hall
@@ -94,14 +94,7 @@ ViewPlan Explorer::decide_in_region(RegionMap& regions) {
 // then left to the floor and the minimum of wall hits dropped. That region's type is the one its
 // FastRoomScan found (looked up in the step's segmentation, `regions`).
 bool Explorer::back_to_unfinished_region(const RegionMap& regions, ViewPlan& d) {
-  const double spacing = s_.explorer.min_view_spacing_m;
-  const NavGrid& g = grid();
-  const auto& views = r_.trajectory;
-  const CandidateFilter fresh = [&g, spacing, &views](const Eigen::Vector2i& c) {
-    const Vec2 p = g.cell_center(c.x(), c.y());
-    return std::none_of(views.begin(), views.end(),
-                        [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < spacing; });
-  };
+  const CandidateFilter fresh = [this](const Eigen::Vector2i& c) { return fresh_spot(c); };
   const double min_quality = s_.explorer.min_quality;
   {
     const Stopwatch sw(r_.planning_s);

@@ -80,7 +80,12 @@ class Explorer {
   // Sec. IV, room by room (explorer_rooms.cpp).
   void run_rooms();
   void fast_room_scan(bool first_taken);
-  ViewPlan decide_in_region(RegionMap& regions);
+  bool fresh_spot(const Eigen::Vector2i& cell) const;
+  struct RegionDecision {
+    RegionMap regions;
+    ViewPlan view;
+  };
+  RegionDecision decide_in_region();
   bool back_to_unfinished_region(const RegionMap& regions, ViewPlan& d);
   bool find_new_room();
   enum class DoorAttempt { kCrossed, kFailed, kStopped };  // kStopped: a collision ends it
