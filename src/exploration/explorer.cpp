@@ -88,9 +88,9 @@ double Explorer::scan(Mode mode, const ViewPlan* plan) {
                 "): odometry only");
   }
   const Pose2 est = pose_.estimate();
-  PoseUpdate update;
-  if (loc) update = {pose_.graph_poses(), loc->rebuild};
-  const MapUpdate added = map_.add(img.cloud, est, loc ? &update : nullptr);
+  std::optional<PoseUpdate> update;
+  if (loc) update = PoseUpdate{pose_.graph_poses(), loc->rebuild};
+  const MapUpdate added = map_.add(img.cloud, est, std::move(update));
   if (added.rebuilt) {
     std::ostringstream m;
     m << "loop closed: earlier poses moved up to " << loc->max_change_m << " m, map rebuilt from "

@@ -14,7 +14,8 @@ Iso3 MapModel::T_world_sensor(const Pose2& pose) const {
   return to_iso3(pose, grid_.settings().floor_z_m) * T_base_sensor_;
 }
 
-MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose, const PoseUpdate* update) {
+MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
+                        std::optional<PoseUpdate> update) {
   ++revision_;
   const Iso3 T = T_world_sensor(pose);
   if (volume_) {
@@ -45,7 +46,7 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose, const PoseUp
   poses_.push_back(pose);
 
   MapUpdate out;
-  if (update) poses_ = update->poses;
+  if (update) poses_ = std::move(update->poses);
   if (update && update->rebuild) {
     const std::size_t before = grid_.count_explored();
     rebuild();

@@ -33,7 +33,7 @@ TEST(MapModel, ARebuildEqualsTheMapBuiltAtTheCorrectedPoses) {
   m.mark_unseen(std::vector<Vec2>{hidden});
   const PoseUpdate corrected{{a, b, c}, true};
   const std::size_t before = m.grid().count_explored();
-  const MapUpdate up = m.add(ic, c, &corrected);
+  const MapUpdate up = m.add(ic, c, corrected);
   EXPECT_TRUE(up.rebuilt);
   EXPECT_EQ(m.rebuilds(), 1);
   EXPECT_EQ(up.cells_newly_explored, m.grid().count_explored() - before);

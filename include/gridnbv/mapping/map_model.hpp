@@ -37,7 +37,7 @@ class MapModel {
   // base pose `pose`. With `update`, the poses of all images are replaced (the map is rebuilt
   // from them if it says so); the new image's cells are counted against the map before it.
   MapUpdate add(const PointCloud& sensor_cloud, const Pose2& pose,
-                const PoseUpdate* update = nullptr);
+                std::optional<PoseUpdate> update = std::nullopt);
   // Unexplored cells (world xy) a view aimed at and did not see: hidden in 3D, no view aims at
   // them again. Kept through rebuilds.
   void mark_unseen(std::span<const Vec2> cells);
