@@ -435,17 +435,9 @@ void Config::validate() const {
   if (!(f.free_thresh >= 0 && f.free_thresh < f.occupied_thresh && f.occupied_thresh <= 1))
     bad("floorplan.free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1");
   if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");
-  grid.validate();
-  doors.validate();
-  planner.validate();
-  explorer.validate();
-  frontier.validate();
-  volumetric.validate();
+  exploration().validate();
   sim.validate();
   evaluation.validate();
-  registration.validate();
-  if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
-    bad("regions.floor_no_return_share", "must lie in [0, 1]");
 }
 
 void follow_odometry(LocalizerSettings& l, const SimSettings& s) {

@@ -85,10 +85,9 @@ VolumetricPlanner::VolumetricPlanner(const VolumetricSettings& s) : s_(s), rng_(
 ViewPlan VolumetricPlanner::decide(const MapModel& map, const ViewRequest& request) {
   if (!map.volume()) throw Error("volumetric", "the map model keeps no volumetric map");
   VolumetricDecision d = decide_volumetric_view(*map.volume(), map.grid(), request.robot, rng_, s_);
+  const VolumetricCandidate* best = d.best();  // before the path moves out
   ViewPlan v;
   v.path = std::move(d.path);
-  const VolumetricCandidate* best =
-      v.path.reachable && !d.rated.empty() ? &d.rated.front() : nullptr;
   if (!best) {
     v.note = "no worthwhile view: " + v.path.reason;
     return v;
