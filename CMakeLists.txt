@@ -46,6 +46,7 @@ endif()
 include(cmake/GridnbvLayers.cmake)
 gridnbv_layer(core PUBLIC Eigen3::Eigen)
 gridnbv_layer(io DEPS core PRIVATE PNG::PNG GIF::GIF yaml-cpp)
+gridnbv_layer(segmentation DEPS core)
 gridnbv_layer(world DEPS core io
               PRIVATE embree assimp::assimp tinyxml2::tinyxml2 yaml-cpp PkgConfig::STB)
 gridnbv_layer(sensor DEPS core world)
@@ -57,9 +58,9 @@ gridnbv_layer(planning DEPS core grid mapping PRIVATE OpenMP::OpenMP_CXX)
 gridnbv_layer(exploration DEPS core grid mapping planning registration)
 gridnbv_layer(eval DEPS core grid world PRIVATE embree OpenMP::OpenMP_CXX)
 gridnbv_layer(sim DEPS core exploration sensor world)
-gridnbv_layer(render DEPS core eval grid io planning world PRIVATE PkgConfig::STB)
-gridnbv_layer(config DEPS core eval exploration io sensor sim world PRIVATE yaml-cpp)
-gridnbv_layer(mission DEPS config core eval exploration grid io render sim world
+gridnbv_layer(render DEPS core eval grid io planning segmentation world PRIVATE PkgConfig::STB)
+gridnbv_layer(config DEPS core eval exploration io segmentation sensor sim world PRIVATE yaml-cpp)
+gridnbv_layer(mission DEPS config core eval exploration grid io render segmentation sim world
               PUBLIC nlohmann_json::nlohmann_json)
 gridnbv_layer(benchmark DEPS config core eval io planning sim world
               PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
@@ -128,6 +129,7 @@ if(GRIDNBV_BUILD_BENCH)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE gridnbv gridnbv_flags benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE GRIDNBV_DATA_DIR="${GRIDNBV_DATA_DIR}")
   endforeach()
   # Not benchmarks: the ICP's convergence basin as a table, and the localiser on a fixed drive
   # (docs/registration.md).

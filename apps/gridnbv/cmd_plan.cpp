@@ -20,14 +20,17 @@ void register_plan(CLI::App& app) {
   auto top = std::make_shared<std::size_t>(10);
   cmd->add_option("--grid", *dir, "folder written by gridnbv grid (its grid.gnbv)")->required();
   cmd->add_option("--pose", *pose, "robot pose x,y,yaw_deg")->required();
-  cmd->add_option("--region-type", *type, "room or floor (a floor also weighs travel, Sec. III-A)")
+  cmd->add_option("--region-type", *type,
+                  "room, corridor (the paper's floor) or hall (both also weigh travel, Sec. III-A)")
       ->capture_default_str();
   cmd->add_option("--top", *top, "views to print")->capture_default_str();
   cmd->add_option("--png", *png, "also draw the quality layer, the view, its beams and the path");
   cmd->add_option("--config", *config, "YAML config file");
   cmd->callback([=] {
     const auto parsed = parse_enum<RegionType>(*type);
-    if (!parsed) throw Error("--region-type", "must be room or floor, got '" + *type + "'");
+    if (!parsed)
+      throw Error("--region-type",
+                  "must be " + enum_choices<RegionType>() + ", got '" + *type + "'");
     const Config c = config->empty() ? Config{} : load_config(*config);
     const Pose2 robot = parse_pose(*pose, "--pose");
     const NavGrid g = NavGrid::load(*dir + "/grid.gnbv");

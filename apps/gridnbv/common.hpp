@@ -34,6 +34,7 @@ void register_scan(CLI::App& app);
 void register_config(CLI::App& app);
 void register_grid(CLI::App& app);
 void register_plan(CLI::App& app);
+void register_segment(CLI::App& app);
 void register_explore(CLI::App& app);
 void register_evaluate(CLI::App& app);
 void register_register(CLI::App& app);

@@ -61,7 +61,8 @@ GridProducts write_grid_products(const std::vector<PointCloud>& clouds, const Co
   if (has_returned && beams > 0) {
     const double share = static_cast<double>(missing) / static_cast<double>(beams);
     j["no_return_share"] = share;
-    j["region_type"] = share > c.regions.floor_no_return_share ? "floor" : "room";
+    j["region_type"] =
+        to_string(share > c.regions.floor_no_return_share ? RegionType::kFloor : RegionType::kRoom);
   }
   write_file_atomic(dir + "/grid.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   std::printf(

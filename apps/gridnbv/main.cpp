@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   gridnbv::cli::register_config(app);
   gridnbv::cli::register_grid(app);
   gridnbv::cli::register_plan(app);
+  gridnbv::cli::register_segment(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -90,6 +90,26 @@ void fields(RegionTypeSettings& s, V& v) {
 }
 
 template <class V>
+void fields(SegmentSettings& s, V& v) {
+  v("door_max_width_m", s.door_max_width_m, "a narrowing at most this wide (m) may be a door");
+  v("door_max_width_share", s.door_max_width_share,
+    "... if its half-width is at most this share of the smaller area's inscribed radius");
+  v("passage_max_width_m", s.passage_max_width_m, "a wider narrowing up to this (m) ...");
+  v("passage_max_width_share", s.passage_max_width_share,
+    "... parts two areas if its half-width is at most this share of the larger one's radius");
+  v("door_min_width_m", s.door_min_width_m, "narrower gaps separate regions but are no doors");
+  v("clutter_max_area_m2", s.clutter_max_area_m2,
+    "free-standing obstacles up to this area (m2) do not cut regions");
+  v("min_region_area_m2", s.min_region_area_m2, "smaller regions join their neighbour");
+  v("largest_component_only", s.largest_component_only,
+    "label only the largest connected free area");
+  v("corridor_max_width_m", s.corridor_max_width_m, "a corridor's widest part (m)");
+  v("corridor_min_elongation", s.corridor_min_elongation, "a corridor's area / width^2");
+  v("hall_min_area_m2", s.hall_min_area_m2, "a hall: not a corridor, at least this large ...");
+  v("hall_min_neighbours", s.hall_min_neighbours, "... with doors to at least this many regions");
+}
+
+template <class V>
 void fields(NbvSettings& s, V& v) {
   v("candidate_step_m", s.candidate_step_m, "lattice of candidate view positions (Sec. III-A)");
   v("headings", s.headings, "K headings rated per candidate, 360/K apart");
@@ -282,6 +302,8 @@ void sections(Config& c, V& v) {
   v.section("grid", "attributed 2D navigation grid (Sec. II)", [&](auto& f) { fields(c.grid, f); });
   v.section("doors", "door detection on the grid (Sec. IV)", [&](auto& f) { fields(c.doors, f); });
   v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
+  v.section("segmentation", "rooms, corridors, halls and doors of a map (gridnbv segment)",
+            [&](auto& f) { fields(c.segmentation, f); });
   v.section("planner", "next-best-view rating and path planning (Sec. III)",
             [&](auto& f) { fields(c.planner, f); });
   v.section("explorer", "the exploration strategy (Sec. IV)",
@@ -436,6 +458,7 @@ void Config::validate() const {
     bad("floorplan.free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1");
   if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");
   exploration().validate();
+  segmentation.validate();
   sim.validate();
   evaluation.validate();
 }

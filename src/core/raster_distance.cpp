@@ -7,6 +7,57 @@
 
 namespace gridnbv {
 
+namespace {
+
+// One row or column: d[i] = min_j (f[j] + (i - j)²), in place (v, z: scratch).
+void distance_1d(float* f, int n, int stride, std::vector<float>& g, std::vector<int>& v,
+                 std::vector<float>& z) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  g.resize(n), v.resize(n), z.resize(n + 1);
+  for (int i = 0; i < n; ++i) g[i] = f[static_cast<std::ptrdiff_t>(i) * stride];
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (g[q] == inf) continue;
+    while (true) {
+      if (k < 0) {
+        v[0] = q, z[0] = -inf, z[1] = inf, k = 0;
+        break;
+      }
+      const float s =
+          ((g[q] + float(q) * q) - (g[v[k]] + float(v[k]) * v[k])) / (2.0f * (q - v[k]));
+      if (s <= z[k]) {
+        --k;
+        continue;
+      }
+      ++k, v[k] = q, z[k] = s, z[k + 1] = inf;
+      break;
+    }
+  }
+  for (int q = 0, j = 0; q < n; ++q) {
+    if (k < 0) {
+      f[static_cast<std::ptrdiff_t>(q) * stride] = inf;
+      continue;
+    }
+    while (z[j + 1] < q) ++j;
+    const float d = float(q - v[j]);
+    f[static_cast<std::ptrdiff_t>(q) * stride] = d * d + g[v[j]];
+  }
+}
+
+}  // namespace
+
+std::vector<float> euclidean_distance_sq(const std::vector<std::uint8_t>& seed, int w, int h) {
+  std::vector<float> d(seed.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (seed[i]) d[i] = 0.0f;
+  std::vector<float> g, z;
+  std::vector<int> v;
+  for (int c = 0; c < w; ++c) distance_1d(d.data() + c, h, w, g, v, z);
+  for (int r = 0; r < h; ++r)
+    distance_1d(d.data() + static_cast<std::size_t>(r) * w, w, 1, g, v, z);
+  return d;
+}
+
 std::vector<int> chamfer_distance(const std::vector<std::uint8_t>& seed, int w, int h) {
   const int inf = std::numeric_limits<int>::max() / 2;
   std::vector<int> d(seed.size(), inf);

@@ -19,8 +19,7 @@ void Explorer::run_rooms() {
   rooms_.stall = 0;
   while (step_ < e.max_steps) {
     ++step_;
-    const Mode mode =
-        rooms_.region == RegionType::kFloor ? Mode::kExploreFloor : Mode::kExploreRoom;
+    const Mode mode = rooms_.region != RegionType::kRoom ? Mode::kExploreFloor : Mode::kExploreRoom;
     auto [regions, d] = decide_in_region();
     const bool good =
         d.path.reachable && d.quality >= e.min_quality && rooms_.stall < e.stall_views;

@@ -77,6 +77,25 @@ nlohmann::json exploration_json(const ExplorationResult& x) {
   return s;
 }
 
+// The final grid's regions (regions.json has them whole).
+nlohmann::json map_regions_json(const MissionRegions& m) {
+  nlohmann::json j;
+  j["regions"] = nlohmann::json::array();
+  for (const auto& r : m.regions)
+    j["regions"].push_back({{"id", r.id},
+                            {"type", to_string(r.type)},
+                            {"area_m2", r.area_m2},
+                            {"centroid_m", {r.centroid_m.x(), r.centroid_m.y()}}});
+  j["doors"] = m.doors;
+  if (m.rooms) j["rooms_score"] = {{"recall", m.rooms->recall}, {"precision", m.rooms->precision}};
+  if (m.door_score)
+    j["doors_score"] = {{"precision", m.door_score->precision},
+                        {"recall", m.door_score->recall},
+                        {"found", m.door_score->found},
+                        {"truth", m.door_score->truth}};
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json summary_json(const MissionReport& r) {
@@ -93,6 +112,7 @@ nlohmann::json summary_json(const MissionReport& r) {
       r.model_error ? model_error_json(*r.model_error, r.evaluation) : nlohmann::json(nullptr);
   s["localization"] = localization_json(r);
   s["doors_found"] = r.doors_found;
+  s["map_regions"] = map_regions_json(r.map_regions);
   s["coverage_curve"] = nlohmann::json::array();
   for (const auto& p : r.coverage_curve)
     s["coverage_curve"].push_back({{"scan", p.scan},

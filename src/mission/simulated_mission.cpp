@@ -9,6 +9,7 @@
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/png.hpp"
 #include "gridnbv/mission/report_json.hpp"
+#include "gridnbv/mission/segment_files.hpp"
 #include "gridnbv/render/coverage_image.hpp"
 #include "gridnbv/render/error_images.hpp"
 #include "gridnbv/render/step_images.hpp"
@@ -48,6 +49,36 @@ void evaluate(MissionReport& r, std::vector<PointCloud>&& clouds, const World& w
   r.model_error = std::move(me);
 }
 
+// The final grid cut into regions (regions.png/.json, aligned with map.pgm) and, where the world
+// knows its rooms and doors, compared with them.
+MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config& c,
+                                  const std::string& dir) {
+  MissionRegions out;
+  if (g.empty()) return out;
+  const SegmentSource src = segment_source_from_grid(g, (fs::path(dir) / "grid.gnbv").string());
+  const Segmentation seg = segment_free_space(src.map, c.segmentation);
+  nlohmann::json extra;
+  if (!w.rooms.empty()) {
+    out.rooms = score_segmentation(seg.label, ground_truth_from_rooms(w.rooms, src));
+    extra["rooms_score"] = {{"recall", out.rooms->recall}, {"precision", out.rooms->precision}};
+  }
+  std::vector<Vec2> found, truth;
+  for (const auto& d : seg.doors)
+    found.push_back(src.frame.to_metres(d.center_px.x(), d.center_px.y()));
+  for (const auto& d : w.doors) truth.push_back(d.center);
+  if (!truth.empty()) {
+    out.door_score = score_doors(found, truth);
+    extra["doors_score"] = {{"precision", out.door_score->precision},
+                            {"recall", out.door_score->recall}};
+  }
+  write_segmentation(dir, "regions", seg, src, extra);
+  for (const auto& r : seg.regions)
+    out.regions.push_back(
+        {r.id, r.type, r.area_m2, src.frame.to_metres(r.centroid_px.x(), r.centroid_px.y())});
+  out.doors = seg.doors.size();
+  return out;
+}
+
 // The map, the trajectory, the events, the model and its error, the summary.
 void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
                    const World& w, const Config& c, const std::string& dir) {
@@ -61,6 +92,7 @@ void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference
   write_events_jsonl(file("events.jsonl"), r.exploration);
   evaluate(r, std::move(model), w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
+  r.map_regions = segment_final_grid(ex.grid(), w, c, dir);
   const nlohmann::json s = summary_json(r);
   write_file_atomic(file("summary.json"), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
 }

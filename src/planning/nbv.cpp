@@ -123,7 +123,7 @@ ViewCandidate best_heading(const NavGrid& g, const Eigen::Vector2i& cell,
   v.position = g.cell_center(cell.x(), cell.y());
   v.path_length_m = path_len;
   const double travel =
-      region == RegionType::kFloor ? s.floor_travel_weight_per_m : s.room_travel_weight_per_m;
+      region != RegionType::kRoom ? s.floor_travel_weight_per_m : s.room_travel_weight_per_m;
   v.raw_quality = -1.0;
   for (int k = 0; k < static_cast<int>(per_heading.size()); ++k) {
     const double q = quality_of(per_heading[k], s);

@@ -83,7 +83,7 @@ TEST(Cli, GridFromRecordedCloudsWithPoses) {
   for (const char* f : {"g/grid.gnbv", "g/grid.png", "g/map.pgm", "g/map.yaml", "g/grid.json"})
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
   const auto j = nlohmann::json::parse(std::ifstream(tmp.file("g/grid.json")));
-  EXPECT_EQ(j["region_type"], "floor");  // the corridor, looked along both ways
+  EXPECT_EQ(j["region_type"], "corridor");  // looked along both ways
   // The map loads as a world again (ROS map_server format).
   EXPECT_EQ(run_cli("world --world " + tmp.file("g/map.yaml") + " --info").code, 0);
   // Bad pose files are errors naming the file.
@@ -113,7 +113,79 @@ TEST(Cli, PlanOnARecordedGrid) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_FALSE(nlohmann::json::parse(r.out)["path"]["reachable"].get<bool>());
   EXPECT_NE(run_cli("plan --grid " + tmp.file("nothing") + " --pose 1,1,0").code, 0);
-  EXPECT_NE(run_cli("plan --grid " + tmp.file("d") + " --pose 1,1,0 --region-type hall").code, 0);
+  EXPECT_NE(run_cli("plan --grid " + tmp.file("d") + " --pose 1,1,0 --region-type attic").code, 0);
+}
+
+// PNG header: width, height, bit depth and colour type.
+std::array<int, 4> png_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  unsigned char b[26] = {};
+  f.read(reinterpret_cast<char*>(b), sizeof b);
+  auto be32 = [&](int o) { return (b[o] << 24) | (b[o + 1] << 16) | (b[o + 2] << 8) | b[o + 3]; };
+  return {be32(16), be32(20), b[24], b[25]};
+}
+
+TEST(Cli, SegmentAPlanAMapAndAGrid) {
+  test::TempDir tmp;
+  // A 10 x 5 m plan at 5 cm: two rooms, a door; as a PGM, white free, black walls.
+  const int w = 204, h = 104;
+  std::string pgm = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const bool wall = r < 2 || c < 2 || r >= h - 2 || c >= w - 2 || (c >= 100 && c < 104);
+      const bool door = c >= 100 && c < 104 && r >= 40 && r < 58;
+      pgm += static_cast<char>(wall && !door ? 0 : 255);
+    }
+  test::write_text(tmp.file("plan.pgm"), pgm);
+  CliRun r = run_cli("segment --map " + tmp.file("plan.pgm") + " --meters-per-pixel 0.05 --out " +
+                     tmp.file("s"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 regions (2 rooms, 0 corridors, 0 halls), 1 doors"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(png_header(tmp.file("s/segments.png")), (std::array<int, 4>{w, h, 16, 0}));
+  EXPECT_EQ(png_header(tmp.file("s/segments_color.png"))[0], w);
+  const auto j = nlohmann::json::parse(std::ifstream(tmp.file("s/segments.json")));
+  ASSERT_EQ(j["regions"].size(), 2u);
+  ASSERT_EQ(j["doors"].size(), 1u);
+  EXPECT_NEAR(j["doors"][0]["width_m"].get<double>(), 0.9, 0.1);
+  EXPECT_NEAR(j["doors"][0]["center_m"][1].get<double>(), 5.2 - 2.45, 0.15);  // image rows down
+  for (const auto& reg : j["regions"]) {
+    EXPECT_EQ(reg["type"], "room");
+    EXPECT_NEAR(reg["area_m2"].get<double>(), 24.5, 0.6);
+  }
+  // A mission's grid, scored against the world's rooms.
+  test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 2\n");
+  ASSERT_EQ(run_cli("explore --quiet --no-images --config " + tmp.file("short.yaml") + " --out " +
+                    tmp.file("e"))
+                .code,
+            0);
+  for (const char* f : {"e/regions.png", "e/regions.json", "e/regions_color.png"})
+    EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
+  r = run_cli("segment --map " + tmp.file("e/grid.gnbv") + " --gt builtin:lab --out " +
+              tmp.file("g"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("against builtin:lab: recall"), std::string::npos) << r.out;
+  EXPECT_TRUE(
+      nlohmann::json::parse(std::ifstream(tmp.file("g/segments.json"))).contains("evaluation"));
+  // The map_server map of the same mission.
+  EXPECT_EQ(run_cli("segment --map " + tmp.file("e/map.yaml") + " --out " + tmp.file("m")).code, 0);
+  // Bad input: one line naming it, non-zero exit.
+  test::write_text(tmp.file("broken.png"), "not a png");
+  test::write_text(tmp.file("small.pgm"), "P5\n2 2\n255\n" + std::string(4, '\xff'));
+  test::write_text(tmp.file("bad.yaml"), "segmentation:\n  door_max_width_share: 2\n");
+  for (const std::string& args :
+       {"segment --map " + tmp.file("plan.pgm") + " --out " + tmp.file("x"),
+        "segment --map " + tmp.file("none.png") + " --meters-per-pixel 0.05 --out " + tmp.file("x"),
+        "segment --map " + tmp.file("broken.png") + " --meters-per-pixel 0.05 --out " +
+            tmp.file("x"),
+        "segment --map " + tmp.file("plan.pgm") + " --meters-per-pixel 0.05 --gt " +
+            tmp.file("small.pgm") + " --out " + tmp.file("x"),
+        "segment --map " + tmp.file("plan.pgm") + " --meters-per-pixel 0.05 --config " +
+            tmp.file("bad.yaml") + " --out " + tmp.file("x")}) {
+    const CliRun b = run_cli(args);
+    EXPECT_NE(b.code, 0) << args;
+    EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 1) << args << ": " << b.out;
+  }
 }
 
 TEST(Cli, ExploreWritesEveryProduct) {

@@ -111,7 +111,7 @@ TEST(Doors, BuiltinLabEveryDoorWithin10cmAndNoFalseDoor) {
   EXPECT_EQ(doors.size(), lab.doors.size());
 
   // Room vs floor from the FastRoomScan rings: rooms are rooms, the corridor is a floor.
-  const char* expect[] = {"room", "room", "room", "floor"};
+  const char* expect[] = {"room", "room", "room", "corridor"};
   for (std::size_t i = 0; i < rings.size(); ++i) {
     const auto r = classify_region_type(rings[i]);
     EXPECT_STREQ(to_string(r.type), expect[i])

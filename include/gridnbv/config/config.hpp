@@ -4,6 +4,7 @@
 #include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/eval/eval_settings.hpp"
 #include "gridnbv/exploration/exploration_settings.hpp"
+#include "gridnbv/segmentation/segment.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/sim/sim_settings.hpp"
 #include "gridnbv/world/load.hpp"
@@ -29,6 +30,7 @@ struct Config {
   GridSettings grid;
   DoorSettings doors;
   RegionTypeSettings regions;
+  SegmentSettings segmentation;
   NbvSettings planner;
   ExplorerSettings explorer;
   FrontierSettings frontier;

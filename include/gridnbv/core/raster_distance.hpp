@@ -6,6 +6,11 @@
 
 namespace gridnbv {
 
+// Squared Euclidean distance, in cells², from every cell to the centre of the nearest cell where
+// seed is set (exact; Felzenszwalb & Huttenlocher's lower envelope of parabolas). With no seed at
+// all every cell gets +inf.
+std::vector<float> euclidean_distance_sq(const std::vector<std::uint8_t>& seed, int w, int h);
+
 // Distance from every cell to the nearest cell where seed is set, straight through everything.
 std::vector<int> chamfer_distance(const std::vector<std::uint8_t>& seed, int w, int h);
 

@@ -9,6 +9,7 @@
 #include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/eval/trajectory_error.hpp"
 #include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/segmentation/segment.hpp"
 
 namespace gridnbv {
 
@@ -29,6 +30,21 @@ struct CoveragePoint {
   double floor = 0.0, walls = 0.0;  // shares
 };
 
+// The final grid's regions (docs/segmentation.md), and how they compare with the world's rooms
+// and doors where it has them.
+struct MissionRegions {
+  struct Entry {
+    int id = 0;
+    RegionType type = RegionType::kRoom;
+    double area_m2 = 0.0;
+    Vec2 centroid_m = Vec2::Zero();
+  };
+  std::vector<Entry> regions;
+  std::size_t doors = 0;
+  std::optional<SegmentationScore> rooms;  // against the world's room polygons
+  std::optional<DoorScore> door_score;     // against the world's doors, within 0.3 m
+};
+
 struct MissionReport {
   std::string world;       // the spec, as given
   std::string world_name;  // the world's own
@@ -45,10 +61,12 @@ struct MissionReport {
   EvalSettings evaluation;                      // what the model error was measured with
   TrajectoryError trajectory;                   // final poses against the truth
   std::size_t doors_found = 0;                  // on the final grid
+  MissionRegions map_regions;                   // regions.png/.json
 };
 
 // Runs a mission end to end with the settings of `config` (sim.seed the noise's seed) and writes
 // its outputs to options.out_dir: summary.json, model.ply, map.yaml/.pgm, grid.gnbv,
+// regions.png/.json/_color.png (aligned with map.pgm),
 // trajectory.csv, events.jsonl, coverage.png, model_error.png and, with images, steps/*.png and
 // explore.gif. `progress` is called after every depth image. Throws Error for a world it cannot
 // load, a start inside an obstacle or an output folder it cannot write.

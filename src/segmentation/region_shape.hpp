@@ -1,0 +1,31 @@
+#pragma once
+// Internal: what segment_free_space does after the flood.
+#include <vector>
+
+#include "gridnbv/segmentation/segment.hpp"
+
+namespace gridnbv {
+
+// Where two basins met and were kept apart.
+struct DoorContact {
+  Vec2 cell = Vec2::Zero();  // (col, row)
+  float clearance = 0.0f;    // cells, at the contact: half the gap plus half a cell
+  int a = 0, b = 0;          // labels
+};
+
+// Merges regions below the minimum area, numbers them 1..N, groups the contacts into doors and
+// gives every region its statistics and type.
+Segmentation finish_segmentation(const FreeSpaceMap& m, const std::vector<float>& clearance,
+                                 std::vector<int> label, int count,
+                                 const std::vector<DoorContact>& contacts,
+                                 const SegmentSettings& s);
+
+// The region's width (largest inscribed circle's diameter, m) and elongation (area / width²),
+// with holes in it (furniture standing free) filled.
+struct RegionShape {
+  double width_m = 0.0, elongation = 0.0, filled_area_m2 = 0.0;
+};
+RegionShape region_shape(const std::vector<int>& label, int width, int height, double cell_m,
+                         int id, int min_col, int min_row, int max_col, int max_row);
+
+}  // namespace gridnbv

@@ -1,0 +1,48 @@
+// The regions of a whole mission's grid against the built-in worlds' rooms and doors.
+#include <gtest/gtest.h>
+
+#include "gridnbv/mission/simulated_mission.hpp"
+#include "test_util.hpp"
+
+namespace gridnbv {
+namespace {
+
+MissionReport mission(const std::string& world, PoseSource poses, const std::string& out) {
+  MissionOptions o;
+  o.world = world;
+  o.out_dir = out;
+  o.images = false;
+  Config c;
+  c.explorer.pose_source = poses;
+  return run_simulated_mission(o, c);
+}
+
+// Every room of the world one region of type room, the corridor one of type corridor, the
+// doors found where the world has them.
+void expect_rooms_and_corridor(const MissionReport& r, int rooms) {
+  const MissionRegions& m = r.map_regions;
+  int room = 0, corridor = 0;
+  for (const auto& g : m.regions)
+    (g.type == RegionType::kRoom ? room : g.type == RegionType::kFloor ? corridor : room) += 1;
+  EXPECT_EQ(m.regions.size(), static_cast<std::size_t>(rooms + 1));
+  EXPECT_EQ(room, rooms);
+  EXPECT_EQ(corridor, 1);
+  ASSERT_TRUE(m.rooms && m.door_score);
+  EXPECT_GE(m.rooms->recall, 0.95);
+  EXPECT_GE(m.rooms->precision, 0.95);
+  EXPECT_GE(m.door_score->precision, 0.95);
+  EXPECT_GE(m.door_score->recall, 0.95);
+}
+
+TEST(MissionRegions, TheLabsRoomsCorridorAndDoors) {
+  test::TempDir tmp;
+  expect_rooms_and_corridor(mission("builtin:lab", PoseSource::kRegistration, tmp.file("lab")), 3);
+}
+
+TEST(MissionRegions, TheClinicsRoomsCorridorAndDoors) {
+  test::TempDir tmp;
+  expect_rooms_and_corridor(mission("builtin:clinic", PoseSource::kGroundTruth, tmp.file("c")), 10);
+}
+
+}  // namespace
+}  // namespace gridnbv
