@@ -73,6 +73,8 @@ void register_segment(CLI::App& app) {
   cmd->add_option("--free-thresh", a->input.free_thresh,
                   "plan images: darkness (0..1) below which a pixel is free")
       ->capture_default_str();
+  cmd->add_flag("!--with-outside", a->input.inside_only,
+                "also segment free space around the building (connected to the map's border)");
   cmd->add_option("--gt", a->gt,
                   "ground truth to score against: the benchmark's image (white rooms, doorways "
                   "closed by black lines) or a world with room polygons");

@@ -1,5 +1,6 @@
 #include "gridnbv/mission/segment_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -15,7 +16,8 @@ Vec2 RasterFrame::to_metres(double col, double row) const {
   return origin + Eigen::Rotation2Dd(yaw) * local;
 }
 
-SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::string& path) {
+SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::string& path,
+                                       bool inside_only, double seal_gaps_below_m) {
   SegmentSource s;
   s.path = path;
   s.map.width = plan.width, s.map.height = plan.height, s.map.cell_m = plan.resolution_m;
@@ -26,6 +28,11 @@ SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::str
     s.occupied[i] = plan.cells[i] == OccupancyPlan::kOccupied;
   }
   s.frame = {plan.resolution_m, plan.origin, plan.origin_yaw, plan.height};
+  if (inside_only) {
+    const std::vector<std::uint8_t> inside = plan_inside(plan, seal_gaps_below_m);
+    if (std::find(inside.begin(), inside.end(), 1) != inside.end())
+      for (std::size_t i = 0; i < inside.size(); ++i) s.map.free[i] = s.map.free[i] && inside[i];
+  }
   return s;
 }
 
@@ -62,7 +69,8 @@ SegmentSource load_segment_source(const std::string& path, const SegmentInputOpt
     throw Error(path, "free_thresh must be in (0, occupied_thresh)");
   fs.meters_per_pixel = o.meters_per_pixel;
   fs.free_thresh = o.free_thresh;
-  return segment_source_from_plan(read_plan_image(path, fs), path);
+  return segment_source_from_plan(read_plan_image(path, fs), path, o.inside_only,
+                                  o.seal_gaps_below_m);
 }
 
 std::vector<int> ground_truth_from_image(const std::string& path, const SegmentSource& src) {

@@ -340,6 +340,14 @@ void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& wall
 
 }  // namespace
 
+std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_gaps_below_m) {
+  OccupancyPlan p = input;
+  close_diagonal_gaps(p);
+  Mask walls(p.cells.size());
+  for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
+  return inside_mask(p, chamfer_distance(walls, p.width, p.height), seal_gaps_below_m);
+}
+
 World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
                        const std::string& name) {
   if (input.width <= 0 || input.height <= 0) throw Error(name, "empty plan");

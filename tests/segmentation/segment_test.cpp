@@ -130,6 +130,27 @@ TEST(Segmentation, OnlyTheLargestFreeAreaUnlessAsked) {
   EXPECT_EQ(segment_free_space(p.m, all).regions.size(), 2u);
 }
 
+// A map with free background around a closed building (b31-like): only the inside is segmented,
+// unless asked; the building's door (0.9 m) does not connect the two.
+TEST(Segmentation, TheFreeSpaceAroundABuildingIsNotPartOfIt) {
+  OccupancyPlan plan;
+  plan.width = 200, plan.height = 160, plan.resolution_m = 0.05;
+  plan.cells.assign(static_cast<std::size_t>(plan.width) * plan.height, OccupancyPlan::kFree);
+  for (int r = 40; r < 120; ++r)
+    for (int c = 40; c < 160; ++c) {
+      const bool wall = r < 43 || r >= 117 || c < 43 || c >= 157;
+      const bool door = c < 43 && r >= 70 && r < 88;
+      if (wall && !door) plan.cells[static_cast<std::size_t>(r) * plan.width + c] = 1;
+    }
+  const SegmentSource inside = segment_source_from_plan(plan, "b.png", true, 1.0);
+  const Segmentation s = segment_free_space(inside.map);
+  ASSERT_EQ(s.regions.size(), 1u);
+  EXPECT_NEAR(s.regions[0].area_m2, 5.7 * 3.7, 0.3);
+  EXPECT_EQ(s.at(10, 10), 0);
+  const SegmentSource all = segment_source_from_plan(plan, "b.png", false);
+  EXPECT_EQ(segment_free_space(all.map).regions.size(), 2u);
+}
+
 TEST(Segmentation, BadInputAndSettingsAreErrors) {
   FreeSpaceMap m;
   EXPECT_THROW(segment_free_space(m), Error);

@@ -30,7 +30,9 @@ struct SegmentSource {
   std::vector<std::uint8_t> occupied;  // per cell: 1 = obstacle, 0 = free or unknown
 };
 
-SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::string& path);
+// With inside_only, free cells outside the plan's inside (if it has one) are not free.
+SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::string& path,
+                                       bool inside_only = false, double seal_gaps_below_m = 1.0);
 // Free: drivable ground, as map.pgm; rows flipped so that the raster is aligned with map.pgm.
 SegmentSource segment_source_from_grid(const NavGrid& grid, const std::string& path);
 
@@ -39,6 +41,11 @@ struct SegmentInputOptions {
   // Plain images: darkness below this is free. The default takes only white (> 250 of 255) as
   // free, as the room segmentation benchmark does: grey furniture and unknown are not free.
   double free_thresh = 5.0 / 255.0;
+  // Plans and map_server maps: when the map encloses free space (its inside, as the world loader
+  // finds it: not connected to the border through gaps of at least seal_gaps_below_m), only that
+  // is segmented; the free space around a building is not part of it.
+  bool inside_only = true;
+  double seal_gaps_below_m = 1.0;
 };
 // A ROS map_server YAML, a plan image (PNG, PGM, ...) or a mission's grid.gnbv; throws Error
 // naming the file.

@@ -53,6 +53,9 @@ OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s);
 // connected to the plan's border (through gaps of at least seal_gaps_below_m) are the building's
 // inside: they give floor_area_m2 and the start (the inside cell farthest from any wall; ties:
 // lowest row, then column).
+// The building's inside as build_plan_world finds it: per cell 1 for free cells not connected to
+// the plan's border through gaps of at least seal_gaps_below_m.
+std::vector<std::uint8_t> plan_inside(const OccupancyPlan& plan, double seal_gaps_below_m);
 World build_plan_world(const OccupancyPlan& plan, const FloorPlanSettings& s,
                        const std::string& name);
 
