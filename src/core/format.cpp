@@ -12,6 +12,13 @@ std::string fmt_xy(const Vec2& p) {
   return o.str();
 }
 
+std::string fmt_g(double v, int digits) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
 std::string fmt_hms(double s) {
   const int t = static_cast<int>(s + 0.5);
   char b[32];

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
 #include "gridnbv/io/atomic_file.hpp"
 #include "gridnbv/io/png.hpp"
 #include "gridnbv/render/segment_image.hpp"
@@ -18,6 +19,9 @@ Vec2 RasterFrame::to_metres(double col, double row) const {
 
 SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::string& path,
                                        bool inside_only, double seal_gaps_below_m) {
+  if (!(plan.resolution_m >= kMinCellM && plan.resolution_m <= kMaxCellM))
+    throw Error(path,
+                "resolution must lie in [0.001, 10] m per pixel, got " + fmt_g(plan.resolution_m));
   SegmentSource s;
   s.path = path;
   s.map.width = plan.width, s.map.height = plan.height, s.map.cell_m = plan.resolution_m;

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
 #include "gridnbv/core/raster_distance.hpp"
 #include "segmentation/region_shape.hpp"
 
@@ -213,8 +214,8 @@ Segmentation segment_free_space(const FreeSpaceMap& m, const SegmentSettings& s)
   if (m.width <= 0 || m.height <= 0 ||
       m.free.size() != static_cast<std::size_t>(m.width) * m.height)
     throw Error("segment", "the free-space raster is empty or its size does not match");
-  if (!(m.cell_m > 0) || !std::isfinite(m.cell_m))
-    throw Error("segment", "the cell size must be a finite number > 0");
+  if (!(m.cell_m >= kMinCellM && m.cell_m <= kMaxCellM))
+    throw Error("segment", "the cell size must lie in [0.001, 10] m, got " + fmt_g(m.cell_m));
   const std::vector<std::uint8_t> cells = cells_to_label(m, s.largest_component_only);
   const auto clutter_cells =
       static_cast<std::size_t>(s.clutter_max_area_m2 / (m.cell_m * m.cell_m));

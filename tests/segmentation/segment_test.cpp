@@ -157,8 +157,10 @@ TEST(Segmentation, BadInputAndSettingsAreErrors) {
   m.width = 2, m.height = 2, m.free = {1, 1, 1};
   EXPECT_THROW(segment_free_space(m), Error);
   m.free.push_back(1);
-  m.cell_m = std::nan("");
-  EXPECT_THROW(segment_free_space(m), Error);
+  for (const double bad : {std::nan(""), 1e-300, 0.0, 1e300}) {
+    m.cell_m = bad;
+    EXPECT_THROW(segment_free_space(m), Error) << bad;
+  }
   m.cell_m = 0.05;
   EXPECT_NO_THROW(segment_free_space(m));
   SegmentSettings s;

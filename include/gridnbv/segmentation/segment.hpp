@@ -78,6 +78,10 @@ struct Segmentation {
   }
 };
 
+// The cell sizes segment_free_space accepts (m): a plan at 0.1 mm a pixel or 10 m a pixel is a
+// wrong scale, not a map.
+inline constexpr double kMinCellM = 1e-3, kMaxCellM = 10.0;
+
 // Watershed of the free space's distance transform, cut only at narrowings that are doors
 // (SegmentSettings), then small regions merged and every region typed.
 Segmentation segment_free_space(const FreeSpaceMap& map, const SegmentSettings& s = {});
