@@ -17,12 +17,10 @@ void write_ros_map(const NavGrid& g, const std::string& yaml_path) {
     std::string row(static_cast<std::size_t>(g.width()), '\0');
     for (int y = g.height() - 1; y >= 0; --y) {  // the image's top row is the grid's last
       for (int x = 0; x < g.width(); ++x) {
-        const GridCell& c = g.cell(x, y);
-        unsigned char v = 205;  // unknown
-        if (c.flags & (kLowObstacle | kWall | kStep))
-          v = 0;
-        else if (c.flags & kGround)
-          v = 254;
+        const MapCellClass k = map_cell_class(g.cell(x, y));
+        const unsigned char v = k == MapCellClass::kOccupied ? 0
+                                : k == MapCellClass::kFree   ? 254
+                                                             : 205;
         row[static_cast<std::size_t>(x)] = static_cast<char>(v);
       }
       out.write(row.data(), static_cast<std::streamsize>(row.size()));

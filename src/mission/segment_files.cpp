@@ -6,6 +6,7 @@
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/core/format.hpp"
+#include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/atomic_file.hpp"
 #include "gridnbv/io/png.hpp"
 #include "gridnbv/render/segment_image.hpp"
@@ -50,10 +51,9 @@ SegmentSource segment_source_from_grid(const NavGrid& g, const std::string& path
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width(); ++x) {
       const std::size_t i = static_cast<std::size_t>(g.height() - 1 - y) * g.width() + x;
-      const std::uint16_t f = g.cell(x, y).flags;
-      const bool blocked = f & (kLowObstacle | kWall | kStep);
-      s.occupied[i] = blocked;
-      s.map.free[i] = !blocked && (f & kGround);
+      const MapCellClass k = map_cell_class(g.cell(x, y));  // as map.pgm
+      s.occupied[i] = k == MapCellClass::kOccupied;
+      s.map.free[i] = k == MapCellClass::kFree;
     }
   s.frame = {g.cell_m(), g.origin(), 0.0, g.height()};
   return s;

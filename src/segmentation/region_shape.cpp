@@ -135,8 +135,8 @@ RegionType classify(const SegmentRegion& r, const SegmentSettings& s) {
 
 }  // namespace
 
-RegionShape region_shape(const std::vector<int>& label, int width, int /*height*/, double cell_m,
-                         int id, int min_col, int min_row, int max_col, int max_row) {
+RegionShape region_shape(const std::vector<int>& label, int width, double cell_m, int id,
+                         int min_col, int min_row, int max_col, int max_row) {
   // The region in its bounding box with a margin of one cell; what is not the region and cannot
   // be reached from the margin without crossing the region is a hole (furniture) and is filled.
   const int w = max_col - min_col + 3, h = max_row - min_row + 3;
@@ -172,8 +172,7 @@ RegionShape region_shape(const std::vector<int>& label, int width, int /*height*
   return out;
 }
 
-Segmentation finish_segmentation(const FreeSpaceMap& m, const std::vector<float>& /*clearance*/,
-                                 std::vector<int> label, int count,
+Segmentation finish_segmentation(const FreeSpaceMap& m, std::vector<int> label, int count,
                                  const std::vector<DoorContact>& contacts,
                                  const SegmentSettings& s) {
   const auto min_cells =
@@ -199,8 +198,8 @@ Segmentation finish_segmentation(const FreeSpaceMap& m, const std::vector<float>
   out.doors = group_doors(contacts, into, m.cell_m, s.door_min_width_m);
   region_statistics(out);
   for (auto& r : out.regions) {
-    const RegionShape shape = region_shape(label, m.width, m.height, m.cell_m, r.id, r.min_col,
-                                           r.min_row, r.max_col, r.max_row);
+    const RegionShape shape =
+        region_shape(label, m.width, m.cell_m, r.id, r.min_col, r.min_row, r.max_col, r.max_row);
     r.width_m = shape.width_m;
     r.elongation = shape.elongation;
     r.type = classify(r, s);

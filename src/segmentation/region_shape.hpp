@@ -10,13 +10,12 @@ namespace gridnbv {
 struct DoorContact {
   Vec2 cell = Vec2::Zero();  // (col, row)
   float clearance = 0.0f;    // cells, at the contact: half the gap plus half a cell
-  int a = 0, b = 0;          // labels
+  int a = 0, b = 0;          // the basins', or after numbering the regions' labels
 };
 
 // Merges regions below the minimum area, numbers them 1..N, groups the contacts into doors and
 // gives every region its statistics and type.
-Segmentation finish_segmentation(const FreeSpaceMap& m, const std::vector<float>& clearance,
-                                 std::vector<int> label, int count,
+Segmentation finish_segmentation(const FreeSpaceMap& m, std::vector<int> label, int count,
                                  const std::vector<DoorContact>& contacts,
                                  const SegmentSettings& s);
 
@@ -25,7 +24,7 @@ Segmentation finish_segmentation(const FreeSpaceMap& m, const std::vector<float>
 struct RegionShape {
   double width_m = 0.0, elongation = 0.0, filled_area_m2 = 0.0;
 };
-RegionShape region_shape(const std::vector<int>& label, int width, int height, double cell_m,
-                         int id, int min_col, int min_row, int max_col, int max_row);
+RegionShape region_shape(const std::vector<int>& label, int width, double cell_m, int id,
+                         int min_col, int min_row, int max_col, int max_row);
 
 }  // namespace gridnbv

@@ -116,16 +116,10 @@ struct Basins {
   }
 };
 
-struct Contact {
-  std::size_t cell;
-  float clearance;
-  int a, b;  // basins, at the time of contact
-};
-
 struct Flood {
   std::vector<int> basin;  // per cell, -1 if not labelled
   Basins basins;
-  std::vector<Contact> contacts;  // where two basins met and were kept apart
+  std::vector<DoorContact> contacts;  // where two basins met and were kept apart (basin ids)
 };
 
 // The cells in order of falling clearance (ties by index): squared clearances are integers, so a
@@ -185,7 +179,7 @@ Flood flood(const FreeSpaceMap& m, const std::vector<std::uint8_t>& cells,
       const float larger = std::max(f.basins.peak[home], f.basins.peak[other]);
       if ((door_wide && d[i] <= s.door_max_width_share * smaller) ||
           (passage_wide && d[i] <= s.passage_max_width_share * larger))
-        f.contacts.push_back({i, d[i], home, other});
+        f.contacts.push_back({Vec2(x, y), d[i], home, other});
       else
         f.basins.merge(home, other);
     }
@@ -226,13 +220,7 @@ Segmentation segment_free_space(const FreeSpaceMap& m, const SegmentSettings& s)
   std::vector<int> label = number_basins(f, count);
   for (std::size_t i = 0; i < label.size(); ++i)
     if (!cells[i]) label[i] = 0;  // clutter is not free space
-  std::vector<DoorContact> contacts;
-  contacts.reserve(f.contacts.size());
-  for (const auto& c : f.contacts)
-    contacts.push_back(
-        {Vec2(static_cast<double>(c.cell % m.width), static_cast<double>(c.cell / m.width)),
-         c.clearance, c.a, c.b});
-  return finish_segmentation(m, d, std::move(label), count, contacts, s);
+  return finish_segmentation(m, std::move(label), count, f.contacts, s);
 }
 
 std::vector<int> label_components(const std::vector<std::uint8_t>& free, int width, int height,

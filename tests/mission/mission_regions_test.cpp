@@ -21,12 +21,13 @@ MissionReport mission(const std::string& world, PoseSource poses, const std::str
 // doors found where the world has them.
 void expect_rooms_and_corridor(const MissionReport& r, int rooms) {
   const MissionRegions& m = r.map_regions;
-  int room = 0, corridor = 0;
+  int room = 0, corridor = 0, hall = 0;
   for (const auto& g : m.regions)
-    (g.type == RegionType::kRoom ? room : g.type == RegionType::kFloor ? corridor : room) += 1;
+    ++(g.type == RegionType::kRoom ? room : g.type == RegionType::kFloor ? corridor : hall);
   EXPECT_EQ(m.regions.size(), static_cast<std::size_t>(rooms + 1));
   EXPECT_EQ(room, rooms);
   EXPECT_EQ(corridor, 1);
+  EXPECT_EQ(hall, 0);
   ASSERT_TRUE(m.rooms && m.door_score);
   EXPECT_GE(m.rooms->recall, 0.95);
   EXPECT_GE(m.rooms->precision, 0.95);
