@@ -139,7 +139,7 @@ void write_segmentation(const std::string& dir, const std::string& name, const S
               {"width", seg.width},
               {"height", seg.height},
               {"resolution_m", seg.cell_m}};
-  j.update(extra);
+  if (!extra.is_null()) j.update(extra);  // null: nothing to add
   write_file_atomic(base + ".json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   write_png(base + "_color.png", render_segmentation(seg, src.occupied));
 }

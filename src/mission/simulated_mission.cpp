@@ -57,7 +57,7 @@ MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config
   if (g.empty()) return out;
   const SegmentSource src = segment_source_from_grid(g, (fs::path(dir) / "grid.gnbv").string());
   const Segmentation seg = segment_free_space(src.map, c.segmentation);
-  nlohmann::json extra;
+  nlohmann::json extra = nlohmann::json::object();
   if (!w.rooms.empty()) {
     out.rooms = score_segmentation(seg.label, ground_truth_from_rooms(w.rooms, src));
     extra["rooms_score"] = {{"recall", out.rooms->recall}, {"precision", out.rooms->precision}};

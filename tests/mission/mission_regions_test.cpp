@@ -1,6 +1,8 @@
 // The regions of a whole mission's grid against the built-in worlds' rooms and doors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "gridnbv/mission/simulated_mission.hpp"
 #include "test_util.hpp"
 
@@ -43,6 +45,26 @@ TEST(MissionRegions, TheLabsRoomsCorridorAndDoors) {
 TEST(MissionRegions, TheClinicsRoomsCorridorAndDoors) {
   test::TempDir tmp;
   expect_rooms_and_corridor(mission("builtin:clinic", PoseSource::kGroundTruth, tmp.file("c")), 10);
+}
+
+// A world that knows neither rooms nor doors (a mesh, an SDF world): the mission still writes its
+// regions, with no score.
+TEST(MissionRegions, AWorldWithoutRoomsOrDoors) {
+  test::TempDir tmp;
+  test::write_text(tmp.file("box.yaml"), R"(gridnbv_world: 1
+ceiling_height_m: 2.5
+defaults: {wall_height_m: 2.5, wall_thickness_m: 0.15}
+walls:
+  - {points: [[0, 0], [5, 0], [5, 4], [0, 4]], closed: true}
+start: {x: 2.5, y: 2.0, yaw_deg: 0}
+)");
+  const MissionReport r = mission(tmp.file("box.yaml"), PoseSource::kGroundTruth, tmp.file("out"));
+  EXPECT_FALSE(r.map_regions.rooms);
+  EXPECT_FALSE(r.map_regions.door_score);
+  ASSERT_EQ(r.map_regions.regions.size(), 1u);
+  EXPECT_EQ(r.map_regions.regions[0].type, RegionType::kRoom);
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("out") + "/regions.json"));
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("out") + "/summary.json"));
 }
 
 }  // namespace
