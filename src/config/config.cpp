@@ -85,8 +85,11 @@ void fields(DoorSettings& s, V& v) {
 
 template <class V>
 void fields(RegionTypeSettings& s, V& v) {
+  v("rule", s.rule,
+    "how the explorer types a region after its FastRoomScan: shape (the segmentation's corridor, "
+    "hall or room) or no_returns (the ring's no-return share, Sec. IV)");
   v("floor_no_return_share", s.floor_no_return_share,
-    "FastRoomScan no-return share above which a region is a floor (Sec. IV)");
+    "rule no_returns: the ring's no-return share above which a region is a floor (Sec. IV)");
 }
 
 template <class V>
@@ -301,8 +304,11 @@ void sections(Config& c, V& v) {
   v.section("mesh", "triangle meshes and SDF worlds", [&](auto& f) { fields(c.mesh, f); });
   v.section("grid", "attributed 2D navigation grid (Sec. II)", [&](auto& f) { fields(c.grid, f); });
   v.section("doors", "door detection on the grid (Sec. IV)", [&](auto& f) { fields(c.doors, f); });
-  v.section("regions", "room vs floor (Sec. IV)", [&](auto& f) { fields(c.regions, f); });
-  v.section("segmentation", "rooms, corridors, halls and doors of a map (gridnbv segment)",
+  v.section("regions", "the type of the region the explorer is in (Sec. IV)",
+            [&](auto& f) { fields(c.regions, f); });
+  v.section("segmentation",
+            "rooms, corridors, halls and doors of a map (gridnbv segment, a mission's regions, "
+            "regions.rule shape)",
             [&](auto& f) { fields(c.segmentation, f); });
   v.section("planner", "next-best-view rating and path planning (Sec. III)",
             [&](auto& f) { fields(c.planner, f); });

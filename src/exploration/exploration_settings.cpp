@@ -26,6 +26,7 @@ void ExplorationSettings::validate() const {
   doors.validate();
   planners.validate();
   registration.validate();
+  segmentation.validate();
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     throw Error("regions", "floor_no_return_share must lie in [0, 1]");
 }

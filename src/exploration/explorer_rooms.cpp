@@ -8,6 +8,7 @@
 #include "gridnbv/core/format.hpp"
 #include "gridnbv/exploration/door_choice.hpp"
 #include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/exploration/region_typing.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "stopwatch.hpp"
 
@@ -113,7 +114,7 @@ void Explorer::fast_room_scan(bool first_taken) {
   const int n = s_.explorer.fast_room_scan_images;
   const Pose2 start = pose_.estimate();
   if (!first_taken) rooms_.no_return_shares.clear();
-  r_.regions.push_back({RegionType::kRoom, {start.x, start.y}, 0.0, first_taken ? 1 : 0});
+  r_.regions.push_back({.spot = {start.x, start.y}, .scans = first_taken ? 1 : 0});
   for (int k = first_taken ? 1 : 0; k < n; ++k) {
     if (k > 0) {
       robot_.turn_to(wrap_angle(start.yaw + 2 * std::numbers::pi * k / n));
@@ -121,19 +122,50 @@ void Explorer::fast_room_scan(bool first_taken) {
     }
     scan(Mode::kFastRoomScan);
   }
-  // Room or floor from the ring's no-return share (Sec. IV).
+  type_region(r_.regions.back());
+}
+
+// The ring's no-return share (Sec. IV), recorded under either rule; then the region's type by
+// regions.rule (the paper's share where no segmented region holds the robot).
+void Explorer::type_region(RegionRecord& rec) {
   const auto& shares = rooms_.no_return_shares;
-  const std::size_t m = std::min<std::size_t>(shares.size(), static_cast<std::size_t>(n));
+  const std::size_t m = std::min<std::size_t>(
+      shares.size(), static_cast<std::size_t>(s_.explorer.fast_room_scan_images));
   double share = 0.0;
   for (std::size_t i = shares.size() - m; i < shares.size(); ++i) share += shares[i];
   share /= std::max<std::size_t>(1, m);
-  rooms_.region = share > s_.regions.floor_no_return_share ? RegionType::kFloor : RegionType::kRoom;
-  r_.regions.back().type = rooms_.region;
-  r_.regions.back().no_return_share = share;
-  event(Mode::kFastRoomScan, EventType::kRegion,
-        std::string("a ") + to_string(rooms_.region) + ": " + std::to_string(share * 100) +
-            "% no-returns");
   rooms_.no_return_shares.clear();
+  rec.no_return_share = share;
+  const std::string shares_text = fmt_g(share * 100, 3) + " % no-returns";
+  const bool by_shape = s_.regions.rule == RegionTypeRule::kShape;
+  if (by_shape && type_by_shape(rec)) {
+    rooms_.region = rec.type;
+    event(Mode::kFastRoomScan, EventType::kRegion,
+          std::string("a ") + to_string(rec.type) + " by its shape: " + fmt_g(rec.width_m, 3) +
+              " m wide, " + fmt_g(rec.typed_area_m2, 3) + " m2 seen, " +
+              std::to_string(rec.neighbours) + (rec.neighbours == 1 ? " door (" : " doors (") +
+              shares_text + ")");
+    return;
+  }
+  rooms_.region = share > s_.regions.floor_no_return_share ? RegionType::kFloor : RegionType::kRoom;
+  rec.type = rooms_.region;
+  event(Mode::kFastRoomScan, EventType::kRegion,
+        std::string("a ") + to_string(rooms_.region) + ": " + shares_text +
+            (by_shape ? " (no segmented region here)" : ""));
+}
+
+// Rule shape: the type of the segmented region the robot stands in (docs/segmentation.md).
+bool Explorer::type_by_shape(RegionRecord& rec) {
+  const Stopwatch sw(r_.planning_s);
+  const Pose2 est = pose_.estimate();
+  const auto region = region_at(grid(), {est.x, est.y}, s_.segmentation);
+  if (!region) return false;
+  rec.type = region->type;
+  rec.typed_area_m2 = region->area_m2;
+  rec.width_m = region->width_m;
+  rec.elongation = region->elongation;
+  rec.neighbours = static_cast<int>(region->neighbours.size());
+  return true;
 }
 
 bool Explorer::find_new_room() {

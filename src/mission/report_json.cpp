@@ -68,6 +68,10 @@ nlohmann::json exploration_json(const ExplorationResult& x) {
     s["regions"].push_back({{"type", to_string(g.type)},
                             {"spot", {g.spot.x(), g.spot.y()}},
                             {"no_return_share", g.no_return_share},
+                            {"typed_area_m2", g.typed_area_m2},
+                            {"width_m", g.width_m},
+                            {"elongation", g.elongation},
+                            {"neighbours", g.neighbours},
                             {"scans", g.scans},
                             {"area_m2", g.area_m2}});
   s["collisions"] = x.collisions;

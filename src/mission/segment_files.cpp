@@ -6,6 +6,7 @@
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/core/format.hpp"
+#include "gridnbv/exploration/region_typing.hpp"
 #include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/atomic_file.hpp"
 #include "gridnbv/io/png.hpp"
@@ -27,9 +28,11 @@ SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::str
   s.path = path;
   s.map.width = plan.width, s.map.height = plan.height, s.map.cell_m = plan.resolution_m;
   s.map.free.resize(plan.cells.size());
+  s.map.unknown.resize(plan.cells.size());
   s.occupied.resize(plan.cells.size());
   for (std::size_t i = 0; i < plan.cells.size(); ++i) {
     s.map.free[i] = plan.cells[i] == OccupancyPlan::kFree;
+    s.map.unknown[i] = plan.cells[i] == OccupancyPlan::kUnknown;
     s.occupied[i] = plan.cells[i] == OccupancyPlan::kOccupied;
   }
   s.frame = {plan.resolution_m, plan.origin, plan.origin_yaw, plan.height};
@@ -45,16 +48,12 @@ SegmentSource segment_source_from_grid(const NavGrid& g, const std::string& path
   if (g.empty()) throw Error(path, "empty grid: nothing to segment");
   SegmentSource s;
   s.path = path;
-  s.map.width = g.width(), s.map.height = g.height(), s.map.cell_m = g.cell_m();
-  s.map.free.assign(static_cast<std::size_t>(g.width()) * g.height(), 0);
+  s.map = grid_free_space(g, true);  // on map.pgm
   s.occupied.assign(s.map.free.size(), 0);
   for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) {
-      const std::size_t i = static_cast<std::size_t>(g.height() - 1 - y) * g.width() + x;
-      const MapCellClass k = map_cell_class(g.cell(x, y));  // as map.pgm
-      s.occupied[i] = k == MapCellClass::kOccupied;
-      s.map.free[i] = k == MapCellClass::kFree;
-    }
+    for (int x = 0; x < g.width(); ++x)
+      s.occupied[static_cast<std::size_t>(g.height() - 1 - y) * g.width() + x] =
+          map_cell_class(g.cell(x, y)) == MapCellClass::kOccupied;
   s.frame = {g.cell_m(), g.origin(), 0.0, g.height()};
   return s;
 }

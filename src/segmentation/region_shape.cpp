@@ -135,19 +135,15 @@ RegionType classify(const SegmentRegion& r, const SegmentSettings& s) {
 
 }  // namespace
 
-RegionShape region_shape(const std::vector<int>& label, int width, double cell_m, int id,
-                         int min_col, int min_row, int max_col, int max_row) {
-  // The region in its bounding box with a margin of one cell; what is not the region and cannot
-  // be reached from the margin without crossing the region is a hole (furniture) and is filled.
-  const int w = max_col - min_col + 3, h = max_row - min_row + 3;
-  std::vector<std::uint8_t> outside(static_cast<std::size_t>(w) * h, 0);
-  auto mine = [&](int x, int y) {
-    const int c = x + min_col - 1, r = y + min_row - 1;
-    return c >= min_col && r >= min_row && c <= max_col && r <= max_row &&
-           label[static_cast<std::size_t>(r) * width + c] == id;
-  };
-  std::vector<std::size_t> stack{0};
-  outside[0] = 1;
+namespace {
+
+// Flood fill over the box (w x h) from the cells already set in `reached`, into the cells `may`
+// lets in.
+template <class May>
+void flood(std::vector<std::uint8_t>& reached, int w, int h, const May& may) {
+  std::vector<std::size_t> stack;
+  for (std::size_t i = 0; i < reached.size(); ++i)
+    if (reached[i]) stack.push_back(i);
   while (!stack.empty()) {
     const std::size_t i = stack.back();
     stack.pop_back();
@@ -157,17 +153,40 @@ RegionShape region_shape(const std::vector<int>& label, int width, double cell_m
       const int nx = x + dx[k], ny = y + dy[k];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
-      if (!outside[j] && !mine(nx, ny)) outside[j] = 1, stack.push_back(j);
+      if (!reached[j] && may(nx, ny)) reached[j] = 1, stack.push_back(j);
     }
   }
-  const std::vector<float> d2 = euclidean_distance_sq(outside, w, h);
+}
+
+}  // namespace
+
+RegionShape region_shape(const FreeSpaceMap& m, const std::vector<int>& label,
+                         const SegmentRegion& r) {
+  // The region in its bounding box with a margin of one cell. What is not the region and cannot
+  // be reached from the margin without crossing the region or the unknown is a hole (furniture:
+  // filled, also when its shadow is unseen); the unknown bounds no circle.
+  const int w = r.max_col - r.min_col + 3, h = r.max_row - r.min_row + 3;
+  enum Kind : std::uint8_t { kMine, kKnown, kUnknown, kMargin };
+  const auto kind = [&](int x, int y) {
+    const int c = x + r.min_col - 1, row = y + r.min_row - 1;
+    if (c < r.min_col || row < r.min_row || c > r.max_col || row > r.max_row) return kMargin;
+    const std::size_t i = static_cast<std::size_t>(row) * m.width + c;
+    if (label[i] == r.id) return kMine;
+    return !m.unknown.empty() && m.unknown[i] ? kUnknown : kKnown;
+  };
+  std::vector<std::uint8_t> bound(static_cast<std::size_t>(w) * h, 0);
+  bound[0] = 1;  // a margin cell
+  flood(bound, w, h, [&](int x, int y) { return kind(x, y) == kKnown || kind(x, y) == kMargin; });
+  std::vector<std::uint8_t> outside = bound;
+  flood(outside, w, h, [&](int x, int y) { return kind(x, y) == kUnknown; });
+  const std::vector<float> d2 = euclidean_distance_sq(bound, w, h);
   float top = 0.0f;
   std::size_t filled = 0;
   for (std::size_t i = 0; i < d2.size(); ++i)
     if (!outside[i]) top = std::max(top, d2[i]), ++filled;
   RegionShape out;
-  out.width_m = (2.0 * std::sqrt(top) - 1.0) * cell_m;
-  out.filled_area_m2 = static_cast<double>(filled) * cell_m * cell_m;
+  out.width_m = (2.0 * std::sqrt(top) - 1.0) * m.cell_m;
+  out.filled_area_m2 = static_cast<double>(filled) * m.cell_m * m.cell_m;
   if (out.width_m > 0) out.elongation = out.filled_area_m2 / (out.width_m * out.width_m);
   return out;
 }
@@ -198,8 +217,7 @@ Segmentation finish_segmentation(const FreeSpaceMap& m, std::vector<int> label, 
   out.doors = group_doors(contacts, into, m.cell_m, s.door_min_width_m);
   region_statistics(out);
   for (auto& r : out.regions) {
-    const RegionShape shape =
-        region_shape(label, m.width, m.cell_m, r.id, r.min_col, r.min_row, r.max_col, r.max_row);
+    const RegionShape shape = region_shape(m, label, r);
     r.width_m = shape.width_m;
     r.elongation = shape.elongation;
     r.type = classify(r, s);

@@ -20,11 +20,12 @@ Segmentation finish_segmentation(const FreeSpaceMap& m, std::vector<int> label, 
                                  const SegmentSettings& s);
 
 // The region's width (largest inscribed circle's diameter, m) and elongation (area / width²),
-// with holes in it (furniture standing free) filled.
+// with holes in it (furniture standing free, also with an unseen shadow) filled; the circle,
+// centred in the region and within its bounding box, may reach into unknown cells (m.unknown).
 struct RegionShape {
   double width_m = 0.0, elongation = 0.0, filled_area_m2 = 0.0;
 };
-RegionShape region_shape(const std::vector<int>& label, int width, double cell_m, int id,
-                         int min_col, int min_row, int max_col, int max_row);
+RegionShape region_shape(const FreeSpaceMap& m, const std::vector<int>& label,
+                         const SegmentRegion& r);
 
 }  // namespace gridnbv

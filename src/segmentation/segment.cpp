@@ -208,6 +208,8 @@ Segmentation segment_free_space(const FreeSpaceMap& m, const SegmentSettings& s)
   if (m.width <= 0 || m.height <= 0 ||
       m.free.size() != static_cast<std::size_t>(m.width) * m.height)
     throw Error("segment", "the free-space raster is empty or its size does not match");
+  if (!m.unknown.empty() && m.unknown.size() != m.free.size())
+    throw Error("segment", "the unknown mask's size does not match the free-space raster");
   if (!(m.cell_m >= kMinCellM && m.cell_m <= kMaxCellM))
     throw Error("segment", "the cell size must lie in [0.001, 10] m, got " + fmt_g(m.cell_m));
   const std::vector<std::uint8_t> cells = cells_to_label(m, s.largest_component_only);

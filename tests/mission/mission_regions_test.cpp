@@ -1,9 +1,11 @@
 // The regions of a whole mission's grid against the built-in worlds' rooms and doors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "gridnbv/mission/simulated_mission.hpp"
+#include "gridnbv/world/load.hpp"
 #include "test_util.hpp"
 
 namespace gridnbv {
@@ -37,14 +39,32 @@ void expect_rooms_and_corridor(const MissionReport& r, int rooms) {
   EXPECT_GE(m.door_score->recall, 0.95);
 }
 
+// While exploring (regions.rule shape, the default): every region the explorer entered typed
+// as the world's room there is (the clinic's 10 m rooms are longer than the scanner's range, and
+// the no-return rule takes them for floors).
+void expect_typed_on_entry(const MissionReport& r, const std::string& world, int regions) {
+  const World w = load_world(world);
+  ASSERT_EQ(r.exploration.regions.size(), static_cast<std::size_t>(regions));
+  for (const RegionRecord& rec : r.exploration.regions) {
+    const auto room = std::find_if(w.rooms.begin(), w.rooms.end(),
+                                   [&](const Room& m) { return m.contains(rec.spot); });
+    ASSERT_NE(room, w.rooms.end()) << rec.spot.transpose();
+    EXPECT_EQ(rec.type, room->type) << room->name << " " << rec.width_m << " m wide";
+  }
+}
+
 TEST(MissionRegions, TheLabsRoomsCorridorAndDoors) {
   test::TempDir tmp;
-  expect_rooms_and_corridor(mission("builtin:lab", PoseSource::kRegistration, tmp.file("lab")), 3);
+  const MissionReport r = mission("builtin:lab", PoseSource::kRegistration, tmp.file("lab"));
+  expect_rooms_and_corridor(r, 3);
+  expect_typed_on_entry(r, "builtin:lab", 4);
 }
 
 TEST(MissionRegions, TheClinicsRoomsCorridorAndDoors) {
   test::TempDir tmp;
-  expect_rooms_and_corridor(mission("builtin:clinic", PoseSource::kGroundTruth, tmp.file("c")), 10);
+  const MissionReport r = mission("builtin:clinic", PoseSource::kGroundTruth, tmp.file("c"));
+  expect_rooms_and_corridor(r, 10);
+  expect_typed_on_entry(r, "builtin:clinic", 11);
 }
 
 // A world that knows neither rooms nor doors (a mesh, an SDF world): the mission still writes its

@@ -49,9 +49,10 @@ struct Config {
     return s;
   }
   // What the explorer needs (the sections explorer, grid, doors, regions, planner, frontier,
-  // volumetric and registration).
+  // volumetric, registration and segmentation).
   ExplorationSettings exploration() const {
-    return {explorer, grid, doors, regions, {planner, frontier, volumetric}, registration};
+    return {explorer,     grid,        doors, regions, {planner, frontier, volumetric},
+            registration, segmentation};
   }
   // Throws Error for an impossible value.
   void validate() const;

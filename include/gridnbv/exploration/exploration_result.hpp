@@ -48,7 +48,10 @@ struct MissionEvent {
 struct RegionRecord {
   RegionType type = RegionType::kRoom;
   Vec2 spot = Vec2::Zero();
-  double no_return_share = 0.0;
+  double no_return_share = 0.0;  // of its FastRoomScan ring
+  // Rule shape: the segmented region the type was read from, after the ring (0: none found).
+  double typed_area_m2 = 0.0, width_m = 0.0, elongation = 0.0;
+  int neighbours = 0;
   int scans = 0;
   double area_m2 = 0.0;  // at the end: the explored region (walls and doors bound it) holding spot
 };

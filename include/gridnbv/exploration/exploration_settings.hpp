@@ -6,6 +6,7 @@
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/planning/planners.hpp"
 #include "gridnbv/registration/localizer.hpp"
+#include "gridnbv/segmentation/segment.hpp"
 
 namespace gridnbv {
 
@@ -52,9 +53,10 @@ struct ExplorationSettings {
   ExplorerSettings explorer;
   GridSettings grid;               // Sec. II
   DoorSettings doors;              // Sec. IV
-  RegionTypeSettings regions;      // room vs floor, Sec. IV
+  RegionTypeSettings regions;      // the region's type, Sec. IV
   PlannerSettings planners;        // Sec. III and the baselines
   LocalizerSettings registration;  // Sec. I, for pose source registration
+  SegmentSettings segmentation;    // regions.rule shape: the cut and the type rules
   void validate() const;
 };
 

@@ -80,6 +80,8 @@ class Explorer {
   // Sec. IV, room by room (explorer_rooms.cpp).
   void run_rooms();
   void fast_room_scan(bool first_taken);
+  void type_region(RegionRecord& rec);
+  bool type_by_shape(RegionRecord& rec);
   bool fresh_spot(const Eigen::Vector2i& cell) const;
   struct RegionDecision {
     RegionMap regions;

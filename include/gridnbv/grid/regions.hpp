@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gridnbv/core/depth_image.hpp"
+#include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/core/region_type.hpp"
 #include "gridnbv/grid/doors.hpp"
 
@@ -13,8 +14,22 @@ namespace gridnbv {
 // Room vs floor (Sec. IV): a high share of no-return beams in the FastRoomScan images means a
 // corridor longer than the scanner's range (a "floor").
 
+// How the explorer types the region it enters: by the paper's no-return share of the
+// FastRoomScan ring, or, beyond the paper, by the shape of the region the segmentation cuts from
+// the grid after the ring (corridor, hall or room: docs/segmentation.md). The no-return share
+// depends on the scanner's range: a room longer than it reads as a floor.
+enum class RegionTypeRule { kShape, kNoReturns };
+
+inline std::span<const EnumName<RegionTypeRule>> names_of(RegionTypeRule) {
+  static constexpr EnumName<RegionTypeRule> kNames[] = {{RegionTypeRule::kShape, "shape"},
+                                                        {RegionTypeRule::kNoReturns, "no_returns"}};
+  return kNames;
+}
+inline const char* to_string(RegionTypeRule r) { return enum_name(r); }
+
 struct RegionTypeSettings {
-  double floor_no_return_share = 0.01;  // above this share of no-returns: a floor
+  RegionTypeRule rule = RegionTypeRule::kShape;
+  double floor_no_return_share = 0.01;  // rule no_returns: above this share of no-returns, a floor
 };
 
 struct RegionTypeResult {

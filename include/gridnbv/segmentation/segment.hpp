@@ -16,6 +16,10 @@ struct FreeSpaceMap {
   int width = 0, height = 0;
   double cell_m = 0.05;
   std::vector<std::uint8_t> free;
+  // Optional, as free: 1 = not seen (neither free nor an obstacle). A region's width is then
+  // measured between obstacles only, not to the edge of what has been seen (a room half seen,
+  // shadowed by its furniture, is not a narrow corridor). Empty: everything not free bounds it.
+  std::vector<std::uint8_t> unknown;
 };
 
 struct SegmentSettings {
@@ -56,8 +60,9 @@ struct SegmentRegion {
   double area_m2 = 0.0;
   Vec2 centroid_px = Vec2::Zero();                         // (col, row) of the mean cell centre
   int min_col = 0, min_row = 0, max_col = 0, max_row = 0;  // bounding box, inclusive
-  double width_m = 0.0;         // diameter of the largest inscribed circle (holes filled)
-  double elongation = 0.0;      // area / width²
+  double width_m = 0.0;     // diameter of the largest inscribed circle (holes filled; the unknown
+                            // is no bound, FreeSpaceMap::unknown)
+  double elongation = 0.0;  // area / width²
   std::vector<int> neighbours;  // ids of the regions it has a door to
 };
 
