@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gridnbv/core/error.hpp"
 #include "gridnbv/core/format.hpp"
 #include "gridnbv/exploration/door_choice.hpp"
 #include "gridnbv/exploration/explorer.hpp"
@@ -158,7 +159,12 @@ void Explorer::type_region(RegionRecord& rec) {
 bool Explorer::type_by_shape(RegionRecord& rec) {
   const Stopwatch sw(r_.planning_s);
   const Pose2 est = pose_.estimate();
-  const auto region = region_at(grid(), {est.x, est.y}, s_.segmentation);
+  std::optional<SegmentRegion> region;
+  try {
+    region = region_at(grid(), {est.x, est.y}, s_.segmentation);
+  } catch (const Error& e) {  // the paper's rule decides instead
+    event(Mode::kFastRoomScan, EventType::kRegion, std::string("no type by shape: ") + e.what());
+  }
   if (!region) return false;
   rec.type = region->type;
   rec.typed_area_m2 = region->area_m2;

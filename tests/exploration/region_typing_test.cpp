@@ -39,12 +39,26 @@ TEST(RegionTyping, TheLabsRoomAndCorridorAfterTheirRings) {
   EXPECT_FALSE(region_at(corridor_ring, {500.0, 500.0}, s));  // off the grid
 }
 
+// The clinic's corridor seen from its end, and one of its 10 m rooms, longer than the scanner's
+// range: the no-return share of both rings is several per cent.
+TEST(RegionTyping, TheClinicsCorridorFromItsEndAndALongRoom) {
+  const World clinic = load_world("builtin:clinic");
+  const SegmentSettings s;
+  const auto corridor = region_at(ring_at(clinic, {2.0, 1.2}), {2.0, 1.2}, s);
+  ASSERT_TRUE(corridor);
+  EXPECT_EQ(corridor->type, RegionType::kFloor) << corridor->elongation;
+  const auto room = region_at(ring_at(clinic, {7.0, 6.0}), {7.0, 6.0}, s);
+  ASSERT_TRUE(room);
+  EXPECT_EQ(room->type, RegionType::kRoom) << room->width_m;
+}
+
 TEST(RegionTyping, FreeSpaceRowsFlippedForMapPgm) {
   const NavGrid g = ring_at(load_world("builtin:lab"), {10.0, 1.0});
   const FreeSpaceMap up = grid_free_space(g), down = grid_free_space(g, true);
+  const FreeSpaceMap explored = grid_free_space(g, false, FreeCells::kExplored);
   ASSERT_EQ(up.free.size(), down.free.size());
   ASSERT_EQ(up.unknown.size(), up.free.size());
-  std::size_t free = 0;
+  std::size_t free = 0, seen = 0;
   for (int r = 0; r < up.height; ++r)
     for (int c = 0; c < up.width; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * up.width + c;
@@ -52,9 +66,11 @@ TEST(RegionTyping, FreeSpaceRowsFlippedForMapPgm) {
       EXPECT_EQ(up.free[i], down.free[j]);
       EXPECT_EQ(up.unknown[i], down.unknown[j]);
       EXPECT_FALSE(up.free[i] && up.unknown[i]);
-      free += up.free[i];
+      EXPECT_TRUE(!up.free[i] || explored.free[i]);  // ground is explored
+      free += up.free[i], seen += explored.free[i];
     }
   EXPECT_GT(free, 1000u);
+  EXPECT_GT(seen, free);  // beyond the sparse far floor, the ceiling above it
 }
 
 }  // namespace
