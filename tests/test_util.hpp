@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace gridnbv::test {
 
@@ -60,6 +61,27 @@ start: {x: 1.5, y: 1.5, yaw_deg: 0}
 
 inline void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+// A SLAM-like map at 0.1 m: unknown (205) all around a closed building (walls 0, free 254) of
+// 8 m x 4 m inner size, a 0.8 m gap in its east wall with a laser streak (free, 0.3 m wide) out
+// into the unknown, and a free blob beyond the streak's end, cut off by unknown cells.
+inline void write_slam_like_map(const TempDir& tmp) {
+  const int w = 140, h = 80;
+  std::vector<unsigned char> px(static_cast<std::size_t>(w) * h, 205);
+  auto set = [&](int c0, int r0, int c1, int r1, unsigned char v) {
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) px[static_cast<std::size_t>(r) * w + c] = v;
+  };
+  set(19, 19, 100, 60, 0);     // the building's walls ...
+  set(20, 20, 99, 59, 254);    // ... and its inside (8 m x 4 m)
+  set(100, 36, 100, 43, 254);  // the gap in the east wall
+  set(101, 38, 115, 40, 254);  // the streak
+  set(120, 30, 135, 50, 254);  // the blob, beyond 0.4 m of unknown
+  std::string pgm = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  pgm.append(px.begin(), px.end());
+  write_text(tmp.file("m.pgm"), pgm);
+  write_text(tmp.file("m.yaml"), "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
 }
 
 }  // namespace gridnbv::test

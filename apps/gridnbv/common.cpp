@@ -13,6 +13,8 @@ void add_world_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--meters-per-pixel", o.meters_per_pixel, "scale of a floor-plan bitmap");
   app.add_option("--unit-scale", o.unit_scale, "scale of mesh coordinates (0.001: mm)");
   app.add_option("--up-axis", o.up_axis, "up axis of mesh files: z or y");
+  app.add_option("--unknown", o.unknown,
+                 "unknown cells of plans and maps: solid (default), void or free");
   app.add_option("--model-path", o.model_paths,
                  "folder for model:// URIs of SDF worlds (repeatable)");
 }
@@ -25,6 +27,11 @@ Config make_config(const CommonOptions& o) {
     const auto axis = parse_enum<UpAxis>(o.up_axis);
     if (!axis) throw Error("--up-axis", "must be z or y, got '" + o.up_axis + "'");
     c.mesh.up_axis = *axis;
+  }
+  if (!o.unknown.empty()) {
+    const auto u = parse_enum<UnknownCells>(o.unknown);
+    if (!u) throw Error("--unknown", "must be solid, void or free, got '" + o.unknown + "'");
+    c.floorplan.unknown = *u;
   }
   for (const auto& p : o.model_paths) c.mesh.model_paths.push_back(p);
   c.validate();

@@ -13,6 +13,7 @@ struct CommonOptions {
   double meters_per_pixel = 0.0;
   double unit_scale = 0.0;
   std::string up_axis;
+  std::string unknown;
   std::vector<std::string> model_paths;
 };
 

@@ -42,6 +42,9 @@ void fields(FloorPlanSettings& s, V& v) {
   v("max_wall_thickness_m", s.max_wall_thickness_m, "a door gap is at most this deep");
   v("seal_gaps_below_m", s.seal_gaps_below_m,
     "narrower wall gaps do not join inside and outside (SLAM maps)");
+  v("unknown", s.unknown,
+    "unknown cells, and free cells cut off from the main free area: solid (extruded like walls), "
+    "void (no floor: nothing returns, nothing drives) or free (open floor)");
   v("occupied_thresh", s.occupied_thresh, "bitmaps: darkness above which a pixel is a wall");
   v("free_thresh", s.free_thresh, "bitmaps: darkness below which a pixel is free");
   v("negate", s.negate, "bitmaps: white is occupied");

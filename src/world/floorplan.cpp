@@ -9,6 +9,8 @@
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
+#include "gridnbv/core/raster_components.hpp"
 #include "gridnbv/core/raster_distance.hpp"
 #include "io/yaml_util.hpp"
 
@@ -296,13 +298,17 @@ void add_doors(World& world, const OccupancyPlan& p, const FloorPlanSettings& s)
   }
 }
 
-// Floor (normal up) and ceiling (normal down) over the whole plan.
-void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, double ceiling_m) {
+// Floor (normal up) and ceiling (normal down) over a rectangle of cells.
+void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, const Rect& rc,
+                           double ceiling_m) {
   const double res = p.resolution_m;
   const Eigen::Rotation2Dd R(p.origin_yaw);
-  const Vec2 a = p.origin, b = p.origin + R * Vec2(p.width * res, 0),
-             c = p.origin + R * Vec2(p.width * res, p.height * res),
-             d = p.origin + R * Vec2(0, p.height * res);
+  // Rows count down from the top; y up.
+  const auto corner = [&](int col, int row) -> Vec2 {
+    return p.origin + R * Vec2(col * res, (p.height - row) * res);
+  };
+  const Vec2 a = corner(rc.c0, rc.r1 + 1), b = corner(rc.c1 + 1, rc.r1 + 1),
+             c = corner(rc.c1 + 1, rc.r0), d = corner(rc.c0, rc.r0);
   const auto v = [](const Vec2& xy, double z) {
     return Vec3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()), static_cast<float>(z));
   };
@@ -311,12 +317,71 @@ void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, double ce
     mesh.add_quad(v(a, ceiling_m), v(d, ceiling_m), v(c, ceiling_m), v(b, ceiling_m));
 }
 
-// The building's inside, its floor area, and the start: the inside cell farthest from any wall.
+// Unknown cells, and free areas cut off from the main (largest, 4-connected) free area that the
+// unknown bounds more than walls do: the ends of laser streaks, specks seen through windows. A
+// free area that walls enclose (a room drawn closed) or the plan's white background stays free.
+Mask outer_cells(const OccupancyPlan& p) {
+  Mask free(p.cells.size());
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = p.cells[i] == OccupancyPlan::kFree;
+  const std::vector<int> comp = label_components(free, p.width, p.height, false);
+  const int n = *std::max_element(comp.begin(), comp.end());
+  std::vector<std::size_t> size(n + 1, 0), by_unknown(n + 1, 0), by_wall(n + 1, 0);
+  const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
+  for (int r = 0; r < p.height; ++r)
+    for (int c = 0; c < p.width; ++c) {
+      const int k = comp[static_cast<std::size_t>(r) * p.width + c];
+      if (!k) continue;
+      ++size[k];
+      for (int d = 0; d < 4; ++d) {
+        const int nc = c + dc[d], nr = r + dr[d];
+        if (nc < 0 || nr < 0 || nc >= p.width || nr >= p.height) continue;
+        const std::uint8_t v = p.at(nc, nr);
+        by_unknown[k] += v == OccupancyPlan::kUnknown;
+        by_wall[k] += v == OccupancyPlan::kOccupied;
+      }
+    }
+  const int main = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  Mask outer(p.cells.size(), 0);
+  for (std::size_t i = 0; i < outer.size(); ++i) {
+    const int k = comp[i];
+    outer[i] =
+        p.cells[i] == OccupancyPlan::kUnknown || (k && k != main && by_unknown[k] > by_wall[k]);
+  }
+  return outer;
+}
+
+// Whether at least half of the plan's border is unknown: a SLAM map, whose free cells at the
+// border are where the mapping stopped (a corridor running off the map), not the outside.
+bool unknown_around(const OccupancyPlan& p) {
+  std::size_t unknown = 0, all = 0;
+  const auto count = [&](int c, int r) { ++all, unknown += p.at(c, r) == OccupancyPlan::kUnknown; };
+  for (int c = 0; c < p.width; ++c) count(c, 0), count(c, p.height - 1);
+  for (int r = 1; r + 1 < p.height; ++r) count(0, r), count(p.width - 1, r);
+  return 2 * unknown >= all;
+}
+
+// The largest 4-connected free area.
+Mask main_free_area(const OccupancyPlan& p) {
+  Mask free(p.cells.size());
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = p.cells[i] == OccupancyPlan::kFree;
+  const std::vector<int> comp = label_components(free, p.width, p.height, false);
+  std::vector<std::size_t> size(*std::max_element(comp.begin(), comp.end()) + 1, 0);
+  for (const int k : comp) ++size[k];
+  size[0] = 0;
+  const int main = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = main && comp[i] == main;
+  return free;
+}
+
+// The building's inside, its floor area, and the start: the inside cell farthest from any wall
+// (walls: whatever bounds the robot). The inside is the free space not connected to the plan's
+// border (inside_mask) or, for a SLAM map whose unknown is not free (main_inside), its main free
+// area.
 void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& walls,
-                          double seal_gaps_below_m) {
+                          double seal_gaps_below_m, bool main_inside) {
   const double res = p.resolution_m;
   const auto dist = chamfer_distance(walls, p.width, p.height);
-  const Mask inside = inside_mask(p, dist, seal_gaps_below_m);
+  const Mask inside = main_inside ? main_free_area(p) : inside_mask(p, dist, seal_gaps_below_m);
   const auto n_inside = std::count(inside.begin(), inside.end(), 1);
   world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
   // Walls count as inside too (so coverage may ask about the cells next to them).
@@ -335,7 +400,10 @@ void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& wall
   const Vec2 sp =
       p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
   world.start = Pose2{sp.x(), sp.y(), 0.0};
-  world.notes.push_back("start chosen by rule: the inside cell farthest from any wall");
+  world.notes.push_back(
+      main_inside ? "start chosen by rule: the cell of the main free area farthest from any wall "
+                    "(a SLAM map: its border is mostly unknown)"
+                  : "start chosen by rule: the inside cell farthest from any wall");
 }
 
 }  // namespace
@@ -358,13 +426,34 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   close_diagonal_gaps(p);
   World world;
   world.name = name;
+  const Mask outer = s.unknown == UnknownCells::kFree ? Mask{} : outer_cells(p);
+  const auto n_outer = std::count(outer.begin(), outer.end(), 1);
+  for (std::size_t i = 0; i < outer.size(); ++i)
+    if (outer[i])
+      p.cells[i] =
+          s.unknown == UnknownCells::kSolid ? OccupancyPlan::kOccupied : OccupancyPlan::kUnknown;
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
   for (const Rect& rc : rectangles_of(walls, p.width, p.height))
     add_cells(world.mesh, p, rc, 0.0, s.wall_height_m);
   add_doors(world, p, s);
-  add_floor_and_ceiling(world.mesh, p, s.ceiling_height_m);
-  set_inside_and_start(world, p, walls, s.seal_gaps_below_m);
+  if (s.unknown == UnknownCells::kVoid) {
+    Mask floor(p.cells.size());
+    for (std::size_t i = 0; i < floor.size(); ++i) floor[i] = !outer[i];
+    for (const Rect& rc : rectangles_of(floor, p.width, p.height))
+      add_floor_and_ceiling(world.mesh, p, rc, s.ceiling_height_m);
+  } else {
+    add_floor_and_ceiling(world.mesh, p, {0, 0, p.width - 1, p.height - 1}, s.ceiling_height_m);
+  }
+  if (n_outer > 0)
+    world.notes.push_back(fmt_g(static_cast<double>(n_outer) * p.resolution_m * p.resolution_m, 4) +
+                          " m2 of unknown or cut-off cells made " + to_string(s.unknown) +
+                          " (floorplan.unknown)");
+  // The void bounds the start as a wall does.
+  Mask bounds = walls;
+  for (std::size_t i = 0; i < outer.size(); ++i) bounds[i] = bounds[i] || outer[i];
+  const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
+  set_inside_and_start(world, p, bounds, s.seal_gaps_below_m, slam_map);
   return world;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/png.hpp"
@@ -139,6 +140,43 @@ TEST(FloorPlan, RosMapUsesOriginResolutionAndNegate) {
   EXPECT_TRUE(std::isnan(n.floor_area_m2) || n.floor_area_m2 < 1.0);
 }
 
+TEST(FloorPlan, UnknownCellsSolidVoidOrFree) {
+  test::TempDir tmp;
+  test::write_slam_like_map(tmp);
+  auto load = [&](UnknownCells u) {
+    WorldLoadSettings s;
+    s.floorplan.unknown = u;
+    return load_world(tmp.file("m.yaml"), s);
+  };
+  const World solid = load(UnknownCells::kSolid), hollow = load(UnknownCells::kVoid),
+              free = load(UnknownCells::kFree);
+  EXPECT_EQ(FloorPlanSettings{}.unknown, UnknownCells::kSolid);
+  // The inside: the building, its gap and its streak (32 + 0.08 + 0.45 m2), not the cut-off
+  // blob (3.4 m2).
+  for (const World* w : {&solid, &hollow}) {
+    EXPECT_NEAR(w->floor_area_m2, 32.0 + 0.8 * 0.1 + 1.5 * 0.3, 0.05);
+    ASSERT_TRUE(w->start);
+    EXPECT_GT(w->start->x, 2.0);
+    EXPECT_LT(w->start->x, 10.0);
+    EXPECT_GT(w->start->y, 2.0);
+    EXPECT_LT(w->start->y, 6.0);
+  }
+  EXPECT_GT(free.floor_area_m2, solid.floor_area_m2 + 3.0);  // free: the blob is floor too
+  // Straight down over the unknown (x 5, y 1: south of the building) and over the blob.
+  const Vec3f down(0, 0, -1);
+  for (const Vec2 xy : {Vec2(5.0, 1.0), Vec2(12.8, 4.0)}) {
+    const Vec3f o(static_cast<float>(xy.x()), static_cast<float>(xy.y()), 2.0f);
+    EXPECT_NEAR(RayCaster(free.mesh).cast_one(o, down, 10), 2.0, 1e-4);  // the floor
+    EXPECT_FALSE(RayCaster(hollow.mesh).cast_one(o, down, 10) < 10);     // nothing
+    // Solid: the top of the block is at wall height, above the ray's origin; from inside it,
+    // a ray up meets its top from below.
+    EXPECT_LT(RayCaster(solid.mesh).cast_one(o, Vec3f(0, 0, 1), 10), 1.0);
+  }
+  // From the inside out along the streak: the solid unknown stops the ray at its end.
+  const Vec3f o(9.5f, 4.05f, 1.0f), east(1, 0, 0);
+  EXPECT_NEAR(RayCaster(solid.mesh).cast_one(o, east, 50), 11.6 - 9.5, 0.05);
+}
+
 TEST(FloorPlan, BadInputsGiveClearErrors) {
   test::TempDir tmp;
   write_png(tmp.file("plan.png"), make_plan());
@@ -159,6 +197,20 @@ TEST(FloorPlan, BadInputsGiveClearErrors) {
   EXPECT_THROW(load_world(tmp.file("nothing.png"), {s, {}}), Error);
 }
 
+// The default start stands on the floor with open space around it: at least `clear_m` to the
+// nearest surface in every direction at knee height (not on a laser streak, not in a wall gap).
+void expect_open_start(const World& w, double clear_m) {
+  ASSERT_TRUE(w.start);
+  const RayCaster rc(w.mesh);
+  const Vec3f o(static_cast<float>(w.start->x), static_cast<float>(w.start->y), 0.5f);
+  EXPECT_NEAR(rc.cast_one(o, Vec3f(0, 0, -1), 5.0f), 0.5, 1e-3) << "no floor under the start";
+  for (int k = 0; k < 32; ++k) {
+    const double a = 2 * std::numbers::pi * k / 32;
+    const Vec3f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f);
+    EXPECT_GT(rc.cast_one(o, d, 50.0f), clear_m) << "towards " << a << " rad";
+  }
+}
+
 TEST(FloorPlanRealData, HospitalSection) {
   GRIDNBV_REQUIRE_DATA(path, "floorplans/stage-hospital/hospital_section.png");
   FloorPlanSettings s;
@@ -169,7 +221,7 @@ TEST(FloorPlanRealData, HospitalSection) {
   EXPECT_NEAR(size.y(), 443 * 0.0455, 0.1);
   EXPECT_GT(w.doors.size(), 5u);
   EXPECT_GT(w.floor_area_m2, 200.0);
-  ASSERT_TRUE(w.start);
+  expect_open_start(w, 1.0);
 }
 
 TEST(FloorPlanRealData, MitBuilding31RosMap) {
@@ -182,17 +234,35 @@ TEST(FloorPlanRealData, MitBuilding31RosMap) {
   EXPECT_GT(w.doors.size(), 5u);
 }
 
+// A SLAM map: unknown all around, the corridors run off the map's border, laser streaks fan out
+// into the unknown. The inside is the corridor loop (about 780 m2, not the 38 m2 of pockets the
+// border test left), and the start is on it, not in a streak's fan.
 TEST(FloorPlanRealData, StataBasementRotatedOrigin) {
   GRIDNBV_REQUIRE_DATA(path, "floorplans/mit-racecar/stata_basement.yaml");
   const World w = load_world(path);
   EXPECT_GT(w.mesh.num_triangles(), 1000u);
+  EXPECT_GT(w.floor_area_m2, 700.0);
+  EXPECT_LT(w.floor_area_m2, 900.0);
+  expect_open_start(w, 0.8);
 }
-
 TEST(FloorPlanRealData, AwsHouseSlamMap) {
   GRIDNBV_REQUIRE_DATA(path, "models3d/aws-small-house/maps/turtlebot3_waffle_pi/map.yaml");
   const World w = load_world(path);
   EXPECT_GT(w.mesh.num_triangles(), 100u);
+  EXPECT_GT(w.floor_area_m2, 100.0);
+  expect_open_start(w, 0.8);
 }
 
+TEST(FloorPlanRealData, StageLabsAndBuilding31StartInTheOpen) {
+  GRIDNBV_REQUIRE_DATA(autolab, "floorplans/stage-labs/autolab.png");
+  GRIDNBV_REQUIRE_DATA(uoa, "floorplans/stage-labs/uoa_robotics_lab.png");
+  GRIDNBV_REQUIRE_DATA(b31, "floorplans/mit-racecar/building_31.yaml");
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.027;  // autolab.world: 20 m over 689 to 809 px
+  expect_open_start(load_world(autolab, {s, {}}), 0.8);
+  s.meters_per_pixel = 0.0118;  // uoa_robotics_lab.world: 6.27 m x 15.7 m
+  expect_open_start(load_world(uoa, {s, {}}), 0.8);
+  expect_open_start(load_world(b31), 0.8);
+}
 }  // namespace
 }  // namespace gridnbv

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gridnbv/core/raster_components.hpp"
 #include "gridnbv/core/region_type.hpp"
 #include "gridnbv/core/types.hpp"
 
@@ -111,9 +112,7 @@ struct DoorScore {
 DoorScore score_doors(const std::vector<Vec2>& found, const std::vector<Vec2>& truth,
                       double tolerance_m = 0.3);
 
-// Ground-truth rooms of the benchmark: the 8-connected components of the free cells (the
-// benchmark draws black lines across doorways). Per cell: room id 1..N, or 0.
-std::vector<int> label_components(const std::vector<std::uint8_t>& free, int width, int height,
-                                  bool eight_connected = true);
+// Ground-truth rooms of the benchmark are the 8-connected components of its free cells (it draws
+// black lines across doorways): label_components (core/raster_components.hpp).
 
 }  // namespace gridnbv

@@ -3,9 +3,25 @@
 #include <string>
 #include <vector>
 
+#include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
+
+// What a plan's unknown cells become (map_server's 205, a bitmap's grey), and with them free cells
+// cut off from the main free area (laser streaks beyond a wall, specks, the outside of a closed
+// building): solid (extruded like walls: the simulated robot stays in the building that was
+// mapped), void (no floor and no ceiling: no ray returns from there and no robot drives there), or
+// free (open floor, as the map was drawn).
+enum class UnknownCells { kSolid, kVoid, kFree };
+
+inline std::span<const EnumName<UnknownCells>> names_of(UnknownCells) {
+  static constexpr EnumName<UnknownCells> kNames[] = {{UnknownCells::kSolid, "solid"},
+                                                      {UnknownCells::kVoid, "void"},
+                                                      {UnknownCells::kFree, "free"}};
+  return kNames;
+}
+inline const char* to_string(UnknownCells u) { return enum_name(u); }
 
 // How a 2D plan becomes a 3D world (docs/world-format.md, "Floor plans").
 struct FloorPlanSettings {
@@ -19,6 +35,7 @@ struct FloorPlanSettings {
   // Inside vs outside: gaps in walls narrower than this (broken walls in SLAM maps) do not
   // connect the building's inside to the free space around it. 0: every gap connects.
   double seal_gaps_below_m = 1.0;
+  UnknownCells unknown = UnknownCells::kSolid;
   // Plain bitmaps: darkness p = (255 - gray) / 255 (inverted when negate); p > occupied: wall,
   // p < free: free, else unknown. The defaults are map_server's.
   double occupied_thresh = 0.65;

@@ -1,0 +1,13 @@
+#pragma once
+// Connected components of a raster of cells (row-major, w x h).
+#include <cstdint>
+#include <vector>
+
+namespace gridnbv {
+
+// Per cell: the id 1..N of the connected area of set cells it belongs to (4- or 8-connected),
+// or 0 where the cell is not set. Ids in raster order of each area's first cell.
+std::vector<int> label_components(const std::vector<std::uint8_t>& set, int width, int height,
+                                  bool eight_connected = true);
+
+}  // namespace gridnbv
