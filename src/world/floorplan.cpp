@@ -298,23 +298,46 @@ void add_doors(World& world, const OccupancyPlan& p, const FloorPlanSettings& s)
   }
 }
 
-// Floor (normal up) and ceiling (normal down) over a rectangle of cells.
-void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, const Rect& rc,
-                           double ceiling_m) {
+// A horizontal quad over a rectangle of cells at height z: a floor (normal up) or a ceiling.
+void add_level(TriangleMesh& mesh, const OccupancyPlan& p, const Rect& rc, double z, bool up) {
   const double res = p.resolution_m;
   const Eigen::Rotation2Dd R(p.origin_yaw);
   // Rows count down from the top; y up.
   const auto corner = [&](int col, int row) -> Vec2 {
     return p.origin + R * Vec2(col * res, (p.height - row) * res);
   };
-  const Vec2 a = corner(rc.c0, rc.r1 + 1), b = corner(rc.c1 + 1, rc.r1 + 1),
-             c = corner(rc.c1 + 1, rc.r0), d = corner(rc.c0, rc.r0);
-  const auto v = [](const Vec2& xy, double z) {
+  const auto v = [&](int col, int row) {
+    const Vec2 xy = corner(col, row);
     return Vec3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()), static_cast<float>(z));
   };
-  mesh.add_quad(v(a, 0), v(b, 0), v(c, 0), v(d, 0));
+  const Vec3f a = v(rc.c0, rc.r1 + 1), b = v(rc.c1 + 1, rc.r1 + 1), c = v(rc.c1 + 1, rc.r0),
+              d = v(rc.c0, rc.r0);
+  if (up)
+    mesh.add_quad(a, b, c, d);
+  else
+    mesh.add_quad(a, d, c, b);
+}
+
+// The floor at 0 and the ceiling (0: none) over the plan, leaving out the outer cells where
+// `skip` is set: void leaves out both, solid the ceiling only (a block's top at wall height and
+// a ceiling at the same height would be one surface facing both ways).
+void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, const Mask& outer,
+                           bool floor_over_outer, double ceiling_m) {
+  const Rect whole{0, 0, p.width - 1, p.height - 1};
+  std::vector<Rect> rest;
+  if (!outer.empty()) {
+    Mask keep(outer.size());
+    for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = !outer[i];
+    rest = rectangles_of(keep, p.width, p.height);
+  } else {
+    rest = {whole};
+  }
+  if (floor_over_outer)
+    add_level(mesh, p, whole, 0.0, true);
+  else
+    for (const Rect& rc : rest) add_level(mesh, p, rc, 0.0, true);
   if (ceiling_m > 0)
-    mesh.add_quad(v(a, ceiling_m), v(d, ceiling_m), v(c, ceiling_m), v(b, ceiling_m));
+    for (const Rect& rc : rest) add_level(mesh, p, rc, ceiling_m, false);
 }
 
 // Unknown cells, and free areas cut off from the main (largest, 4-connected) free area that the
@@ -437,14 +460,7 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   for (const Rect& rc : rectangles_of(walls, p.width, p.height))
     add_cells(world.mesh, p, rc, 0.0, s.wall_height_m);
   add_doors(world, p, s);
-  if (s.unknown == UnknownCells::kVoid) {
-    Mask floor(p.cells.size());
-    for (std::size_t i = 0; i < floor.size(); ++i) floor[i] = !outer[i];
-    for (const Rect& rc : rectangles_of(floor, p.width, p.height))
-      add_floor_and_ceiling(world.mesh, p, rc, s.ceiling_height_m);
-  } else {
-    add_floor_and_ceiling(world.mesh, p, {0, 0, p.width - 1, p.height - 1}, s.ceiling_height_m);
-  }
+  add_floor_and_ceiling(world.mesh, p, outer, s.unknown != UnknownCells::kVoid, s.ceiling_height_m);
   if (n_outer > 0)
     world.notes.push_back(fmt_g(static_cast<double>(n_outer) * p.resolution_m * p.resolution_m, 4) +
                           " m2 of unknown or cut-off cells made " + to_string(s.unknown) +

@@ -28,8 +28,9 @@ TEST(UnknownSpace, TheRobotStaysInTheMappedBuilding) {
     EXPECT_GT(q.y, 2.0);
     EXPECT_LT(q.y, 6.0);
   }
-  // The reference floor is the building's (32 m2 less the robot's clearance), not the blob's.
-  EXPECT_LT(r.reachable_floor_m2, 32.5);
+  // The reference floor is the building's: 32 m2 and the cells of its gap, its streak and its
+  // walls' edges, not the blob's 3.4 m2 or the outside.
+  EXPECT_LT(r.reachable_floor_m2, 34.0);
   EXPECT_GT(r.reachable_floor_m2, 20.0);
 }
 
