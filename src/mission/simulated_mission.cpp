@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
 #include "gridnbv/eval/coverage.hpp"
 #include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/atomic_file.hpp"
@@ -32,6 +33,26 @@ Pose2 start_pose(const MissionOptions& o, const World& w, const RayCaster& rc) {
                 "the world has no start pose and no enclosed floor to start on: give --start "
                 "x,y,yaw_deg");
   return *s;
+}
+
+// The start must stand on the world's floor, clear of obstacles, inside the building (a plan's
+// inside, docs/world-format.md).
+void check_start(const Pose2& s, const World& w, const SimulatedRobot& robot,
+                 const std::string& source) {
+  const Vec2 p(s.x, s.y);
+  const std::string at = "the start " + fmt_xy(p);
+  if (robot.in_solid(p))
+    throw Error(source, at + " is inside an obstacle (a solid: a wall, or unknown space of a map)");
+  switch (robot.contact(p)) {
+    case SimulatedRobot::Contact::kObstacle:
+      throw Error(source, at + " is in an obstacle or closer to one than the robot's radius");
+    case SimulatedRobot::Contact::kNoFloor:
+      throw Error(source, at + " has no floor under it (outside the world, a step or a hole)");
+    case SimulatedRobot::Contact::kNone:
+      break;
+  }
+  if (!w.inside.contains(p))
+    throw Error(source, at + " is outside the building (the plan's inside, docs/world-format.md)");
 }
 
 // Sec. V-A: the merged model against the ground-truth surface, and its picture.
@@ -109,15 +130,13 @@ MissionReport run_simulated_mission(
   r.planner = c.explorer.planner, r.pose_source = c.explorer.pose_source;
   r.evaluation = c.evaluation;
   r.start = start_pose(o, w, rc);
+  const RosiScanner scanner(c.scanner);
+  SimulatedRobot robot(w, rc, scanner, r.start, c.sim);
+  check_start(r.start, w, robot, o.start ? "--start" : o.world);
   std::error_code ec;
   fs::create_directories(o.images ? fs::path(o.out_dir) / "steps" : fs::path(o.out_dir), ec);
   if (ec) throw Error(o.out_dir, "cannot create folder: " + ec.message());
 
-  const RosiScanner scanner(c.scanner);
-  SimulatedRobot robot(w, rc, scanner, r.start, c.sim);
-  if (robot.collides({r.start.x, r.start.y}))
-    throw Error("--start",
-                "the start pose collides with the world (inside a wall or too close to it)");
   CoverageReference cov(w, rc, r.start, c.coverage());
   StepImages images(o.out_dir, c.doors);
   Explorer ex(robot, c.exploration());

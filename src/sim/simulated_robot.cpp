@@ -39,30 +39,42 @@ DepthImage SimulatedRobot::take_depth_image() {
   return img;
 }
 
-bool SimulatedRobot::collides(const Vec2& p, std::string* why) const {
+SimulatedRobot::Contact SimulatedRobot::contact(const Vec2& p) const {
   const float z0 = static_cast<float>(world_.floor_z_m);
   for (const double h : {0.1, 0.4, 0.7, 0.95 * s_.robot_height_m}) {
     const Vec3f o(static_cast<float>(p.x()), static_cast<float>(p.y()), z0 + static_cast<float>(h));
     for (int k = 0; k < 16; ++k) {
       const double a = 2 * std::numbers::pi * k / 16;
       const Vec3f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f);
-      if (caster_.cast_one(o, d, static_cast<float>(s_.robot_radius_m)) <= s_.robot_radius_m) {
-        if (why)
-          *why =
-              "hit an obstacle at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
-        return true;
-      }
+      if (caster_.cast_one(o, d, static_cast<float>(s_.robot_radius_m)) <= s_.robot_radius_m)
+        return Contact::kObstacle;
     }
   }
   const Vec3f o(static_cast<float>(p.x()), static_cast<float>(p.y()), z0 + 0.3f);
   const float down = caster_.cast_one(o, Vec3f(0, 0, -1), 5.0f);
-  if (!(std::abs(down - 0.3f) <= s_.step_tolerance_m)) {
-    if (why)
-      *why = "drove off the floor (a step or hole) at (" + std::to_string(p.x()) + ", " +
-             std::to_string(p.y()) + ")";
-    return true;
+  if (!(std::abs(down - 0.3f) <= s_.step_tolerance_m)) return Contact::kNoFloor;
+  return Contact::kNone;
+}
+
+bool SimulatedRobot::in_solid(const Vec2& p) const {
+  const Vec3f o(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                static_cast<float>(world_.floor_z_m) + 0.3f);
+  int tri = -1;
+  caster_.cast_one(o, Vec3f(0, 0, 1), 1e4f, &tri);
+  if (tri < 0) return false;
+  const auto& f = world_.mesh.triangles[tri];
+  const auto& v = world_.mesh.vertices;
+  return (v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]]).z() > 0;
+}
+
+bool SimulatedRobot::collides(const Vec2& p, std::string* why) const {
+  const Contact c = contact(p);
+  if (c != Contact::kNone && why) {
+    const std::string at = "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+    *why = c == Contact::kObstacle ? "hit an obstacle at " + at
+                                   : "drove off the floor (a step or hole) at " + at;
   }
-  return false;
+  return c != Contact::kNone;
 }
 
 // Motion is commanded in the robot's own (odometry) frame, as a real robot's base does: turn by

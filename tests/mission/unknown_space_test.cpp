@@ -2,6 +2,9 @@
 // (issue 26): with the default floorplan.unknown (solid) the robot stays in the building.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "gridnbv/core/error.hpp"
 #include "gridnbv/mission/simulated_mission.hpp"
 #include "test_util.hpp"
 
@@ -32,6 +35,32 @@ TEST(UnknownSpace, TheRobotStaysInTheMappedBuilding) {
   // walls' edges, not the blob's 3.4 m2 or the outside.
   EXPECT_LT(r.reachable_floor_m2, 34.0);
   EXPECT_GT(r.reachable_floor_m2, 20.0);
+}
+
+// A start given south of the building, in the unknown: refused with the reason for each choice.
+TEST(UnknownSpace, AStartOutsideTheBuildingIsRefused) {
+  test::TempDir tmp;
+  test::write_slam_like_map(tmp);
+  const std::pair<UnknownCells, const char*> cases[] = {
+      {UnknownCells::kSolid, "inside an obstacle"},
+      {UnknownCells::kVoid, "no floor under it"},
+      {UnknownCells::kFree, "outside the building"}};
+  for (const auto& [unknown, reason] : cases) {
+    MissionOptions o;
+    o.world = tmp.file("m.yaml");
+    o.out_dir = tmp.file(std::string("out_") + to_string(unknown));
+    o.images = false;
+    o.start = Pose2{5.0, 1.0, 0.0};
+    Config c;
+    c.floorplan.unknown = unknown;
+    try {
+      run_simulated_mission(o, c);
+      ADD_FAILURE() << to_string(unknown) << ": the start was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(o.out_dir)) << "nothing is written for a refused start";
+  }
 }
 
 }  // namespace

@@ -25,6 +25,14 @@ class SimulatedRobot : public Robot {
 
   // Would the footprint at p collide with the ground truth (or stand over a step)?
   bool collides(const Vec2& p, std::string* why = nullptr) const;
+  // What the robot would touch standing at p: nothing, an obstacle within its radius, or no floor
+  // (outside the world, a step or a hole).
+  enum class Contact { kNone, kObstacle, kNoFloor };
+  Contact contact(const Vec2& p) const;
+  // Whether p lies inside a closed solid wider than the robot (a thick wall, a plan's solid
+  // unknown), where nothing is within its radius: the first surface above is the solid's top,
+  // seen from below. For a start only: a roof modelled as one upward face would read as a solid.
+  bool in_solid(const Vec2& p) const;
 
  private:
   MoveResult drive_to(const Vec2& goal);
