@@ -156,6 +156,8 @@ void CoverageReference::sample_walls(const World& world, const RayCaster& rc) {
         if (!reachable((p + nrm * 0.3f).head<2>().cast<double>())) continue;
         if (rc.cast_one(p + nrm * 0.005f, nrm, 0.1f) < 0.1f)
           continue;  // covered by another surface
+        if (inside_solid(world, rc, p + nrm * 0.01f))
+          continue;  // a face between two solids (a plan's wall against its solid unknown)
         samples_.push_back(p);
       }
   }

@@ -288,6 +288,31 @@ TEST(Coverage, ThinOutlineWallsAreNotFloor) {
   EXPECT_NEAR(cov.reachable_floor_m2(), expected, 0.1 * expected);
 }
 
+// Two solids side by side behind a wall (a wall's box and a plan's solid unknown, or a mesh's
+// wall of several boxes): the face between them lies inside the solid, farther behind the wall's
+// face than the test for a covering surface reaches, and is no wall to see.
+TEST(Coverage, FacesBetweenSolidsAreNoWallsToSee) {
+  const auto world = [](bool second_box) {
+    std::string yaml = R"(gridnbv_world: 1
+ceiling_height_m: 2.6
+defaults: {wall_height_m: 2.6, wall_thickness_m: 0.15}
+walls:
+  - {points: [[0, 0], [4, 0], [4, 4], [0, 4]], closed: true}
+boxes:
+  - {name: inside the room, min: [0.5, 3.0, 0], max: [3.5, 3.2, 2.0]}
+)";
+    if (second_box) yaml += "  - {name: behind it, min: [0.5, 3.2, 0], max: [3.5, 3.7, 2.0]}\n";
+    yaml += "start: {x: 2, y: 1.5, yaw_deg: 0}\n";
+    return build_world(parse_world_spec(yaml, "boxes.yaml"));
+  };
+  const World one = world(false), two = world(true);
+  const RayCaster rc1(one.mesh), rc2(two.mesh);
+  const CoverageReference a(one, rc1, *one.start), b(two, rc2, *two.start);
+  // The second box adds its two ends (0.5 m x 2 m each, about 400 samples each side) and its
+  // far face beyond reach; its near face, against the first box's far one, adds nothing.
+  EXPECT_LT(b.wall_samples(), a.wall_samples() + 1000);
+}
+
 }  // namespace
 }  // namespace gridnbv
 
