@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/mesh_io.hpp"
+#include "gridnbv/sim/start_poses.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"
@@ -146,6 +149,35 @@ TEST(SdfRealData, AwsSmallHouse) {
     hits += std::isfinite(
         rc.cast_one(Vec3f(0, 0, 0.8f), Vec3f(std::cos(k * 0.1745f), std::sin(k * 0.1745f), 0), 15));
   EXPECT_GT(hits, 30);
+}
+
+}  // namespace
+}  // namespace gridnbv
+
+namespace gridnbv {
+namespace {
+
+// The default start of a mesh world (interior_start, the mission's rule for worlds without one)
+// stands on the floor with open space around it (issue 26: inside, never on a streak or outside).
+void expect_open_interior_start(const World& w, double clear_m) {
+  const RayCaster rc(w.mesh);
+  const auto s = interior_start(w, rc);
+  ASSERT_TRUE(s);
+  const Vec3f o(static_cast<float>(s->x), static_cast<float>(s->y),
+                static_cast<float>(w.floor_z_m) + 0.5f);
+  EXPECT_NEAR(rc.cast_one(o, Vec3f(0, 0, -1), 5.0f), 0.5, 0.05) << "no floor under the start";
+  for (int k = 0; k < 32; ++k) {
+    const double a = 2 * std::numbers::pi * k / 32;
+    const Vec3f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f);
+    EXPECT_GT(rc.cast_one(o, d, 50.0f), clear_m) << "towards " << a << " rad";
+  }
+}
+
+TEST(SdfRealData, DefaultStartsAreInTheOpen) {
+  GRIDNBV_REQUIRE_DATA(tb3, "models3d/turtlebot3-house/worlds/turtlebot3_house.world");
+  GRIDNBV_REQUIRE_DATA(aws, "models3d/aws-small-house/worlds/small_house.world");
+  expect_open_interior_start(load_world(tb3), 0.6);
+  expect_open_interior_start(load_world(aws), 0.6);
 }
 
 }  // namespace
