@@ -318,9 +318,9 @@ void add_level(TriangleMesh& mesh, const OccupancyPlan& p, const Rect& rc, doubl
     mesh.add_quad(a, d, c, b);
 }
 
-// The floor at 0 and the ceiling (0: none) over the plan, leaving out the outer cells where
-// `skip` is set: void leaves out both, solid the ceiling only (a block's top at wall height and
-// a ceiling at the same height would be one surface facing both ways).
+// The floor at 0 and the ceiling (0: none) over the plan. The ceiling leaves out the outer cells
+// (a solid block's top at wall height and a ceiling at the same height would be one surface
+// facing both ways), the floor too unless floor_over_outer (void: no floor there).
 void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, const Mask& outer,
                            bool floor_over_outer, double ceiling_m) {
   const Rect whole{0, 0, p.width - 1, p.height - 1};
