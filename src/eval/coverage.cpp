@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "gridnbv/core/raster_distance.hpp"
+#include "gridnbv/world/analysis.hpp"
 
 namespace gridnbv {
 
@@ -16,19 +17,6 @@ std::uint64_t voxel_key(const Vec3f& p, float inv) {
            0x1FFFFF;
   };
   return q(p.x()) | (q(p.y()) << 21) | (q(p.z()) << 42);
-}
-
-// Whether p lies inside a closed solid: the first surface straight above is then a top face seen
-// from below. A downward ray alone cannot tell: from inside a wall it meets the wall's bottom face
-// and the floor at the same distance.
-bool inside_solid(const World& w, const RayCaster& rc, const Vec3f& p) {
-  int tri = -1;
-  rc.cast_one(p, Vec3f(0, 0, 1), 1e4f, &tri);
-  if (tri < 0) return false;
-  const auto& f = w.mesh.triangles[tri];
-  const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]])
-                      .cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
-  return n.z() > 0;
 }
 
 // Whether a wall thinner than a cell crosses the cell around `o` (xy): one pixel of a floor plan

@@ -60,7 +60,9 @@ std::optional<SegmentRegion> region_at(const NavGrid& g, const Vec2& p, const Se
   const int mine = nearest_label(comp, m.width, m.height, cell->x(), cell->y(), r);
   if (mine == 0) return std::nullopt;
   for (std::size_t i = 0; i < m.free.size(); ++i) m.free[i] = comp[i] == mine;
-  const Segmentation seg = segment_free_space(m, s);
+  SegmentSettings one_area = s;
+  one_area.largest_component_only = false;  // it is the only one: no second labelling
+  const Segmentation seg = segment_free_space(m, one_area);
   const int label = nearest_label(seg.label, seg.width, seg.height, cell->x(), cell->y(), r);
   if (label == 0) return std::nullopt;
   return seg.regions[static_cast<std::size_t>(label) - 1];

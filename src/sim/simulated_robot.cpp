@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/world/analysis.hpp"
 
 namespace gridnbv {
 
@@ -57,14 +58,9 @@ SimulatedRobot::Contact SimulatedRobot::contact(const Vec2& p) const {
 }
 
 bool SimulatedRobot::in_solid(const Vec2& p) const {
-  const Vec3f o(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                static_cast<float>(world_.floor_z_m) + 0.3f);
-  int tri = -1;
-  caster_.cast_one(o, Vec3f(0, 0, 1), 1e4f, &tri);
-  if (tri < 0) return false;
-  const auto& f = world_.mesh.triangles[tri];
-  const auto& v = world_.mesh.vertices;
-  return (v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]]).z() > 0;
+  return inside_solid(world_, caster_,
+                      Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                            static_cast<float>(world_.floor_z_m) + 0.3f));
 }
 
 bool SimulatedRobot::collides(const Vec2& p, std::string* why) const {

@@ -5,6 +5,16 @@
 
 namespace gridnbv {
 
+bool inside_solid(const World& w, const RayCaster& rc, const Vec3f& p) {
+  int tri = -1;
+  rc.cast_one(p, Vec3f(0, 0, 1), 1e4f, &tri);
+  if (tri < 0) return false;
+  const auto& f = w.mesh.triangles[tri];
+  const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]])
+                      .cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
+  return n.z() > 0;
+}
+
 double estimate_floor_area_m2(const World& w, const RayCaster& rc, double cell_m, double probe_h) {
   const Bounds3 b = w.bounds();
   if (b.empty() || !(cell_m > 0)) return 0.0;

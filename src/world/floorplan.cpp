@@ -340,21 +340,40 @@ void add_floor_and_ceiling(TriangleMesh& mesh, const OccupancyPlan& p, const Mas
     for (const Rect& rc : rest) add_level(mesh, p, rc, ceiling_m, false);
 }
 
-// Unknown cells, and free areas cut off from the main (largest, 4-connected) free area that the
-// unknown bounds more than walls do: the ends of laser streaks, specks seen through windows. A
-// free area that walls enclose (a room drawn closed) or the plan's white background stays free.
-Mask outer_cells(const OccupancyPlan& p) {
+// The plan's 4-connected free areas (label 1..N per cell, 0 elsewhere) and the main one: the
+// largest.
+struct FreeAreas {
+  std::vector<int> label;
+  int main = 0;
+  Mask main_mask() const {
+    Mask m(label.size());
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = main && label[i] == main;
+    return m;
+  }
+};
+
+FreeAreas free_areas(const OccupancyPlan& p) {
   Mask free(p.cells.size());
   for (std::size_t i = 0; i < free.size(); ++i) free[i] = p.cells[i] == OccupancyPlan::kFree;
-  const std::vector<int> comp = label_components(free, p.width, p.height, false);
-  const int n = *std::max_element(comp.begin(), comp.end());
-  std::vector<std::size_t> size(n + 1, 0), by_unknown(n + 1, 0), by_wall(n + 1, 0);
+  FreeAreas a{label_components(free, p.width, p.height, false)};
+  std::vector<std::size_t> size(*std::max_element(a.label.begin(), a.label.end()) + 1, 0);
+  for (const int k : a.label) ++size[k];
+  size[0] = 0;
+  a.main = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  return a;
+}
+
+// Unknown cells, and free areas cut off from the main one that the unknown bounds more than
+// walls do: the ends of laser streaks, specks seen through windows. A free area that walls
+// enclose (a room drawn closed) or the plan's white background stays free.
+Mask outer_cells(const OccupancyPlan& p, const FreeAreas& a) {
+  const int n = *std::max_element(a.label.begin(), a.label.end());
+  std::vector<std::size_t> by_unknown(n + 1, 0), by_wall(n + 1, 0);
   const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
   for (int r = 0; r < p.height; ++r)
     for (int c = 0; c < p.width; ++c) {
-      const int k = comp[static_cast<std::size_t>(r) * p.width + c];
+      const int k = a.label[static_cast<std::size_t>(r) * p.width + c];
       if (!k) continue;
-      ++size[k];
       for (int d = 0; d < 4; ++d) {
         const int nc = c + dc[d], nr = r + dr[d];
         if (nc < 0 || nr < 0 || nc >= p.width || nr >= p.height) continue;
@@ -363,12 +382,11 @@ Mask outer_cells(const OccupancyPlan& p) {
         by_wall[k] += v == OccupancyPlan::kOccupied;
       }
     }
-  const int main = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
   Mask outer(p.cells.size(), 0);
   for (std::size_t i = 0; i < outer.size(); ++i) {
-    const int k = comp[i];
+    const int k = a.label[i];
     outer[i] =
-        p.cells[i] == OccupancyPlan::kUnknown || (k && k != main && by_unknown[k] > by_wall[k]);
+        p.cells[i] == OccupancyPlan::kUnknown || (k && k != a.main && by_unknown[k] > by_wall[k]);
   }
   return outer;
 }
@@ -383,28 +401,14 @@ bool unknown_around(const OccupancyPlan& p) {
   return 2 * unknown >= all;
 }
 
-// The largest 4-connected free area.
-Mask main_free_area(const OccupancyPlan& p) {
-  Mask free(p.cells.size());
-  for (std::size_t i = 0; i < free.size(); ++i) free[i] = p.cells[i] == OccupancyPlan::kFree;
-  const std::vector<int> comp = label_components(free, p.width, p.height, false);
-  std::vector<std::size_t> size(*std::max_element(comp.begin(), comp.end()) + 1, 0);
-  for (const int k : comp) ++size[k];
-  size[0] = 0;
-  const int main = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  for (std::size_t i = 0; i < free.size(); ++i) free[i] = main && comp[i] == main;
-  return free;
-}
-
 // The building's inside, its floor area, and the start: the inside cell farthest from any wall
 // (walls: whatever bounds the robot). The inside is the free space not connected to the plan's
-// border (inside_mask) or, for a SLAM map whose unknown is not free (main_inside), its main free
-// area.
+// border (inside_mask) or, given (a SLAM map whose unknown is not free), its main free area.
 void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& walls,
-                          double seal_gaps_below_m, bool main_inside) {
+                          double seal_gaps_below_m, const Mask* main_inside) {
   const double res = p.resolution_m;
   const auto dist = chamfer_distance(walls, p.width, p.height);
-  const Mask inside = main_inside ? main_free_area(p) : inside_mask(p, dist, seal_gaps_below_m);
+  const Mask inside = main_inside ? *main_inside : inside_mask(p, dist, seal_gaps_below_m);
   const auto n_inside = std::count(inside.begin(), inside.end(), 1);
   world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
   // Walls count as inside too (so coverage may ask about the cells next to them).
@@ -449,7 +453,8 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   close_diagonal_gaps(p);
   World world;
   world.name = name;
-  const Mask outer = s.unknown == UnknownCells::kFree ? Mask{} : outer_cells(p);
+  const FreeAreas areas = s.unknown == UnknownCells::kFree ? FreeAreas{} : free_areas(p);
+  const Mask outer = s.unknown == UnknownCells::kFree ? Mask{} : outer_cells(p, areas);
   const auto n_outer = std::count(outer.begin(), outer.end(), 1);
   for (std::size_t i = 0; i < outer.size(); ++i)
     if (outer[i])
@@ -468,8 +473,10 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   // The void bounds the start as a wall does.
   Mask bounds = walls;
   for (std::size_t i = 0; i < outer.size(); ++i) bounds[i] = bounds[i] || outer[i];
+  // The main area is never outer: marking the outer cells leaves it as it was.
   const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
-  set_inside_and_start(world, p, bounds, s.seal_gaps_below_m, slam_map);
+  const Mask main = slam_map ? areas.main_mask() : Mask{};
+  set_inside_and_start(world, p, bounds, s.seal_gaps_below_m, slam_map ? &main : nullptr);
   return world;
 }
 

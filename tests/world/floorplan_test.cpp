@@ -10,6 +10,7 @@
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"
+#include "world_checks.hpp"
 
 namespace gridnbv {
 namespace {
@@ -197,18 +198,10 @@ TEST(FloorPlan, BadInputsGiveClearErrors) {
   EXPECT_THROW(load_world(tmp.file("nothing.png"), {s, {}}), Error);
 }
 
-// The default start stands on the floor with open space around it: at least `clear_m` to the
-// nearest surface in every direction at knee height (not on a laser streak, not in a wall gap).
+// The plan's own start stands on its floor in the open (tests/world_checks.hpp).
 void expect_open_start(const World& w, double clear_m) {
   ASSERT_TRUE(w.start);
-  const RayCaster rc(w.mesh);
-  const Vec3f o(static_cast<float>(w.start->x), static_cast<float>(w.start->y), 0.5f);
-  EXPECT_NEAR(rc.cast_one(o, Vec3f(0, 0, -1), 5.0f), 0.5, 1e-3) << "no floor under the start";
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2 * std::numbers::pi * k / 32;
-    const Vec3f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f);
-    EXPECT_GT(rc.cast_one(o, d, 50.0f), clear_m) << "towards " << a << " rad";
-  }
+  test::expect_open_start(w, RayCaster(w.mesh), *w.start, clear_m, 1e-3);
 }
 
 TEST(FloorPlanRealData, HospitalSection) {

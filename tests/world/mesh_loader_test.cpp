@@ -10,6 +10,7 @@
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"
+#include "world_checks.hpp"
 
 namespace gridnbv {
 namespace {
@@ -158,19 +159,12 @@ namespace gridnbv {
 namespace {
 
 // The default start of a mesh world (interior_start, the mission's rule for worlds without one)
-// stands on the floor with open space around it (issue 26: inside, never on a streak or outside).
+// stands on the floor in the open (issue 26: inside, never on a streak or outside).
 void expect_open_interior_start(const World& w, double clear_m) {
   const RayCaster rc(w.mesh);
   const auto s = interior_start(w, rc);
   ASSERT_TRUE(s);
-  const Vec3f o(static_cast<float>(s->x), static_cast<float>(s->y),
-                static_cast<float>(w.floor_z_m) + 0.5f);
-  EXPECT_NEAR(rc.cast_one(o, Vec3f(0, 0, -1), 5.0f), 0.5, 0.05) << "no floor under the start";
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2 * std::numbers::pi * k / 32;
-    const Vec3f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f);
-    EXPECT_GT(rc.cast_one(o, d, 50.0f), clear_m) << "towards " << a << " rad";
-  }
+  test::expect_open_start(w, rc, *s, clear_m, 0.05);
 }
 
 TEST(SdfRealData, DefaultStartsAreInTheOpen) {

@@ -30,8 +30,8 @@ class SimulatedRobot : public Robot {
   enum class Contact { kNone, kObstacle, kNoFloor };
   Contact contact(const Vec2& p) const;
   // Whether p lies inside a closed solid wider than the robot (a thick wall, a plan's solid
-  // unknown), where nothing is within its radius: the first surface above is the solid's top,
-  // seen from below. For a start only: a roof modelled as one upward face would read as a solid.
+  // unknown), where nothing is within its radius (world/analysis.hpp inside_solid). For a start
+  // only: a roof modelled as one upward face would read as a solid.
   bool in_solid(const Vec2& p) const;
 
  private:
