@@ -40,6 +40,10 @@ void fields(FloorPlanSettings& s, V& v) {
   v("door_min_width_m", s.door_min_width_m, "narrower gaps are no doors");
   v("door_max_width_m", s.door_max_width_m, "wider gaps are open passages, no doors");
   v("max_wall_thickness_m", s.max_wall_thickness_m, "a door gap is at most this deep");
+  v("door_side_margin_m", s.door_side_margin_m,
+    "the space on each side of a door is at least this much wider than the door");
+  v("door_separation_radius_m", s.door_separation_radius_m,
+    "a door's two sides meet within this radius only through it (0: no such test)");
   v("seal_gaps_below_m", s.seal_gaps_below_m,
     "narrower wall gaps do not join inside and outside (SLAM maps)");
   v("unknown", s.unknown,
@@ -461,6 +465,10 @@ void Config::validate() const {
   if (!(f.door_min_width_m > 0 && f.door_min_width_m < f.door_max_width_m))
     bad("floorplan.door_min_width_m", "must be > 0 and below door_max_width_m");
   if (!(f.max_wall_thickness_m > 0)) bad("floorplan.max_wall_thickness_m", "must be > 0");
+  if (!(f.door_side_margin_m >= 0 && f.door_side_margin_m < 10))
+    bad("floorplan.door_side_margin_m", "must lie in [0, 10)");
+  if (!(f.door_separation_radius_m >= 0 && f.door_separation_radius_m < 50))
+    bad("floorplan.door_separation_radius_m", "must lie in [0, 50)");
   if (!(f.seal_gaps_below_m >= 0 && f.seal_gaps_below_m < 10))
     bad("floorplan.seal_gaps_below_m", "must lie in [0, 10)");
   if (!(f.free_thresh >= 0 && f.free_thresh < f.occupied_thresh && f.occupied_thresh <= 1))

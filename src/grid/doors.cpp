@@ -6,6 +6,7 @@
 #include <deque>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/raster_openings.hpp"
 #include "gridnbv/grid/cell_groups.hpp"
 
 namespace gridnbv {
@@ -140,61 +141,34 @@ void find_lintel_doors(const NavGrid& g, const DoorSettings& s, std::vector<Grid
   }
 }
 
-// Cells of gaps between walls as wide as a door, with ground in them and nothing overhead,
-// marked per row and per column.
-std::vector<std::uint8_t> gap_cells(const NavGrid& g, const DoorSettings& s) {
-  const double cm = g.cell_m();
-  std::vector<std::uint8_t> cand(static_cast<std::size_t>(g.width()) * g.height(), 0);
-  const int min_px = static_cast<int>(std::ceil(s.robot_width_m / cm - 1e-9));
-  const int max_px = static_cast<int>(std::floor(s.door_max_width_m / cm + 1e-9));
-  for (const bool rows : {true, false}) {
-    const int n_lines = rows ? g.height() : g.width(), n_along = rows ? g.width() : g.height();
-    auto at = [&](int line, int k) {
-      return rows ? Eigen::Vector2i(k, line) : Eigen::Vector2i(line, k);
-    };
-    for (int line = 0; line < n_lines; ++line)
-      for (int k = 0; k < n_along;) {
-        const auto p = at(line, k);
-        if (g.is_wall(p.x(), p.y()) || !g.is_explored(p.x(), p.y())) {
-          ++k;
-          continue;
-        }
-        const int k0 = k;
-        bool clear = true;
-        while (k < n_along) {
-          const auto q = at(line, k);
-          if (g.is_wall(q.x(), q.y())) break;
-          clear = clear && g.is_ground(q.x(), q.y()) && !g.has_high_obstacle(q.x(), q.y());
-          ++k;
-        }
-        const int len = k - k0;
-        const auto before = at(line, k0 - 1);
-        if (clear && k < n_along && k0 > 0 && g.is_wall(before.x(), before.y()) && len >= min_px &&
-            len <= max_px)
-          for (int j = k0; j < k; ++j) cand[g.index(at(line, j).x(), at(line, j).y())] = 1;
-      }
-  }
-  return cand;
-}
-
-// Beyond the paper: openings without a lintel, no deeper than a wall, with free space on both
-// sides (a corridor is deeper than a wall, a pocket is closed); none within 0.5 m of a door found.
+// Beyond the paper: openings without a lintel (core/raster_openings.hpp: between two wall runs,
+// no deeper than a wall, into space wider than themselves on both sides, which meet nearby only
+// through them); ground in them and nothing overhead. What is not seen yet counts as space
+// beyond a side: a door into an unexplored room. None within 0.5 m of a door found.
 void find_gap_doors(const NavGrid& g, const DoorSettings& s, std::vector<GridDoor>& doors) {
-  const std::vector<std::uint8_t> cand = gap_cells(g, s);
-  auto ground_at = [&](const Vec2& p) {
-    const auto q = g.cell_of(p);
-    return q && g.is_ground(q->x(), q->y());
-  };
-  for (const Cells& c : cell_groups(g, [&](int x, int y) { return cand[g.index(x, y)] != 0; })) {
-    const Shape sh = shape_of(g, c);
-    if (!door_shaped(g, sh, s)) continue;
-    int free_sides = 0;
-    for (const double side : {-1.0, 1.0})
-      free_sides += ground_at(sh.center + sh.normal * side * (0.5 * sh.depth + g.cell_m()));
-    if (free_sides < 2) continue;
+  std::vector<OpeningCell> cells(static_cast<std::size_t>(g.width()) * g.height());
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x)
+      cells[g.index(x, y)] =
+          g.is_wall(x, y) ? OpeningCell::kWall
+          : g.is_explored(x, y) && g.is_ground(x, y) && !g.has_high_obstacle(x, y)
+              ? OpeningCell::kFree
+              : OpeningCell::kOther;
+  OpeningSettings o;
+  o.min_width_m = s.robot_width_m;
+  o.max_width_m = s.door_max_width_m;
+  o.max_depth_m = s.max_wall_thickness_m;
+  o.other_is_open = true;
+  for (const RasterOpening& r : find_openings(cells, g.width(), g.height(), g.cell_m(), o)) {
+    const Vec2 c = 0.5 * (g.cell_center(r.c0, r.r0) + g.cell_center(r.c1, r.r1));
     bool duplicate = false;
-    for (const auto& d : doors) duplicate = duplicate || (d.center - sh.center).norm() < 0.5;
-    if (!duplicate) doors.push_back(make_door(g, sh, false, static_cast<int>(c.size()), s));
+    for (const auto& d : doors) duplicate = duplicate || (d.center - c).norm() < 0.5;
+    if (duplicate) continue;
+    // An opening along the rows (x) sits in a wall running along x: its normal is y.
+    const Vec2 along = r.along_rows ? Vec2::UnitX() : Vec2::UnitY();
+    const Shape sh{c, along, Vec2(-along.y(), along.x()), r.width_m, r.depth_m};
+    const int n = (r.c1 - r.c0 + 1) * (r.r1 - r.r0 + 1);
+    doors.push_back(make_door(g, sh, false, n, s));
   }
 }
 

@@ -12,9 +12,20 @@
 #include "gridnbv/core/format.hpp"
 #include "gridnbv/core/raster_components.hpp"
 #include "gridnbv/core/raster_distance.hpp"
+#include "gridnbv/core/raster_openings.hpp"
 #include "io/yaml_util.hpp"
 
 namespace gridnbv {
+
+OpeningSettings FloorPlanSettings::door_openings() const {
+  OpeningSettings o;
+  o.min_width_m = door_min_width_m;
+  o.max_width_m = door_max_width_m;
+  o.max_depth_m = max_wall_thickness_m;
+  o.side_margin_m = door_side_margin_m;
+  o.separation_radius_m = door_separation_radius_m;
+  return o;
+}
 
 Vec2 OccupancyPlan::cell_center(double col, double row) const {
   const Vec2 local((col + 0.5) * resolution_m, (height - row - 0.5) * resolution_m);
@@ -138,91 +149,6 @@ std::vector<Rect> rectangles_of(const Mask& m, int w, int h) {
   return out;
 }
 
-// Free cells whose run along rows (horizontal) or columns is bounded by walls at both ends and
-// as long as a door is wide, grouped; a group no deeper than a wall, with straight jambs, is a
-// door gap.
-struct Gap {
-  Rect box;
-  bool horizontal;  // the opening runs along the image's rows
-};
-
-std::vector<Gap> find_door_gaps(const OccupancyPlan& p, const FloorPlanSettings& s) {
-  const int w = p.width, h = p.height;
-  const int min_px = static_cast<int>(std::ceil(s.door_min_width_m / p.resolution_m));
-  const int max_px = static_cast<int>(std::floor(s.door_max_width_m / p.resolution_m));
-  const int max_depth =
-      std::max(1, static_cast<int>(std::round(s.max_wall_thickness_m / p.resolution_m)));
-  std::vector<Gap> gaps;
-  for (const bool horizontal : {true, false}) {
-    const int n_lines = horizontal ? h : w, n_along = horizontal ? w : h;
-    auto idx = [&](int line, int k) {
-      return horizontal ? static_cast<std::size_t>(line) * w + k
-                        : static_cast<std::size_t>(k) * w + line;
-    };
-    Mask cand(p.cells.size(), 0);
-    std::vector<int> run(p.cells.size(), 0);
-    for (int line = 0; line < n_lines; ++line)
-      for (int k = 0; k < n_along;) {
-        if (p.cells[idx(line, k)] == OccupancyPlan::kOccupied) {
-          ++k;
-          continue;
-        }
-        const int k0 = k;
-        bool all_free = true;
-        while (k < n_along && p.cells[idx(line, k)] != OccupancyPlan::kOccupied) {
-          all_free = all_free && p.cells[idx(line, k)] == OccupancyPlan::kFree;
-          ++k;
-        }
-        const int len = k - k0;
-        if (all_free && k0 > 0 && k < n_along && len >= min_px && len <= max_px)
-          for (int j = k0; j < k; ++j) cand[idx(line, j)] = 1, run[idx(line, j)] = len;
-      }
-    // Connected groups of candidates (4-neighbours).
-    Mask seen(cand.size(), 0);
-    for (std::size_t start = 0; start < cand.size(); ++start) {
-      if (!cand[start] || seen[start]) continue;
-      Rect b{w, h, -1, -1};
-      int min_run = run[start];
-      std::deque<std::size_t> q{start};
-      seen[start] = 1;
-      while (!q.empty()) {
-        const std::size_t i = q.front();
-        q.pop_front();
-        const int c = static_cast<int>(i % w), r = static_cast<int>(i / w);
-        b = {std::min(b.c0, c), std::min(b.r0, r), std::max(b.c1, c), std::max(b.r1, r)};
-        min_run = std::min(min_run, run[i]);
-        const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
-        for (int k = 0; k < 4; ++k) {
-          const int cc = c + dc[k], rr = r + dr[k];
-          if (cc < 0 || rr < 0 || cc >= w || rr >= h) continue;
-          const std::size_t j = static_cast<std::size_t>(rr) * w + cc;
-          if (cand[j] && !seen[j]) {
-            seen[j] = 1;
-            q.push_back(j);
-          }
-        }
-      }
-      const int depth = horizontal ? b.r1 - b.r0 + 1 : b.c1 - b.c0 + 1;
-      const int width = horizontal ? b.c1 - b.c0 + 1 : b.r1 - b.r0 + 1;
-      // A door has straight jambs: every run across it is as long as the gap is wide. A wedge
-      // between a slanted wall and another wall is no door.
-      if (depth > max_depth || width < min_px || width > max_px || min_run < width - 2) continue;
-      // A door joins two spaces: the lines just before and after it are mostly free. A pocket
-      // inside a wall drawn as two lines (windows in architectural plans) is closed on both.
-      auto free_share = [&](int line) {
-        if (line < 0 || line >= n_lines) return 0.0;
-        const int k0 = horizontal ? b.c0 : b.r0, k1 = horizontal ? b.c1 : b.r1;
-        int n_free = 0;
-        for (int k = k0; k <= k1; ++k) n_free += p.cells[idx(line, k)] == OccupancyPlan::kFree;
-        return static_cast<double>(n_free) / (k1 - k0 + 1);
-      };
-      const int l0 = horizontal ? b.r0 : b.c0, l1 = horizontal ? b.r1 : b.c1;
-      if (free_share(l0 - 1) >= 0.5 && free_share(l1 + 1) >= 0.5) gaps.push_back({b, horizontal});
-    }
-  }
-  return gaps;
-}
-
 // Free cells connected to the plan's border through free cells are outside the building (unknown
 // cells of a SLAM map do not connect: they were never seen). Gaps in walls narrower
 // than `seal_m` (broken walls of SLAM maps) do not connect: the flood runs only through cells at
@@ -277,21 +203,39 @@ void add_cells(TriangleMesh& mesh, const OccupancyPlan& p, const Rect& rc, doubl
       T, Vec3(0.5 * (rc.c1 - rc.c0 + 1) * res, 0.5 * (rc.r1 - rc.r0 + 1) * res, 0.5 * (z1 - z0)));
 }
 
-// Door-wide gaps: a lintel over each (unless doors are as high as the walls) and its semantics.
+// Door-wide openings (core/raster_openings.hpp): a lintel over each (unless doors are as high as
+// the walls) and its semantics.
 void add_doors(World& world, const OccupancyPlan& p, const FloorPlanSettings& s) {
+  // Only where the robot can go: the free area holding the start (a shaft drawn as a box with
+  // its diagonals, or a closed-off part of the plan, has gaps but no doors).
+  Mask free(p.cells.size());
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = p.cells[i] == OccupancyPlan::kFree;
+  const auto label = label_components(free, p.width, p.height, false);
+  int reachable = 0;
+  if (world.start) {
+    const Vec2 local =
+        Eigen::Rotation2Dd(-p.origin_yaw) * (Vec2(world.start->x, world.start->y) - p.origin);
+    const int c = static_cast<int>(std::floor(local.x() / p.resolution_m));
+    const int r = p.height - 1 - static_cast<int>(std::floor(local.y() / p.resolution_m));
+    if (c >= 0 && r >= 0 && c < p.width && r < p.height)
+      reachable = label[static_cast<std::size_t>(r) * p.width + c];
+  }
+  std::vector<OpeningCell> cells(p.cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    cells[i] = free[i] && (!reachable || label[i] == reachable) ? OpeningCell::kFree
+               : p.cells[i] == OccupancyPlan::kOccupied         ? OpeningCell::kWall
+                                                                : OpeningCell::kOther;
   const Eigen::Rotation2Dd R(p.origin_yaw);
-  for (const Gap& g : find_door_gaps(p, s)) {
-    const Vec2 c = p.cell_center(0.5 * (g.box.c0 + g.box.c1), 0.5 * (g.box.r0 + g.box.r1));
-    bool duplicate = false;
-    for (const Door& d : world.doors) duplicate = duplicate || (d.center - c).norm() < 0.3;
-    if (duplicate) continue;
+  for (const RasterOpening& o :
+       find_openings(cells, p.width, p.height, p.resolution_m, s.door_openings())) {
+    const Rect box{o.c0, o.r0, o.c1, o.r1};
     if (s.door_height_m < s.wall_height_m)
-      add_cells(world.mesh, p, g.box, s.door_height_m, s.wall_height_m);
+      add_cells(world.mesh, p, box, s.door_height_m, s.wall_height_m);
     Door d;
-    d.center = c;
+    d.center = p.cell_center(0.5 * (o.c0 + o.c1), 0.5 * (o.r0 + o.r1));
     // An opening along the image's rows sits in a wall running along x: its normal is y.
-    d.normal = R * (g.horizontal ? Vec2::UnitY() : Vec2::UnitX());
-    d.width_m = (g.horizontal ? g.box.c1 - g.box.c0 + 1 : g.box.r1 - g.box.r0 + 1) * p.resolution_m;
+    d.normal = R * (o.along_rows ? Vec2::UnitY() : Vec2::UnitX());
+    d.width_m = o.width_m;
     d.height_m = s.door_height_m;
     d.has_lintel = s.door_height_m < s.wall_height_m;
     world.doors.push_back(d);
@@ -420,17 +364,25 @@ void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& wall
         "no free space is enclosed by walls: the plan has no inside, so no start");
     return;
   }
+  // On the largest connected part of the inside: a closed box drawn beside the building (an
+  // annex left empty, a legend) may hold the cell farthest from any wall.
+  const auto part = label_components(inside, p.width, p.height, false);
+  std::vector<std::size_t> size(*std::max_element(part.begin(), part.end()) + 1, 0);
+  for (const int k : part) ++size[k];
+  size[0] = 0;
+  const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
   std::size_t best = 0;
   int best_d = -1;
   for (std::size_t i = 0; i < inside.size(); ++i)
-    if (inside[i] && dist[i] > best_d) best_d = dist[i], best = i;
+    if (part[i] == largest && dist[i] > best_d) best_d = dist[i], best = i;
   const Vec2 sp =
       p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
   world.start = Pose2{sp.x(), sp.y(), 0.0};
   world.notes.push_back(
       main_inside ? "start chosen by rule: the cell of the main free area farthest from any wall "
                     "(a SLAM map: its border is mostly unknown)"
-                  : "start chosen by rule: the inside cell farthest from any wall");
+                  : "start chosen by rule: the cell of the inside's largest part farthest from "
+                    "any wall");
 }
 
 }  // namespace
@@ -464,7 +416,6 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
   for (const Rect& rc : rectangles_of(walls, p.width, p.height))
     add_cells(world.mesh, p, rc, 0.0, s.wall_height_m);
-  add_doors(world, p, s);
   add_floor_and_ceiling(world.mesh, p, outer, s.unknown != UnknownCells::kVoid, s.ceiling_height_m);
   if (n_outer > 0)
     world.notes.push_back(fmt_g(static_cast<double>(n_outer) * p.resolution_m * p.resolution_m, 4) +
@@ -477,6 +428,7 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
   const Mask main = slam_map ? areas.main_mask() : Mask{};
   set_inside_and_start(world, p, bounds, s.seal_gaps_below_m, slam_map ? &main : nullptr);
+  add_doors(world, p, s);
   return world;
 }
 

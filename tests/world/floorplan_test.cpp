@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iostream>
 #include <numbers>
+#include <sstream>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/png.hpp"
+#include "gridnbv/segmentation/segment.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 #include "test_util.hpp"
@@ -165,7 +169,7 @@ TEST(FloorPlan, UnknownCellsSolidVoidOrFree) {
   EXPECT_GT(free.floor_area_m2, solid.floor_area_m2 + 3.0);  // free: the blob is floor too
   // Straight down over the unknown (x 5, y 1: south of the building) and over the blob.
   const Vec3f down(0, 0, -1);
-  for (const Vec2 xy : {Vec2(5.0, 1.0), Vec2(12.8, 4.0)}) {
+  for (const Vec2& xy : {Vec2(5.0, 1.0), Vec2(12.8, 4.0)}) {
     const Vec3f o(static_cast<float>(xy.x()), static_cast<float>(xy.y()), 2.0f);
     EXPECT_NEAR(RayCaster(free.mesh).cast_one(o, down, 10), 2.0, 1e-4);  // the floor
     EXPECT_FALSE(RayCaster(hollow.mesh).cast_one(o, down, 10) < 10);     // nothing
@@ -257,5 +261,45 @@ TEST(FloorPlanRealData, StageLabsAndBuilding31StartInTheOpen) {
   expect_open_start(load_world(uoa, {s, {}}), 0.8);
   expect_open_start(load_world(b31), 0.8);
 }
+
+// Doors marked by hand from the images (tests/fixtures/doors/*.txt, "x y" a line, # comments).
+std::vector<Vec2> read_door_fixture(const std::string& name) {
+  std::ifstream in(std::string(GRIDNBV_SOURCE_DIR) + "/tests/fixtures/doors/" + name);
+  std::vector<Vec2> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    double x = 0, y = 0;
+    if (ls >> x >> y) out.emplace_back(x, y);
+  }
+  return out;
+}
+
+// Issue 26: one door per opening, and furniture gaps, corridor narrowings and ragged walls are no
+// doors: at least 90 % of the doors found are doors marked by hand.
+void expect_door_precision(const World& w, const std::string& fixture) {
+  const auto truth = read_door_fixture(fixture);
+  ASSERT_GT(truth.size(), 10u) << fixture;
+  std::vector<Vec2> found;
+  for (const Door& d : w.doors) found.push_back(d.center);
+  const DoorScore s = score_doors(found, truth, 0.5);
+  std::cout << fixture << ": " << s.found << " doors found, " << s.matched << " of " << s.truth
+            << " marked; precision " << s.precision << ", recall " << s.recall << "\n";
+  EXPECT_GE(s.precision, 0.9) << fixture;
+}
+
+TEST(FloorPlanRealData, DoorsOfTheHospitalAreDoors) {
+  GRIDNBV_REQUIRE_DATA(path, "floorplans/stage-hospital/hospital.png");
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.0455;
+  expect_door_precision(load_world(path, {s, {}}), "hospital.txt");
+}
+
+TEST(FloorPlanRealData, DoorsOfBuilding31AreDoors) {
+  GRIDNBV_REQUIRE_DATA(path, "floorplans/mit-racecar/building_31.yaml");
+  expect_door_precision(load_world(path), "building_31.txt");
+}
+
 }  // namespace
 }  // namespace gridnbv

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "gridnbv/core/enum_names.hpp"
+#include "gridnbv/core/raster_openings.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
@@ -32,6 +33,11 @@ struct FloorPlanSettings {
   double door_min_width_m = 0.6;      // a gap narrower than this is no door (and gets no lintel)
   double door_max_width_m = 1.4;      // a gap wider than this is an open passage, not a door
   double max_wall_thickness_m = 0.5;  // a door gap is at most this deep
+  // A door's sides are each this much wider than it (ragged walls of a narrow corridor make no
+  // door) and meet within door_separation_radius_m of it only through it (a gap beside a
+  // cupboard is no door). core/raster_openings.hpp.
+  double door_side_margin_m = 0.3;
+  double door_separation_radius_m = 2.0;
   // Inside vs outside: gaps in walls narrower than this (broken walls in SLAM maps) do not
   // connect the building's inside to the free space around it. 0: every gap connects.
   double seal_gaps_below_m = 1.0;
@@ -41,6 +47,8 @@ struct FloorPlanSettings {
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
   bool negate = false;
+
+  OpeningSettings door_openings() const;
 };
 
 // A classified plan: row 0 is the image's top row; cell (col, row) has its centre at
