@@ -158,7 +158,7 @@ void fields(ExplorerSettings& s, V& v) {
   v("max_steps", s.max_steps, "every mission ends after at most this many decisions");
   v("stall_views", s.stall_views, "views in a row adding less than min_gain_m2 end a region");
   v("finish_stall_views", s.finish_stall_views,
-    "depth images in a row adding little, anywhere: with no new room left, done");
+    "views in a row (not scans on the way) adding little, anywhere: with no new room left, done");
   v("min_gain_m2", s.min_gain_m2, "newly explored area a view must add to count as progress");
   v("min_quality", s.min_quality, "views rated lower are not worth the drive");
   v("pose_source", s.pose_source,

@@ -126,7 +126,7 @@ void Explorer::log_scan(Mode mode, const DepthImage& img, const Pose2& est, doub
            100
     << "% no-returns";
   o << ", +" << gain_m2 << " m2 explored";
-  if (!looking_back_)  // a view back is for the pose
+  if (!looking_back_ && !on_the_way_)  // a view back or a scan on the way is for the pose
     stall_all_ = gain_m2 < s_.explorer.min_gain_m2 ? stall_all_ + 1 : 0;
   event(mode, EventType::kScan, o.str());
   rooms_.no_return_shares.push_back(img.no_return_share());
@@ -206,7 +206,9 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
       if (!go(leg, std::atan2(to.y() - from.y(), to.x() - from.x()), mode)) return false;
       event(mode, EventType::kIntermediate,
             "scan on the way after " + std::to_string(every_m) + " m");
+      on_the_way_ = true;  // for the pose: over known ground it adds little, and that is no stall
       scan(mode);
+      on_the_way_ = false;
       from = cut;
       leg = {cut};
     }

@@ -31,8 +31,8 @@ struct ExplorerSettings {
   int max_steps = 400;               // every mission ends
   int stall_views = 4;  // views in a row adding less than min_gain_m2: the region is done
   double min_gain_m2 = 0.5;
-  int finish_stall_views = 12;  // depth images in a row adding less than min_gain_m2, in any
-                                // region: with no new room left, the mission is done
+  int finish_stall_views = 12;  // views in a row (not scans on the way) adding less than
+                                // min_gain_m2, in any region: with no new room left, it is done
   double min_quality = 5.0;     // views rated lower are not worth the drive
   PoseSource pose_source = PoseSource::kRegistration;
   double registration_scan_m = 1.0;  // with registration: a longer drive is cut by a scan (the

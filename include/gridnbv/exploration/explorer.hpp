@@ -107,8 +107,9 @@ class Explorer {
   double since_scan_m_ = 0.0;  // driven since the last image
   bool looking_back_ =
       false;           // taking the image turned around (ExplorerSettings::look_back_drift_m)
-  int stall_all_ = 0;  // images in a row, of any kind and anywhere, adding less than min_gain_m2
-  struct Rooms {       // Sec. IV's state
+  int stall_all_ = 0;  // views and ring images in a row, anywhere, adding less than min_gain_m2
+  bool on_the_way_ = false;                 // the scan being taken cuts a drive (not a view)
+  struct Rooms {                            // Sec. IV's state
     RegionType region = RegionType::kRoom;  // the type of the region being explored
     int stall = 0;                          // its views in a row adding little
     std::vector<Vec2> crossed_doors, failed_doors;
