@@ -36,6 +36,9 @@ class SdfReader {
     roots_.push_back(dir.parent_path() / "models");
     roots_.push_back(dir / "models");
     roots_.push_back(dir);
+    // A model's own model.sdf names its meshes model://NAME/...: NAME is its folder, so the
+    // folder holding it is a root too.
+    roots_.push_back(dir.parent_path());
   }
 
   World read() {
@@ -108,7 +111,10 @@ class SdfReader {
         std::error_code ec;
         if (fs::exists(r / rest, ec)) return r / rest;
       }
-      fail(file, "cannot resolve '" + uri + "' (searched model paths; add one with --model-path)");
+      std::string searched;
+      for (const auto& r : roots_) searched += (searched.empty() ? "" : ", ") + r.string();
+      fail(file, "cannot resolve '" + uri + "' (searched " + searched +
+                     "; add a folder with --model-path)");
     }
     if (uri.rfind("file://", 0) == 0) return uri.substr(7);
     fs::path p(uri);

@@ -100,6 +100,10 @@ TEST(SdfLoader, BoxesCylindersNestedModelsAndIncludes) {
   // The fuel ground plane became a floor; the fuel model itself is named in the notes.
   EXPECT_NEAR(rc.cast_one(Vec3f(0, 0, 1), Vec3f(0, 0, -1), 20), 1.0, 1e-4);
   EXPECT_FALSE(w.notes.empty());
+  // The model's own model.sdf, opened directly, finds its model://crate/... mesh without
+  // --model-path (issue 26).
+  const World crate = load_world(tmp.file("models/crate/model.sdf"));
+  EXPECT_NEAR(crate.bounds().size().x(), 0.5, 1e-3);  // the 1 m cube at its scale 0.5
 }
 
 TEST(SdfLoader, ErrorsNameTheFile) {
@@ -117,7 +121,14 @@ TEST(SdfLoader, ErrorsNameTheFile) {
   }
   test::write_text(tmp.file("b.world"),
                    "<sdf><world><include><uri>model://nowhere</uri></include></world></sdf>");
-  EXPECT_THROW(load_world(tmp.file("b.world")), Error);
+  try {  // the error lists where it looked
+    load_world(tmp.file("b.world"));
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model://nowhere"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find(tmp.path().string()), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("--model-path"), std::string::npos);
+  }
   test::write_text(tmp.file("c.world"), "<sdf><world>");
   EXPECT_THROW(load_world(tmp.file("c.world")), Error);
   test::write_text(tmp.file("stage.world"),
