@@ -74,6 +74,11 @@ NavGrid::NavGrid(const GridSettings& s) : s_(s) {
                                     std::tan(s_.slope_max_deg * std::numbers::pi / 180.0) * 1000.0);
 }
 
+void NavGrid::clear_cells() {
+  std::fill(cells_.begin(), cells_.end(), GridCell{});
+  std::fill(near_.begin(), near_.end(), std::uint16_t{0});
+}
+
 void NavGrid::clear() {
   cells_.clear();
   near_.clear();

@@ -1,5 +1,7 @@
 #include "gridnbv/mapping/map_model.hpp"
 
+#include <limits>
+
 #include "gridnbv/grid/floor_crossings.hpp"
 
 namespace gridnbv {
@@ -36,6 +38,10 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
       world.points.push_back(Tf * cloud.points[i]);
       own.points.push_back(cloud.points[i]);
     }
+  // The grid covers what the image could have seen, its no-returns at the sensor's range too:
+  // unknown cells there are what views are rated on. Nothing beyond (no growth by stray
+  // points: the grid stays the size of the places the robot looked at).
+  cover_view(cloud, Tf);
   const std::vector<Vec2> crossings = floor_crossings(cloud, T, grid_.settings().floor_z_m);
   std::vector<Vec2> base;
   const Iso3 T_base_world = to_iso3(pose).inverse();
@@ -61,6 +67,16 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
   return out;
 }
 
+void MapModel::cover_view(const PointCloud& cloud, const Eigen::Isometry3f& T) {
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+  for (const Vec3f& p : cloud.points) {
+    const Vec3f w = T * p;
+    if (!(w.head<2>().cwiseAbs().maxCoeff() < 1e7f)) continue;  // NaN, inf, absurd
+    lo = lo.cwiseMin(w.head<2>()), hi = hi.cwiseMax(w.head<2>());
+  }
+  if (lo.x() <= hi.x()) grid_.cover(lo.cast<double>(), hi.cast<double>());
+}
+
 void MapModel::mark_unseen(std::span<const Vec2> cells) {
   ++revision_;
   grid_.mark_unseen(cells);
@@ -79,9 +95,7 @@ std::vector<PointCloud> MapModel::world_clouds() const {
 // After a loop closure moved earlier images: the map again from every image at its new pose, so
 // that it stays consistent with the model.
 void MapModel::rebuild() {
-  const Vec2 lo = grid_.origin(), hi = lo + Vec2(grid_.width(), grid_.height()) * grid_.cell_m();
-  grid_.clear();
-  if (hi.x() > lo.x()) grid_.cover(lo, hi);  // one allocation, not one per image
+  grid_.clear_cells();  // the extent stays: no allocation, and no growth by the margin
   for (std::size_t i = 0; i < sensor_returns_.size(); ++i) {
     PointCloud w = sensor_returns_[i];
     w.transform(T_world_sensor(poses_[i]));

@@ -70,6 +70,36 @@ TEST(MapModel, ARebuildEqualsTheMapBuiltAtTheCorrectedPoses) {
   }
 }
 
+// Issue 26: the grid stays the size of what the images could see. Loop closures do not grow it
+// (each rebuild had grown it by the margin on every side: b31's grid ended 6 times the
+// building), and it covers the sensor's range around each image (its no-returns), so the
+// unknown a view could see is on the grid.
+TEST(MapModel, TheGridCoversTheViewsAndRebuildsDoNotGrowIt) {
+  Images im;
+  const Iso3 T_bs = im.sc.settings().T_base_sensor();
+  MapModel m(GridSettings{}, T_bs);
+  const Pose2 a{1.5, 4.0, 0.0};
+  const PointCloud first = im.at(a, 1);
+  m.add(first, a);
+  const int w = m.grid().width(), h = m.grid().height();
+  const double range = im.sc.settings().max_range_m;
+  const Eigen::Isometry3f T = im.sc.sensor_pose(a, im.world.floor_z_m).cast<float>();
+  std::size_t misses = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    misses += !first.is_return(i);
+    const Vec3f p = T * first.points[i];
+    ASSERT_TRUE(m.grid().cell_of(p.head<2>().cast<double>())) << "point " << i;
+  }
+  EXPECT_GT(misses, 0u);  // a few beams leave through the door at max range
+  for (int i = 0; i < 20; ++i)
+    m.add(im.at(a, 2 + i), a, PoseUpdate{std::vector<Pose2>(i + 2, a), true});
+  EXPECT_EQ(m.rebuilds(), 20);
+  EXPECT_EQ(m.grid().width(), w);
+  EXPECT_EQ(m.grid().height(), h);
+  const double extent_m = std::max(w, h) * m.grid().cell_m();
+  EXPECT_LE(extent_m, 2 * range + 2 * GridSettings{}.grow_margin_m + 2 * 64 * 0.05);
+}
+
 // What the map model keeps: returns only (the model), the no-returns' floor crossings as void
 // cells, and a volumetric map only when asked for one.
 TEST(MapModel, KeepsTheReturnsAndAVolumeOnlyWhenAsked) {

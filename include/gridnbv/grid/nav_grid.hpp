@@ -86,6 +86,9 @@ class NavGrid {
   // under furniture): the next views' beams pass them, so no view aims at them again.
   std::size_t mark_unseen(std::span<const Vec2> cells);
   void clear();
+  // Every cell back to unseen, the extent kept (a rebuild after a loop closure: clear() and
+  // cover() would grow it by the margin each time).
+  void clear_cells();
   // Grows the grid now to cover [lo, hi] (plus the margin), e.g. a building's known extent, so
   // later insertions there allocate nothing.
   void cover(const Vec2& lo, const Vec2& hi) { grow_to(lo, hi); }

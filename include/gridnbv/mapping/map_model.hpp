@@ -61,7 +61,8 @@ class MapModel {
   NavGrid grid_;
   Iso3 T_base_sensor_;
   std::optional<VolumetricMap> volume_;
-  std::vector<Pose2> poses_;                       // per image, the current estimate
+  std::vector<Pose2> poses_;  // per image, the current estimate
+  void cover_view(const PointCloud& cloud, const Eigen::Isometry3f& T_world_sensor);
   std::vector<PointCloud> sensor_returns_;         // per image: its returns, sensor frame
   std::vector<PointCloud> sensor_misses_;          // per image: its no-returns (for the volume)
   std::vector<std::vector<Vec2>> crossings_base_;  // per image: floor crossings, base frame
