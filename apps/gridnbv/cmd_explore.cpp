@@ -55,6 +55,9 @@ void register_explore(CLI::App& app) {
     MissionOptions options = *m;
     if (!start->empty()) options.start = parse_pose(*start, "--start");
     options.images = !*no_images;
+    options.warn = [&](const std::string& m) {
+      std::fprintf(stderr, "warning: %s: %s\n", options.world.c_str(), m.c_str());
+    };
     const MissionReport r =
         run_simulated_mission(options, c, [&](const StepView& v, const CoveragePoint& p) {
           if (!*quiet)

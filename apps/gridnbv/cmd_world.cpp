@@ -31,6 +31,7 @@ nlohmann::json world_json(const World& w) {
   if (w.start)
     j["start"] = {{"x", w.start->x}, {"y", w.start->y}, {"yaw_deg", rad2deg(w.start->yaw)}};
   j["notes"] = w.notes;
+  j["warnings"] = w.warnings;
   return j;
 }
 
@@ -42,6 +43,7 @@ void print_info(const World& w) {
       "bounds      x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)\n",
       b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), s.x(), s.y(), s.z());
   std::printf("triangles   %zu\n", w.mesh.num_triangles());
+  std::printf("floor at    z = %.2f m\n", w.floor_z_m);
   if (std::isfinite(w.floor_area_m2))
     std::printf("floor area  %.1f m2\n", w.floor_area_m2);
   else

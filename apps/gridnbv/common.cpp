@@ -17,6 +17,10 @@ void add_world_options(CLI::App& app, CommonOptions& o) {
                  "unknown cells of plans and maps: solid (default), void or free");
   app.add_option("--model-path", o.model_paths,
                  "folder for model:// URIs of SDF worlds (repeatable)");
+  app.add_flag("--skip-missing-models", o.skip_missing_models,
+               "SDF worlds: skip models that cannot be found, with a warning");
+  app.add_option("--ground-plane", o.ground_plane,
+                 "a ground plane floors the building's footprint (default) or everywhere");
 }
 
 Config make_config(const CommonOptions& o) {
@@ -34,6 +38,14 @@ Config make_config(const CommonOptions& o) {
     c.floorplan.unknown = *u;
   }
   for (const auto& p : o.model_paths) c.mesh.model_paths.push_back(p);
+  if (o.skip_missing_models) c.mesh.skip_missing_models = true;
+  if (!o.ground_plane.empty()) {
+    const auto g = parse_enum<GroundPlane>(o.ground_plane);
+    if (!g)
+      throw Error("--ground-plane",
+                  "must be footprint or everywhere, got '" + o.ground_plane + "'");
+    c.mesh.floor.ground_plane = *g;
+  }
   c.validate();
   return c;
 }
@@ -45,7 +57,10 @@ std::vector<std::string> planner_names() {
 }
 
 World load_world_for_cli(const std::string& spec, const Config& c) {
-  return load_world(spec, c.world_load());
+  World w = load_world(spec, c.world_load());
+  for (const auto& m : w.warnings)
+    std::fprintf(stderr, "warning: %s: %s\n", spec.c_str(), m.c_str());
+  return w;
 }
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& option,

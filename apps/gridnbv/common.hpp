@@ -15,6 +15,8 @@ struct CommonOptions {
   std::string up_axis;
   std::string unknown;
   std::vector<std::string> model_paths;
+  bool skip_missing_models = false;
+  std::string ground_plane;
 };
 
 // --config and the world-loading options, on a subcommand that loads worlds.

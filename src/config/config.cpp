@@ -59,6 +59,13 @@ void fields(MeshLoadSettings& s, V& v) {
   v("unit_scale", s.unit_scale, "multiplies mesh coordinates (0.001 for millimetres)");
   v("up_axis", s.up_axis, "up axis of mesh files: z or y");
   v("model_paths", s.model_paths, "folders searched for model:// URIs of SDF worlds");
+  v("skip_missing_models", s.skip_missing_models,
+    "SDF worlds: skip models and meshes that cannot be found (with a warning) instead of refusing");
+  v("ground_plane", s.floor.ground_plane,
+    "a ground plane floors the building's footprint (the area its walls enclose) or everywhere");
+  v("add_missing_floor", s.floor.add_missing_floor,
+    "a mesh with floor under less than half of what its walls enclose gets a floor there (false: "
+    "refused)");
 }
 
 template <class V>

@@ -1,6 +1,8 @@
 #include "gridnbv/core/raster_components.hpp"
 
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 
 namespace gridnbv {
 
@@ -28,6 +30,37 @@ std::vector<int> label_components(const std::vector<std::uint8_t>& set, int widt
     }
   }
   return label;
+}
+
+std::vector<CellRect> rectangles_of(const std::vector<std::uint8_t>& m, int w, int h) {
+  std::vector<CellRect> out;
+  std::vector<CellRect> open;
+  for (int r = 0; r <= h; ++r) {
+    std::vector<std::pair<int, int>> runs;
+    if (r < h)
+      for (int c = 0; c < w;) {
+        if (!m[static_cast<std::size_t>(r) * w + c]) {
+          ++c;
+          continue;
+        }
+        const int c0 = c;
+        while (c < w && m[static_cast<std::size_t>(r) * w + c]) ++c;
+        runs.emplace_back(c0, c - 1);
+      }
+    std::vector<CellRect> next;
+    for (const auto& o : open) {
+      auto it = std::find(runs.begin(), runs.end(), std::make_pair(o.c0, o.c1));
+      if (it != runs.end()) {
+        next.push_back({o.c0, o.r0, o.c1, r});
+        runs.erase(it);
+      } else {
+        out.push_back(o);
+      }
+    }
+    for (const auto& [c0, c1] : runs) next.push_back({c0, r, c1, r});
+    open = std::move(next);
+  }
+  return out;
 }
 
 }  // namespace gridnbv

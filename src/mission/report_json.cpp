@@ -105,6 +105,7 @@ nlohmann::json map_regions_json(const MissionRegions& m) {
 nlohmann::json summary_json(const MissionReport& r) {
   nlohmann::json s = exploration_json(r.exploration);
   s["world"] = r.world;
+  s["world_warnings"] = r.world_warnings;
   s["planner"] = to_string(r.planner);
   s["seed"] = r.seed;
   s["start"] = {{"x", r.start.x}, {"y", r.start.y}, {"yaw_deg", rad2deg(r.start.yaw)}};

@@ -127,6 +127,9 @@ MissionReport run_simulated_mission(
   const RayCaster rc(w.mesh);
   MissionReport r;
   r.world = o.world, r.world_name = w.name, r.seed = c.sim.seed;
+  r.world_warnings = w.warnings;
+  if (o.warn)
+    for (const auto& m : w.warnings) o.warn(m);
   r.planner = c.explorer.planner, r.pose_source = c.explorer.pose_source;
   r.evaluation = c.evaluation;
   r.start = start_pose(o, w, rc);

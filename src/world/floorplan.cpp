@@ -112,42 +112,7 @@ void close_diagonal_gaps(OccupancyPlan& p) {
     }
 }
 
-struct Rect {
-  int c0, r0, c1, r1;  // inclusive
-};
-
-// Greedy merge of a mask into rectangles: runs of a row grow downward while the next row has the
-// very same run.
-std::vector<Rect> rectangles_of(const Mask& m, int w, int h) {
-  std::vector<Rect> out;
-  std::vector<Rect> open;
-  for (int r = 0; r <= h; ++r) {
-    std::vector<std::pair<int, int>> runs;
-    if (r < h)
-      for (int c = 0; c < w;) {
-        if (!m[static_cast<std::size_t>(r) * w + c]) {
-          ++c;
-          continue;
-        }
-        const int c0 = c;
-        while (c < w && m[static_cast<std::size_t>(r) * w + c]) ++c;
-        runs.emplace_back(c0, c - 1);
-      }
-    std::vector<Rect> next;
-    for (const auto& o : open) {
-      auto it = std::find(runs.begin(), runs.end(), std::make_pair(o.c0, o.c1));
-      if (it != runs.end()) {
-        next.push_back({o.c0, o.r0, o.c1, r});
-        runs.erase(it);
-      } else {
-        out.push_back(o);
-      }
-    }
-    for (const auto& [c0, c1] : runs) next.push_back({c0, r, c1, r});
-    open = std::move(next);
-  }
-  return out;
-}
+using Rect = CellRect;
 
 // Free cells connected to the plan's border through free cells are outside the building (unknown
 // cells of a SLAM map do not connect: they were never seen). Gaps in walls narrower
@@ -366,15 +331,7 @@ void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& wall
   }
   // On the largest connected part of the inside: a closed box drawn beside the building (an
   // annex left empty, a legend) may hold the cell farthest from any wall.
-  const auto part = label_components(inside, p.width, p.height, false);
-  std::vector<std::size_t> size(*std::max_element(part.begin(), part.end()) + 1, 0);
-  for (const int k : part) ++size[k];
-  size[0] = 0;
-  const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  std::size_t best = 0;
-  int best_d = -1;
-  for (std::size_t i = 0; i < inside.size(); ++i)
-    if (part[i] == largest && dist[i] > best_d) best_d = dist[i], best = i;
+  const std::size_t best = *plan_start_cell(inside, dist, p.width, p.height);
   const Vec2 sp =
       p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
   world.start = Pose2{sp.x(), sp.y(), 0.0};
@@ -386,6 +343,27 @@ void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& wall
 }
 
 }  // namespace
+
+std::optional<std::size_t> plan_start_cell(const std::vector<std::uint8_t>& inside,
+                                           const std::vector<int>& wall_dist, int w, int h) {
+  if (inside.empty()) return std::nullopt;
+  const auto part = label_components(inside, w, h, false);
+  std::vector<std::size_t> size(*std::max_element(part.begin(), part.end()) + 1, 0);
+  for (const int k : part) ++size[k];
+  size[0] = 0;
+  const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  if (largest == 0) return std::nullopt;
+  std::size_t best = 0;
+  int best_d = -1;
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (part[i] == largest && wall_dist[i] > best_d) best_d = wall_dist[i], best = i;
+  return best;
+}
+
+void add_plan_floor(TriangleMesh& mesh, const OccupancyPlan& p,
+                    const std::vector<std::uint8_t>& mask, double z) {
+  for (const CellRect& rc : rectangles_of(mask, p.width, p.height)) add_level(mesh, p, rc, z, true);
+}
 
 std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_gaps_below_m) {
   OccupancyPlan p = input;

@@ -20,6 +20,7 @@ std::string lower_ext(const std::string& path) {
   return e;
 }
 World with_floor_area(World w) {
+  if (std::isfinite(w.floor_area_m2)) return w;  // the footprint's (world/footprint.hpp)
   w.floor_area_m2 = estimate_floor_area_m2(w, RayCaster(w.mesh));
   w.notes.push_back("floor area estimated by probing the mesh on a 10 cm lattice");
   return w;

@@ -53,7 +53,7 @@ World load_mesh_world(const std::string& path, const MeshLoadSettings& s) {
   World w;
   w.name = std::filesystem::path(path).stem().string();
   w.mesh = load_mesh_file(path, s);
-  w.floor_z_m = w.mesh.bounds().min.z();
+  settle_mesh_floor(w, std::nullopt, s.floor, path);
   return w;
 }
 

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
@@ -60,13 +62,10 @@ class SdfReader {
     } else {
       throw Error(path_, "<sdf> holds neither a <world> nor a <model>");
     }
+    report_missing();
+    add_planes();
     if (world_.mesh.empty()) throw Error(path_, "no collision geometry found");
-    if (ground_plane_) {
-      const Bounds3 b = world_.mesh.bounds();
-      const Vec3 lo = b.min - Vec3(1, 1, 0), hi = b.max + Vec3(1, 1, 0);
-      world_.mesh.add_quad(Vec3f(lo.x(), lo.y(), 0), Vec3f(hi.x(), lo.y(), 0),
-                           Vec3f(hi.x(), hi.y(), 0), Vec3f(lo.x(), hi.y(), 0));
-    }
+    settle_mesh_floor(world_, ground_z_, s_.floor, path_);
     world_.name = fs::path(path_).stem().string();
     return std::move(world_);
   }
@@ -103,22 +102,67 @@ class SdfReader {
   }
 
   // model://name/rest -> a file under one of the roots; file:// and relative paths as given.
-  fs::path resolve(const std::string& uri, const std::string& file) const {
-    std::string rest;
+  // None when it is not there.
+  std::optional<fs::path> resolve(const std::string& uri, const std::string& file) const {
+    std::error_code ec;
     if (uri.rfind("model://", 0) == 0) {
-      rest = uri.substr(8);
-      for (const auto& r : roots_) {
-        std::error_code ec;
+      const std::string rest = uri.substr(8);
+      for (const auto& r : roots_)
         if (fs::exists(r / rest, ec)) return r / rest;
-      }
-      std::string searched;
-      for (const auto& r : roots_) searched += (searched.empty() ? "" : ", ") + r.string();
-      fail(file, "cannot resolve '" + uri + "' (searched " + searched +
-                     "; add a folder with --model-path)");
+      return std::nullopt;
     }
-    if (uri.rfind("file://", 0) == 0) return uri.substr(7);
-    fs::path p(uri);
-    return p.is_relative() ? fs::path(file).parent_path() / p : p;
+    fs::path p = uri.rfind("file://", 0) == 0 ? fs::path(uri.substr(7)) : fs::path(uri);
+    if (p.is_relative()) p = fs::path(file).parent_path() / p;
+    if (!fs::exists(p, ec)) return std::nullopt;
+    return p;
+  }
+
+  // The model's name in model://NAME/..., lower case.
+  static std::string model_name(const std::string& uri) {
+    std::string n = uri.rfind("model://", 0) == 0 ? uri.substr(8) : uri;
+    n = n.substr(0, n.find('/'));
+    std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+    return n;
+  }
+
+  void add_missing(const std::string& uri, const std::string& file) {
+    if (missing_uris_.insert(uri).second) missing_.push_back("'" + uri + "' (in " + file + ")");
+  }
+
+  // Everything that could not be found, at once: refused, or skipped with a warning.
+  void report_missing() {
+    if (missing_.empty()) return;
+    std::string list, searched;
+    for (const auto& m : missing_) list += (list.empty() ? "" : ", ") + m;
+    for (const auto& r : roots_) searched += (searched.empty() ? "" : ", ") + r.string();
+    const std::string what = std::to_string(missing_.size()) + " model" +
+                             (missing_.size() == 1 ? "" : "s") + " or mesh" +
+                             (missing_.size() == 1 ? "" : "es") + " not found: " + list +
+                             " (searched " + searched + ")";
+    if (!s_.skip_missing_models)
+      fail(path_, what + "; add their folders with --model-path, or --skip-missing-models");
+    world_.warnings.push_back(what + "; skipped (--skip-missing-models)");
+  }
+
+  // A horizontal plane under everything else is the ground plane (Gazebo's ground_plane model
+  // is a 100 m plane); any other plane is a surface of its own.
+  void add_planes() {
+    const Bounds3 b = world_.mesh.bounds();
+    for (const Plane& pl : planes_) {
+      const Vec3 n = pl.T.linear() * Vec3::UnitZ();
+      const Vec3 c = pl.T.translation();
+      const bool under_all = !b.empty() && n.z() > 0.999 && c.z() <= b.min.z() + 0.05 &&
+                             c.x() - pl.hx <= b.min.x() && c.x() + pl.hx >= b.max.x() &&
+                             c.y() - pl.hy <= b.min.y() && c.y() + pl.hy >= b.max.y();
+      if (under_all) {
+        ground_z_ = ground_z_ ? std::min(*ground_z_, c.z()) : c.z();
+        continue;
+      }
+      const auto q = [&](double x, double y) -> Vec3f {
+        return (pl.T * Vec3(x, y, 0)).cast<float>();
+      };
+      world_.mesh.add_quad(q(-pl.hx, -pl.hy), q(pl.hx, -pl.hy), q(pl.hx, pl.hy), q(-pl.hx, pl.hy));
+    }
   }
 
   static bool remote(const std::string& uri) {
@@ -136,14 +180,25 @@ class SdfReader {
                      [](unsigned char c) { return std::tolower(c); });
       if (lower.find("ground plane") != std::string::npos ||
           lower.find("ground_plane") != std::string::npos) {
-        ground_plane_ = true;
-        world_.notes.push_back("fuel model '" + uri + "': replaced by a floor at z = 0");
-      } else {
+        set_ground(T_parent, inc, file);
+        world_.notes.push_back("fuel model '" + uri + "': a ground plane");
+      } else if (const auto k = lower.find("/models/");
+                 k == std::string::npos ||
+                 !light(lower.substr(k + 8, lower.find('/', k + 8) - k - 8))) {
         world_.notes.push_back("fuel model '" + uri + "' skipped (no network access)");
       }
       return;
     }
-    fs::path dir = resolve(uri, file);
+    const auto found = resolve(uri, file);
+    if (!found) {
+      const std::string name = model_name(uri);
+      if (name == "ground_plane")
+        set_ground(T_parent, inc, file);
+      else if (!light(name))
+        add_missing(uri, file);
+      return;
+    }
+    const fs::path dir = *found;
     fs::path sdf_file = dir / "model.sdf";
     std::error_code ec;
     if (fs::is_regular_file(dir, ec)) sdf_file = dir;
@@ -157,6 +212,14 @@ class SdfReader {
     const bool has_pose = inc->FirstChildElement("pose") != nullptr;
     read_model(model, has_pose ? T_parent * pose_of(inc, file) : T_parent, sdf_file.string(),
                depth + 1, !has_pose);
+  }
+
+  // Gazebo's light models carry no geometry.
+  static bool light(const std::string& name) { return name == "sun" || name == "light"; }
+
+  void set_ground(const Eigen::Affine3d& T_parent, const XMLElement* inc, const std::string& file) {
+    const double z = (T_parent * pose_of(inc, file)).translation().z();
+    ground_z_ = ground_z_ ? std::min(*ground_z_, z) : z;
   }
 
   void read_model(const XMLElement* model, const Eigen::Affine3d& T_parent, const std::string& file,
@@ -201,9 +264,14 @@ class SdfReader {
     } else if (const auto* plane = g->FirstChildElement("plane")) {
       std::vector<double> size = {100, 100};
       if (plane->FirstChildElement("size")) size = numbers(plane, "size", 2, file);
-      const auto q = [&](double x, double y) -> Vec3f { return (T * Vec3(x, y, 0)).cast<float>(); };
-      const double hx = size[0] / 2, hy = size[1] / 2;
-      world_.mesh.add_quad(q(-hx, -hy), q(hx, -hy), q(hx, hy), q(-hx, hy));
+      Eigen::Affine3d Tp = T;
+      if (plane->FirstChildElement("normal")) {
+        const auto nv = numbers(plane, "normal", 3, file);
+        const Vec3 nrm(nv[0], nv[1], nv[2]);
+        if (!(nrm.norm() > 0)) fail(file, "<plane> <normal> must not be zero");
+        Tp = T * Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), nrm.normalized());
+      }
+      planes_.push_back({Tp, size[0] / 2, size[1] / 2});
     } else if (const auto* mesh = g->FirstChildElement("mesh")) {
       const XMLElement* u = mesh->FirstChildElement("uri");
       if (!u || !u->GetText()) fail(file, "<mesh> without <uri>");
@@ -219,7 +287,12 @@ class SdfReader {
       }
       MeshLoadSettings ms;
       ms.unit_scale = s_.unit_scale;
-      const std::string mpath = resolve(uri, file).string();
+      const auto found = resolve(uri, file);
+      if (!found) {
+        add_missing(uri, file);
+        return;
+      }
+      const std::string mpath = found->string();
       auto it = cache_.find(mpath);
       if (it == cache_.end()) it = cache_.emplace(mpath, load_mesh_file(mpath, ms)).first;
       world_.mesh.append(it->second, Ts);
@@ -231,7 +304,14 @@ class SdfReader {
   std::vector<fs::path> roots_;
   std::map<std::string, TriangleMesh> cache_;
   World world_;
-  bool ground_plane_ = false;
+  struct Plane {
+    Eigen::Affine3d T;
+    double hx, hy;
+  };
+  std::vector<Plane> planes_;
+  std::vector<std::string> missing_;
+  std::set<std::string> missing_uris_;
+  std::optional<double> ground_z_;
 };
 
 }  // namespace

@@ -103,7 +103,8 @@ TEST(SdfLoader, BoxesCylindersNestedModelsAndIncludes) {
   // The model's own model.sdf, opened directly, finds its model://crate/... mesh without
   // --model-path (issue 26).
   const World crate = load_world(tmp.file("models/crate/model.sdf"));
-  EXPECT_NEAR(crate.bounds().size().x(), 0.5, 1e-3);  // the 1 m cube at its scale 0.5
+  EXPECT_NEAR(crate.bounds().size().z(), 1.5, 1e-3);  // the cube at its scale 0.5
+  EXPECT_EQ(crate.warnings.size(), 1u);  // it has no floor: one was added, with a warning
 }
 
 TEST(SdfLoader, ErrorsNameTheFile) {

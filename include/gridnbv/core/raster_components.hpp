@@ -10,4 +10,13 @@ namespace gridnbv {
 std::vector<int> label_components(const std::vector<std::uint8_t>& set, int width, int height,
                                   bool eight_connected = true);
 
+// A rectangle of cells, corners inclusive.
+struct CellRect {
+  int c0, r0, c1, r1;
+};
+
+// The set cells as rectangles (greedy: a row's run grows downward while the next row has the very
+// same run).
+std::vector<CellRect> rectangles_of(const std::vector<std::uint8_t>& set, int width, int height);
+
 }  // namespace gridnbv

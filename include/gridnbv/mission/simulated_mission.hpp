@@ -21,6 +21,8 @@ struct MissionOptions {
                                       // any surface (interior_start)
   std::string out_dir = "out/explore";
   bool images = true;  // steps/*.png and explore.gif
+  // Called with each of the world loader's warnings (World::warnings) before the mission starts.
+  std::function<void(const std::string&)> warn;
 };
 
 // The coverage after a depth image (simulation only: the world's reachable floor and walls).
@@ -48,6 +50,7 @@ struct MissionRegions {
 struct MissionReport {
   std::string world;       // the spec, as given
   std::string world_name;  // the world's own
+  std::vector<std::string> world_warnings;
   PlannerKind planner = PlannerKind::kStrand;
   PoseSource pose_source = PoseSource::kRegistration;
   std::uint64_t seed = 1;

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,14 @@ OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s);
 // The building's inside as build_plan_world finds it: per cell 1 for free cells not connected to
 // the plan's border through gaps of at least seal_gaps_below_m.
 std::vector<std::uint8_t> plan_inside(const OccupancyPlan& plan, double seal_gaps_below_m);
+// The cell of the largest 4-connected part of `inside` farthest from any wall (wall_dist: a
+// distance raster, core/raster_distance.hpp; ties: raster order), or none if nothing is inside.
+std::optional<std::size_t> plan_start_cell(const std::vector<std::uint8_t>& inside,
+                                           const std::vector<int>& wall_dist, int width,
+                                           int height);
+// Upward quads at height z over the set cells of `mask` (one per cell of `plan`).
+void add_plan_floor(TriangleMesh& mesh, const OccupancyPlan& plan,
+                    const std::vector<std::uint8_t>& mask, double z);
 World build_plan_world(const OccupancyPlan& plan, const FloorPlanSettings& s,
                        const std::string& name);
 

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gridnbv/core/enum_names.hpp"
+#include "gridnbv/world/footprint.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
@@ -20,15 +21,21 @@ struct MeshLoadSettings {
   // Extra folders to resolve model:// URIs in SDF worlds; GAZEBO_MODEL_PATH, GZ_SIM_RESOURCE_PATH
   // and the world file's ../models, models and own folder are searched after these.
   std::vector<std::string> model_paths;
+  // SDF worlds: models (and meshes) that cannot be found are skipped with a warning instead of
+  // refusing the world. Lights (model://sun) are always skipped.
+  bool skip_missing_models = false;
+  MeshFloorSettings floor;  // ground planes and meshes without floor (world/footprint.hpp)
 };
 
 // Any format Assimp reads (OBJ, PLY, STL, DAE, ...); throws Error naming the file. Collada units
 // are applied; Collada's up-axis tag is not (Gazebo ignores it too), `up_axis` decides.
 TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s);
+// A mesh file as a world; without floor under its walls it gets one (settle_mesh_floor).
 World load_mesh_world(const std::string& path, const MeshLoadSettings& s);
 // A Gazebo SDF world or model built of boxes, cylinders, spheres, planes and meshes (their
-// collision geometry). Models from the network (fuel URIs) are skipped with a note; a fuel ground
-// plane becomes a floor under the whole world.
+// collision geometry). Models from the network (fuel URIs) are skipped with a note; a ground
+// plane (Fuel's, model://ground_plane, a <plane> under everything) floors the building's
+// footprint (settle_mesh_floor). Models that cannot be found are listed together in one Error.
 World load_sdf_world(const std::string& path, const MeshLoadSettings& s);
 
 }  // namespace gridnbv

@@ -53,8 +53,9 @@ struct World {
   // Floor area inside the building; from the rooms where known, else estimated by the loader
   // (floor plans: free cells not connected to the border). NaN if unknown.
   double floor_area_m2 = std::numeric_limits<double>::quiet_NaN();
-  InsideMask inside;               // floor plans: the building's inside
-  std::vector<std::string> notes;  // what a loader skipped or assumed, for the CLI to show
+  InsideMask inside;                  // floor plans: the building's inside
+  std::vector<std::string> notes;     // what a loader skipped or assumed, for the CLI to show
+  std::vector<std::string> warnings;  // what a loader made up and a user should know about
 
   Bounds3 bounds() const { return mesh.bounds(); }
   // The room whose polygon holds p, or nullptr.
