@@ -54,6 +54,7 @@ ExplorationResult Explorer::run(const StepCallback& on_scan) {
   else
     run_views();
   conclude();
+  pose_.release_images();  // the model's peak memory comes after, in the caller's outputs
   r_.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r_;
 }

@@ -37,6 +37,10 @@ const std::vector<Pose2>& PoseTracker::graph_poses() const {
   return localizer_->poses();
 }
 
+void PoseTracker::release_images() {
+  if (localizer_) localizer_->release_images();
+}
+
 LocalizerStats PoseTracker::stats() const {
   return localizer_ ? localizer_->stats() : LocalizerStats{};
 }

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "gridnbv/core/error.hpp"
 #include "gridnbv/grid/floor_crossings.hpp"
 
 namespace gridnbv {
@@ -18,6 +19,7 @@ Iso3 MapModel::T_world_sensor(const Pose2& pose) const {
 
 MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
                         std::optional<PoseUpdate> update) {
+  if (taken_) throw Error("map", "images added after take_world_clouds()");
   ++revision_;
   const Iso3 T = T_world_sensor(pose);
   if (volume_) {
@@ -90,6 +92,15 @@ std::vector<PointCloud> MapModel::world_clouds() const {
     out[i].transform(T_world_sensor(poses_[i]));
   }
   return out;
+}
+
+std::vector<PointCloud> MapModel::take_world_clouds() {
+  for (std::size_t i = 0; i < sensor_returns_.size(); ++i)
+    sensor_returns_[i].transform(T_world_sensor(poses_[i]));
+  taken_ = true;
+  sensor_misses_ = {};
+  crossings_base_ = {};
+  return std::move(sensor_returns_);
 }
 
 // After a loop closure moved earlier images: the map again from every image at its new pose, so

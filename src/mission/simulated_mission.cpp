@@ -101,10 +101,10 @@ MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config
 }
 
 // The map, the trajectory, the events, the model and its error, the summary.
-void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
-                   const World& w, const Config& c, const std::string& dir) {
+void write_outputs(MissionReport& r, Explorer& ex, const CoverageReference& cov, const World& w,
+                   const Config& c, const std::string& dir) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
-  std::vector<PointCloud> model = ex.map().world_clouds();  // world frame, by the final poses
+  std::vector<PointCloud> model = ex.take_model();  // world frame, by the final poses
   write_ply_points(file("model.ply"), model);
   write_ros_map(ex.grid(), file("map.yaml"));
   ex.grid().save(file("grid.gnbv"));  // for gridnbv plan

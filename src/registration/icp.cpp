@@ -442,10 +442,19 @@ void ScanFeatures::recover_projection(const PointCloud& cloud, int lines, int be
     proj_ = {};
     return;
   }
-  pixel_point_.assign(static_cast<std::size_t>(lines) * beams, -1);
-  for (std::size_t j = 0; j < raw_of.size(); ++j)
-    pixel_point_[static_cast<std::size_t>(cloud.line[raw_of[j]]) * beams + cloud.beam[raw_of[j]]] =
-        static_cast<std::int32_t>(cube_of[j]);
+  const auto pixel = [&](std::size_t j) {
+    return static_cast<std::size_t>(cloud.line[raw_of[j]]) * beams + cloud.beam[raw_of[j]];
+  };
+  const std::size_t n = static_cast<std::size_t>(lines) * beams;
+  if (points_.size() < 0xFFFF) {
+    pixel_point_.assign(n, 0xFFFF);
+    for (std::size_t j = 0; j < raw_of.size(); ++j)
+      pixel_point_[pixel(j)] = static_cast<std::uint16_t>(cube_of[j]);
+  } else {
+    pixel_point32_.assign(n, -1);
+    for (std::size_t j = 0; j < raw_of.size(); ++j)
+      pixel_point32_[pixel(j)] = static_cast<std::int32_t>(cube_of[j]);
+  }
 }
 
 int ScanFeatures::pixel_of(const Vec3f& q) const {
@@ -468,7 +477,7 @@ int ScanFeatures::projected(const Vec3f& q, float max_dist, float* dist2) const 
   if (!proj_.valid) return -1;
   const int px = pixel_of(q);
   if (px < 0) return -1;
-  const std::int32_t k = pixel_point_[static_cast<std::size_t>(px)];
+  const int k = point_at_pixel(static_cast<std::size_t>(px));
   if (k < 0) return -1;
   const float d2 = (points_[static_cast<std::size_t>(k)] - q).squaredNorm();
   if (d2 > max_dist * max_dist) return -1;

@@ -163,7 +163,16 @@ struct ScanLocalizer::Step {
   bool fixed = false;  // a registration without weak directions was accepted
 };
 
+void ScanLocalizer::release_images() {
+  features_.clear();
+  features_.shrink_to_fit();
+  footprints_.clear();
+  footprints_.shrink_to_fit();
+  released_ = true;
+}
+
 LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
+  if (released_) throw Error("registration", "images added after release_images()");
   const auto t0 = std::chrono::steady_clock::now();
   ScanFeatures f(cloud, s_.icp);
   ++stats_.images;

@@ -1,5 +1,6 @@
 #include "gridnbv/render/grid_image.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
@@ -37,23 +38,42 @@ Rgb color_of(const NavGrid& g, int x, int y) {
 }
 }  // namespace
 
-ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k) {
-  if (g.empty()) throw Error("grid", "empty grid: nothing to draw");
-  ImageRgb img(g.width() * k + kGridLegendWidthPx, std::max(g.height() * k, 20 + 16 * 10),
-               {255, 255, 255});
+CellWindow explored_window(const NavGrid& g, int margin) {
+  CellWindow w{g.width(), g.height(), -1, -1};
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width(); ++x)
-      fill_rect(img, x * k, (g.height() - 1 - y) * k, x * k + k - 1, (g.height() - y) * k - 1,
-                color_of(g, x, y));
+      if (g.is_explored(x, y))
+        w.x0 = std::min(w.x0, x), w.y0 = std::min(w.y0, y), w.x1 = std::max(w.x1, x),
+        w.y1 = std::max(w.y1, y);
+  if (w.empty()) return {0, 0, g.width() - 1, g.height() - 1};
+  return {std::max(0, w.x0 - margin), std::max(0, w.y0 - margin),
+          std::min(g.width() - 1, w.x1 + margin), std::min(g.height() - 1, w.y1 + margin)};
+}
+
+ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k,
+                     const CellWindow* window) {
+  if (g.empty()) throw Error("grid", "empty grid: nothing to draw");
+  const CellWindow win = window ? *window : CellWindow{0, 0, g.width() - 1, g.height() - 1};
+  if (win.empty() || win.x0 < 0 || win.y0 < 0 || win.x1 >= g.width() || win.y1 >= g.height())
+    throw Error("grid", "the window to draw lies outside the grid");
+  ImageRgb img(win.width() * k + kGridLegendWidthPx, std::max(win.height() * k, 20 + 16 * 10),
+               {255, 255, 255});
+  // Cell (x, y) of the window at pixel column (x - x0) k, row (y1 - y) k.
+  const auto cell_rect = [&](int x, int y, Rgb c) {
+    const int px = (x - win.x0) * k, py = (win.y1 - y) * k;
+    fill_rect(img, px, py, px + k - 1, py + k - 1, c);
+  };
+  for (int y = win.y0; y <= win.y1; ++y)
+    for (int x = win.x0; x <= win.x1; ++x) cell_rect(x, y, color_of(g, x, y));
   for (const auto& d : doors) {
     const Vec2 along(-d.normal.y(), d.normal.x());
     for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)
       for (double n = -0.5 * d.depth_m; n <= 0.5 * d.depth_m; n += g.cell_m() * 0.5)
         if (const auto c = g.cell_of(d.center + along * a + d.normal * n))
-          fill_rect(img, c->x() * k, (g.height() - 1 - c->y()) * k, c->x() * k + k - 1,
-                    (g.height() - c->y()) * k - 1, kLegend[8].color);
+          if (c->x() >= win.x0 && c->x() <= win.x1 && c->y() >= win.y0 && c->y() <= win.y1)
+            cell_rect(c->x(), c->y(), kLegend[8].color);
   }
-  const int lx = g.width() * k + 10;
+  const int lx = win.width() * k + 10;
   int ly = 10;
   for (const auto& l : kLegend) {
     fill_rect(img, lx, ly, lx + 11, ly + 11, {120, 120, 120});

@@ -14,9 +14,10 @@ namespace {
 struct GridPixels {
   const NavGrid& g;
   int k;
+  CellWindow win;
   void operator()(const Vec2& p, int& x, int& y) const {
-    x = static_cast<int>(std::floor((p.x() - g.origin().x()) / g.cell_m() * k));
-    y = static_cast<int>(std::floor((g.height() - (p.y() - g.origin().y()) / g.cell_m()) * k));
+    x = static_cast<int>(std::floor(((p.x() - g.origin().x()) / g.cell_m() - win.x0) * k));
+    y = static_cast<int>(std::floor((win.y1 + 1 - (p.y() - g.origin().y()) / g.cell_m()) * k));
   }
 };
 
@@ -58,10 +59,29 @@ void draw_view(ImageRgb& img, const GridPixels& px, const ViewPlan& v) {
 
 }  // namespace
 
+CellWindow plan_window(const NavGrid& g, const ViewPlan* plan, const Pose2& robot) {
+  CellWindow w = explored_window(g, static_cast<int>(std::ceil(1.0 / g.cell_m())));
+  const auto hold = [&](const Vec2& p) {
+    const int x = static_cast<int>(std::floor((p.x() - g.origin().x()) / g.cell_m()));
+    const int y = static_cast<int>(std::floor((p.y() - g.origin().y()) / g.cell_m()));
+    w.x0 = std::clamp(std::min(w.x0, x - 4), 0, g.width() - 1);
+    w.x1 = std::clamp(std::max(w.x1, x + 4), 0, g.width() - 1);
+    w.y0 = std::clamp(std::min(w.y0, y - 4), 0, g.height() - 1);
+    w.y1 = std::clamp(std::max(w.y1, y + 4), 0, g.height() - 1);
+  };
+  hold({robot.x, robot.y});
+  if (plan) {
+    for (const auto& p : plan->path.waypoints) hold(p);
+    if (plan->outcome == ViewPlan::Outcome::kView) hold(plan->position);
+  }
+  return w;
+}
+
 ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const ViewPlan* plan,
-                     const Pose2& robot, int k) {
-  ImageRgb img = render_grid(g, doors, k);
-  const GridPixels px{g, k};
+                     const Pose2& robot, int k, const CellWindow* window) {
+  const CellWindow win = window ? *window : CellWindow{0, 0, g.width() - 1, g.height() - 1};
+  ImageRgb img = render_grid(g, doors, k, &win);
+  const GridPixels px{g, k, win};
   if (plan) {
     draw_quality(img, px, plan->rating);
     draw_path(img, px, plan->path);
@@ -70,7 +90,7 @@ ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const
   px({robot.x, robot.y}, x0, y0);
   draw_disc(img, x0, y0, 2 * k + 2, {30, 60, 255});
   if (plan && plan->outcome == ViewPlan::Outcome::kView) draw_view(img, px, *plan);
-  const int lx = g.width() * k + 10;
+  const int lx = win.width() * k + 10;
   int ly = 10 + 16 * 10 + 10;
   const std::pair<const char*, Rgb> extra[] = {{"quality (bright: high)", {200, 200, 200}},
                                                {"robot", {30, 60, 255}},

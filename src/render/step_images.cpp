@@ -18,8 +18,12 @@ void StepImages::add(int scan, const NavGrid& grid, const ViewPlan* plan, const 
   char name[32];
   std::snprintf(name, sizeof(name), "steps/%03d.png", scan);
   const auto doors = find_doors(grid, doors_);
-  write_png((std::filesystem::path(dir_) / name).string(), render_plan(grid, doors, plan, robot));
-  frames_.push_back({render_plan(grid, doors, plan, robot, 1), grid.origin()});
+  // Cropped to what has been explored: the grid also holds the unknown around each view.
+  const CellWindow win = plan_window(grid, plan, robot);
+  write_png((std::filesystem::path(dir_) / name).string(),
+            render_plan(grid, doors, plan, robot, 2, &win));
+  frames_.push_back({render_plan(grid, doors, plan, robot, 1, &win),
+                     grid.origin() + Vec2(win.x0, win.y0) * grid.cell_m()});
   cell_m_ = grid.cell_m();
   if (frames_.size() > 60) {
     std::vector<Frame> kept;

@@ -4,10 +4,12 @@
 
 #include <numbers>
 
+#include "gridnbv/core/error.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/png.hpp"
 #include "gridnbv/render/grid_image.hpp"
+#include "gridnbv/render/plan_image.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/world_spec.hpp"
@@ -152,6 +154,27 @@ TEST(Doors, ClinicDoorsOfScannedRoomsAndNoFalseDoor) {
   for (const auto& t : w.doors)
     for (const auto& f : doors) near_truth += (t.center - f.center).norm() <= 0.1;
   EXPECT_GE(near_truth, 4);
+}
+
+// Step images show the explored area (and the robot), not the unknown the grid also holds around
+// each view.
+TEST(GridExport, StepImagesAreCroppedToTheExploredArea) {
+  const World lab = load_world("builtin:lab");
+  const NavGrid g = grid_of(lab, {{1.5, 4.0}});
+  const CellWindow all{0, 0, g.width() - 1, g.height() - 1};
+  const CellWindow win = plan_window(g, nullptr, {1.5, 4.0, 0.0});
+  ASSERT_FALSE(win.empty());
+  EXPECT_LE(win.width(), all.width());
+  EXPECT_LE(win.height(), all.height());
+  std::size_t inside = 0;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x)
+      if (g.is_explored(x, y)) inside += x >= win.x0 && x <= win.x1 && y >= win.y0 && y <= win.y1;
+  EXPECT_EQ(inside, g.count_explored());
+  const ImageRgb img = render_plan(g, find_doors(g), nullptr, {1.5, 4.0, 0.0}, 2, &win);
+  EXPECT_EQ(img.width, win.width() * 2 + kGridLegendWidthPx);
+  const CellWindow outside{0, 0, g.width(), 0};
+  EXPECT_THROW(render_grid(g, {}, 2, &outside), Error);
 }
 
 TEST(GridExport, PngAndRosMapThatMapServerConventionsReadBack) {

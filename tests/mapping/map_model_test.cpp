@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gridnbv/core/error.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 
@@ -121,6 +122,24 @@ TEST(MapModel, KeepsTheReturnsAndAVolumeOnlyWhenAsked) {
   const auto rev = with_volume.revision();
   with_volume.mark_unseen(std::vector<Vec2>{{30.0, 30.0}});
   EXPECT_NE(with_volume.revision(), rev);  // a plan made before is stale
+}
+
+// At the end of a mission the model moves out of the map, without a copy, as world_clouds has it.
+TEST(MapModel, TheModelIsTakenOnceAndTheGridStays) {
+  Images im;
+  MapModel m(GridSettings{}, im.sc.settings().T_base_sensor());
+  m.add(im.at({2.0, 1.2, 0.0}, 1), {2.0, 1.2, 0.0});
+  m.add(im.at({4.0, 1.5, 0.5}, 2), {4.0, 1.5, 0.5});
+  const auto copy = m.world_clouds();
+  const std::size_t explored = m.grid().count_explored();
+  const auto taken = m.take_world_clouds();
+  ASSERT_EQ(taken.size(), copy.size());
+  for (std::size_t i = 0; i < copy.size(); ++i) {
+    ASSERT_EQ(taken[i].size(), copy[i].size());
+    EXPECT_EQ(taken[i].points.back(), copy[i].points.back());
+  }
+  EXPECT_EQ(m.grid().count_explored(), explored);
+  EXPECT_THROW(m.add(im.at({2.0, 1.2, 0.0}, 3), {2.0, 1.2, 0.0}), Error);
 }
 
 }  // namespace

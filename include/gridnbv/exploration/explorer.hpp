@@ -64,6 +64,9 @@ class Explorer {
   // The whole mission (once); `on_scan` is called after every depth image.
   ExplorationResult run(const StepCallback& on_scan = {});
   const MapModel& map() const { return map_; }
+  // After run(): the model (every image's returns in the world frame, by the final poses), moved
+  // out of the map without a copy; the grid stays.
+  std::vector<PointCloud> take_model() { return map_.take_world_clouds(); }
   const NavGrid& grid() const { return map_.grid(); }
 
  private:

@@ -29,6 +29,8 @@ class PoseTracker {
   // Every image's pose in the graph (registration only).
   const std::vector<Pose2>& graph_poses() const;
   LocalizerStats stats() const;
+  // The mission is over: registration's per-image memory is freed (poses and stats stay).
+  void release_images();
 
  private:
   Robot& robot_;

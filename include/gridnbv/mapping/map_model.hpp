@@ -50,6 +50,9 @@ class MapModel {
   const PointCloud& last_points() const { return last_world_; }
   // Every image's returns in the world frame, by the current poses.
   std::vector<PointCloud> world_clouds() const;
+  // The same, moved out without a copy: the map keeps its grid but no images (add() and
+  // rebuilds are refused afterwards).
+  std::vector<PointCloud> take_world_clouds();
   int rebuilds() const { return rebuilds_; }
   // Changes with every image and mark: a plan made at one revision is stale at another.
   std::uint64_t revision() const { return revision_; }
@@ -69,6 +72,7 @@ class MapModel {
   std::vector<Vec2> unseen_;
   PointCloud last_world_;
   int rebuilds_ = 0;
+  bool taken_ = false;
   std::uint64_t revision_ = 0;
 };
 

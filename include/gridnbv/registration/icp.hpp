@@ -129,7 +129,15 @@ class ScanFeatures {
     int lines = 0, beams = 0;
     float phi0 = 0, phi_step = 0, alpha0 = 0, alpha_step = 0;
   } proj_;
-  std::vector<std::int32_t> pixel_point_;  // per pixel (260 KB for a 64,800-beam image), -1: none
+  // Per pixel its thinned point, 0xFFFF: none (130 KB for a 64,800-beam image); with more than
+  // 65,534 points pixel_point32_ instead (-1: none).
+  std::vector<std::uint16_t> pixel_point_;
+  std::vector<std::int32_t> pixel_point32_;
+  int point_at_pixel(std::size_t px) const {
+    if (!pixel_point32_.empty()) return pixel_point32_[px];
+    const std::uint16_t k = pixel_point_[px];
+    return k == 0xFFFF ? -1 : k;
+  }
   void recover_projection(const PointCloud& cloud, int lines, int beams,
                           const std::vector<std::uint32_t>& raw_of,
                           const std::vector<std::uint32_t>& cube_of);

@@ -86,6 +86,9 @@ class ScanLocalizer {
   const std::vector<Pose2>& poses() const { return graph_.nodes(); }
   const PoseGraph& graph() const { return graph_; }
   const LocalizerStats& stats() const { return stats_; }
+  // Frees every image's features (the mission is over; poses, graph and stats stay). add() is
+  // refused afterwards.
+  void release_images();
 
  private:
   struct Step;  // a new image on its way into the graph (localizer.cpp)
@@ -112,6 +115,7 @@ class ScanLocalizer {
   // Per image: no registration of it was accepted (its pose is odometry's) until a later one's was.
   std::vector<bool> unregistered_;
   LocalizerStats stats_;
+  bool released_ = false;
 };
 
 }  // namespace gridnbv

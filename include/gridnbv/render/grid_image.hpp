@@ -9,7 +9,20 @@ namespace gridnbv {
 // The legend strip to the right of the grid.
 inline constexpr int kGridLegendWidthPx = 190;
 
-// One colour per attribute, with a legend (docs/grid.md); doors in green.
-ImageRgb render_grid(const NavGrid& grid, const std::vector<GridDoor>& doors, int px_per_cell = 2);
+// A window of grid cells, corners inclusive (x to the right, y up, as the grid).
+struct CellWindow {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  int width() const { return x1 - x0 + 1; }
+  int height() const { return y1 - y0 + 1; }
+  bool empty() const { return x1 < x0 || y1 < y0; }
+};
+// The explored cells' bounding box grown by margin_cells, clamped to the grid; the whole grid
+// when nothing is explored.
+CellWindow explored_window(const NavGrid& grid, int margin_cells);
+
+// One colour per attribute, with a legend (docs/grid.md); doors in green. Only `window` is drawn
+// (default: the whole grid).
+ImageRgb render_grid(const NavGrid& grid, const std::vector<GridDoor>& doors, int px_per_cell = 2,
+                     const CellWindow* window = nullptr);
 
 }  // namespace gridnbv
