@@ -67,4 +67,10 @@ void PointCloud::validate(const std::string& name) const {
       throw Error(name, "point " + std::to_string(i) + " has a non-finite coordinate");
 }
 
+CloudVisitor visit_each(const std::vector<PointCloud>& clouds) {
+  return [&clouds](const std::function<void(const PointCloud&)>& fn) {
+    for (const auto& c : clouds) fn(c);
+  };
+}
+
 }  // namespace gridnbv

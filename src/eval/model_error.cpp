@@ -23,7 +23,7 @@ void EvalSettings::validate() const {
   if (threads < 0) bad("threads", "must be >= 0");
 }
 
-PointCloud merge_model(const std::vector<PointCloud>& clouds, double res) {
+PointCloud merge_model(const CloudVisitor& clouds, double res) {
   if (!(res > 0) || !std::isfinite(res)) throw Error("merge", "resolution must be > 0");
   // 21 bits a coordinate: +-2^20 cubes (about +-21 km at 2 cm) around the origin.
   constexpr std::int64_t kHalf = 1 << 20;
@@ -42,34 +42,42 @@ PointCloud merge_model(const std::vector<PointCloud>& clouds, double res) {
   constexpr std::size_t kSlabPoints = 2'000'000;
   std::int64_t x_lo = std::numeric_limits<std::int64_t>::max(),
                x_hi = std::numeric_limits<std::int64_t>::min();
-  for (const auto& c : clouds)
+  clouds([&](const PointCloud& c) {
     for (std::size_t i = 0; i < c.size(); ++i) {
       if (!c.is_return(i)) continue;
       if (!c.points[i].allFinite()) throw Error("merge", "a point is not finite");
       const auto x = static_cast<std::int64_t>(key_of(c.points[i]) >> 42);
       x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
     }
+  });
   PointCloud out;
   if (x_lo > x_hi) return out;
   std::vector<std::uint32_t> per_x(static_cast<std::size_t>(x_hi - x_lo + 1), 0);
-  for (const auto& c : clouds)
+  clouds([&](const PointCloud& c) {
     for (std::size_t i = 0; i < c.size(); ++i)
       if (c.is_return(i))
         ++per_x[static_cast<std::size_t>(static_cast<std::int64_t>(key_of(c.points[i]) >> 42) -
                                          x_lo)];
+  });
+  // At most one cube a point: reserved (address space only, pages are touched as filled), so the
+  // output never grows by copying.
+  std::size_t total = 0;
+  for (const auto n : per_x) total += n;
+  out.points.reserve(total);
   std::vector<std::pair<std::uint64_t, Vec3f>> keyed;
   for (std::size_t first = 0; first < per_x.size();) {
     std::size_t last = first, n = 0;  // the slab: x columns [first, last)
     while (last < per_x.size() && (n == 0 || n + per_x[last] <= kSlabPoints)) n += per_x[last++];
     keyed.clear();
     keyed.reserve(n);
-    for (const auto& c : clouds)
+    clouds([&](const PointCloud& c) {
       for (std::size_t i = 0; i < c.size(); ++i) {
         if (!c.is_return(i)) continue;
         const std::uint64_t k = key_of(c.points[i]);
         const auto col = static_cast<std::size_t>(static_cast<std::int64_t>(k >> 42) - x_lo);
         if (col >= first && col < last) keyed.emplace_back(k, c.points[i]);
       }
+    });
     // Stable: equal keys keep the input order, so the sums (and the output) are deterministic.
     std::stable_sort(keyed.begin(), keyed.end(),
                      [](const auto& l, const auto& r) { return l.first < r.first; });

@@ -31,7 +31,11 @@ Explorer::Explorer(Robot& robot, const ExplorationSettings& settings)
       s_(validated(settings)),
       planner_(make_planner(s_.explorer.planner, s_.planners)),
       pose_(robot, s_.explorer.pose_source, s_.registration),
-      map_(s_.grid, robot.T_base_sensor(), volume_for(*planner_, s_)) {}
+      map_(s_.grid, robot.T_base_sensor(), volume_for(*planner_, s_)) {
+  // The map stores every image's returns; registration keeps features for a few and takes the
+  // others back from there.
+  pose_.set_image_source([this](std::size_t i) { return map_.sensor_image(i); });
+}
 
 Explorer::~Explorer() = default;
 

@@ -37,6 +37,10 @@ const std::vector<Pose2>& PoseTracker::graph_poses() const {
   return localizer_->poses();
 }
 
+void PoseTracker::set_image_source(std::function<PointCloud(std::size_t)> source) {
+  if (localizer_) localizer_->set_image_source(std::move(source));
+}
+
 void PoseTracker::release_images() {
   if (localizer_) localizer_->release_images();
 }

@@ -305,18 +305,24 @@ void write_ply(const std::string& path, const PointCloud& c, PlyFormat format) {
   });
 }
 
-void write_ply_points(const std::string& path, const std::vector<PointCloud>& clouds) {
+void write_ply_points(const std::string& path, const CloudVisitor& clouds) {
   std::size_t n = 0;
-  for (const auto& c : clouds) {
+  clouds([&](const PointCloud& c) {
     c.validate(path);
     n += c.count_returns();
-  }
+  });
   write_file_atomic(path, [&](std::ostream& out) {
     out << "ply\nformat binary_little_endian 1.0\ncomment written by gridnbv\nelement vertex " << n
         << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
-    for (const auto& c : clouds)
+    std::size_t written = 0;
+    clouds([&](const PointCloud& c) {
       for (std::size_t i = 0; i < c.size(); ++i)
-        if (c.is_return(i)) out.write(reinterpret_cast<const char*>(c.points[i].data()), 12);
+        if (c.is_return(i) && written < n) {
+          out.write(reinterpret_cast<const char*>(c.points[i].data()), 12);
+          ++written;
+        }
+    });
+    if (written != n) throw Error(path, "the clouds changed while being written");
   });
 }
 

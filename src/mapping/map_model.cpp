@@ -19,7 +19,6 @@ Iso3 MapModel::T_world_sensor(const Pose2& pose) const {
 
 MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
                         std::optional<PoseUpdate> update) {
-  if (taken_) throw Error("map", "images added after take_world_clouds()");
   ++revision_;
   const Iso3 T = T_world_sensor(pose);
   if (volume_) {
@@ -30,25 +29,20 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
     misses.returned.assign(misses.points.size(), 0);
     sensor_misses_.push_back(std::move(misses));
   }
-  // The returns are the model; the no-returns leave their floor crossings.
-  PointCloud world, own;
-  world.points.reserve(cloud.count_returns());
-  own.points.reserve(world.points.capacity());
+  // The returns are the model (as stored, so that a rebuild inserts the very same points); the
+  // no-returns leave their floor crossings.
+  CompactCloud own(cloud);
+  PointCloud world = own.decode_points(T);
   const Eigen::Isometry3f Tf = T.cast<float>();
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.is_return(i)) {
-      world.points.push_back(Tf * cloud.points[i]);
-      own.points.push_back(cloud.points[i]);
-    }
   // The grid covers what the image could have seen, its no-returns at the sensor's range too:
   // unknown cells there are what views are rated on. Nothing beyond (no growth by stray
   // points: the grid stays the size of the places the robot looked at).
   cover_view(cloud, Tf);
   const std::vector<Vec2> crossings = floor_crossings(cloud, T, grid_.settings().floor_z_m);
-  std::vector<Vec2> base;
+  std::vector<Eigen::Vector2f> base;
   const Iso3 T_base_world = to_iso3(pose).inverse();
   for (const auto& c : crossings)
-    base.push_back((T_base_world * Vec3(c.x(), c.y(), 0.0)).head<2>());
+    base.push_back((T_base_world * Vec3(c.x(), c.y(), 0.0)).head<2>().cast<float>());
   sensor_returns_.push_back(std::move(own));
   crossings_base_.push_back(std::move(base));
   poses_.push_back(pose);
@@ -87,20 +81,16 @@ void MapModel::mark_unseen(std::span<const Vec2> cells) {
 
 std::vector<PointCloud> MapModel::world_clouds() const {
   std::vector<PointCloud> out(sensor_returns_.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i] = sensor_returns_[i];
-    out[i].transform(T_world_sensor(poses_[i]));
-  }
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = sensor_returns_[i].decode_points(T_world_sensor(poses_[i]));
   return out;
 }
 
-std::vector<PointCloud> MapModel::take_world_clouds() {
-  for (std::size_t i = 0; i < sensor_returns_.size(); ++i)
-    sensor_returns_[i].transform(T_world_sensor(poses_[i]));
-  taken_ = true;
-  sensor_misses_ = {};
-  crossings_base_ = {};
-  return std::move(sensor_returns_);
+CloudVisitor MapModel::world_model() const {
+  return [this](const std::function<void(const PointCloud&)>& fn) {
+    for (std::size_t i = 0; i < sensor_returns_.size(); ++i)
+      fn(sensor_returns_[i].decode_points(T_world_sensor(poses_[i])));
+  };
 }
 
 // After a loop closure moved earlier images: the map again from every image at its new pose, so
@@ -108,9 +98,7 @@ std::vector<PointCloud> MapModel::take_world_clouds() {
 void MapModel::rebuild() {
   grid_.clear_cells();  // the extent stays: no allocation, and no growth by the margin
   for (std::size_t i = 0; i < sensor_returns_.size(); ++i) {
-    PointCloud w = sensor_returns_[i];
-    w.transform(T_world_sensor(poses_[i]));
-    grid_.insert(w);
+    grid_.insert(sensor_returns_[i].decode_points(T_world_sensor(poses_[i])));
     std::vector<Vec2> cr;
     const Iso3 T = to_iso3(poses_[i]);
     for (const auto& b : crossings_base_[i]) cr.push_back((T * Vec3(b.x(), b.y(), 0.0)).head<2>());
@@ -121,7 +109,7 @@ void MapModel::rebuild() {
     volume_->clear();
     for (std::size_t i = 0; i < sensor_returns_.size(); ++i) {
       const Iso3 T = T_world_sensor(poses_[i]);
-      volume_->insert(sensor_returns_[i], T);
+      volume_->insert(sensor_returns_[i].decode_points(Iso3::Identity()), T);
       volume_->insert(sensor_misses_[i], T);
     }
   }

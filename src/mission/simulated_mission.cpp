@@ -56,11 +56,9 @@ void check_start(const Pose2& s, const World& w, const SimulatedRobot& robot,
 }
 
 // Sec. V-A: the merged model against the ground-truth surface, and its picture.
-void evaluate(MissionReport& r, std::vector<PointCloud>&& clouds, const World& w,
-              const EvalSettings& s, const std::string& dir) {
+void evaluate(MissionReport& r, const CloudVisitor& clouds, const World& w, const EvalSettings& s,
+              const std::string& dir) {
   const PointCloud merged = merge_model(clouds, s.merge_resolution_m);
-  clouds.clear();
-  clouds.shrink_to_fit();
   if (merged.empty()) return;
   const SurfaceDistance surface(w.mesh);
   ModelErrorResult me = evaluate_model(merged, w, surface, s, "model");
@@ -101,17 +99,18 @@ MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config
 }
 
 // The map, the trajectory, the events, the model and its error, the summary.
-void write_outputs(MissionReport& r, Explorer& ex, const CoverageReference& cov, const World& w,
-                   const Config& c, const std::string& dir) {
+void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
+                   const World& w, const Config& c, const std::string& dir) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
-  std::vector<PointCloud> model = ex.take_model();  // world frame, by the final poses
+  // World frame, by the final poses; one image at a time.
+  const CloudVisitor model = ex.map().world_model();
   write_ply_points(file("model.ply"), model);
   write_ros_map(ex.grid(), file("map.yaml"));
   ex.grid().save(file("grid.gnbv"));  // for gridnbv plan
   write_png(file("coverage.png"), render_coverage(cov, ex.grid()));
   write_trajectory_csv(file("trajectory.csv"), r.exploration);
   write_events_jsonl(file("events.jsonl"), r.exploration);
-  evaluate(r, std::move(model), w, c.evaluation, dir);
+  evaluate(r, model, w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
   r.map_regions = segment_final_grid(ex.grid(), w, c, dir);
   const nlohmann::json s = summary_json(r);

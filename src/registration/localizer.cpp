@@ -18,6 +18,8 @@ void LocalizerSettings::validate() const {
   if (!(min_reference_overlap >= 0 && min_reference_overlap <= 1))
     bad("min_reference_overlap", "must lie in [0, 1]");
   if (!(footprint_cell_m > 0.05)) bad("footprint_cell_m", "must be > 0.05");
+  if (cached_images < max_references + 1 || cached_images > 100000)
+    bad("cached_images", "must lie in [max_references + 1, 100000]");
   if (!(odom_sigma_share > 0) || !(odom_yaw_sigma_deg_per_m > 0) || !(odom_yaw_sigma_share > 0))
     bad("odom_sigma_share", "odometry sigmas must be > 0");
   if (!(min_sigma_m > 0) || !(min_sigma_deg > 0)) bad("min_sigma_m", "must be > 0");
@@ -30,14 +32,23 @@ ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sens
   s_.validate();
 }
 
-std::vector<std::uint64_t> ScanLocalizer::footprint(const ScanFeatures& f,
+std::vector<Eigen::Vector2f> ScanLocalizer::footprint_points(const ScanFeatures& f) const {
+  const Eigen::Isometry3f T = T_base_sensor_.cast<float>();
+  std::vector<Eigen::Vector2f> out;
+  out.reserve(f.sample().size());
+  for (const auto& p : f.sample()) out.push_back((T * p).head<2>());
+  return out;
+}
+
+std::vector<std::uint64_t> ScanLocalizer::footprint(const std::vector<Eigen::Vector2f>& base_xy,
                                                     const Pose2& base) const {
-  const Eigen::Isometry3f T = (to_iso3(base) * T_base_sensor_).cast<float>();
+  const Eigen::Rotation2Df R(static_cast<float>(base.yaw));
+  const Eigen::Vector2f t(static_cast<float>(base.x), static_cast<float>(base.y));
   const float inv = static_cast<float>(1.0 / s_.footprint_cell_m);
   std::vector<std::uint64_t> cells;
-  cells.reserve(f.sample().size());
-  for (const auto& p : f.sample()) {
-    const Vec3f q = T * p;
+  cells.reserve(base_xy.size());
+  for (const auto& b : base_xy) {
+    const Eigen::Vector2f q = R * b + t;
     const auto x = static_cast<std::int64_t>(std::floor(q.x() * inv)) + (1 << 30);
     const auto y = static_cast<std::int64_t>(std::floor(q.y() * inv)) + (1 << 30);
     cells.push_back((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y));
@@ -156,6 +167,7 @@ struct ScanLocalizer::Step {
   int k_prev = 0, k = 0;
   Pose2 inc, predicted;
   std::vector<std::uint64_t> fp;               // the new image's footprint at the prediction
+  std::vector<Eigen::Vector2f> fp_xy;          // its points, base frame
   std::vector<std::pair<double, int>> ranked;  // references: (overlap, image), best first
   double sig_m = 0, sig_rad = 0;               // the prediction's uncertainty
   double gate_m = 0, gate_rad = 0;
@@ -168,7 +180,41 @@ void ScanLocalizer::release_images() {
   features_.shrink_to_fit();
   footprints_.clear();
   footprints_.shrink_to_fit();
+  cached_ = 0;
   released_ = true;
+}
+
+void ScanLocalizer::keep_features(ScanFeatures&& f) {
+  features_.push_back(std::make_unique<ScanFeatures>(std::move(f)));
+  last_used_.push_back(++use_clock_);
+  ++cached_;
+  evict_beyond_cache(features_.size() - 1);
+}
+
+// The least recently used features go while more than cached_images are held (never `keep`).
+void ScanLocalizer::evict_beyond_cache(std::size_t keep) {
+  if (!source_) return;
+  while (cached_ > static_cast<std::size_t>(s_.cached_images)) {
+    std::size_t oldest = features_.size();
+    for (std::size_t i = 0; i < features_.size(); ++i)
+      if (features_[i] && i != keep &&
+          (oldest == features_.size() || last_used_[i] < last_used_[oldest]))
+        oldest = i;
+    if (oldest == features_.size()) return;
+    features_[oldest].reset();
+    --cached_;
+  }
+}
+
+const ScanFeatures& ScanLocalizer::reference(std::size_t j) {
+  last_used_[j] = ++use_clock_;
+  if (!features_[j]) {
+    // A reference only: no sample or silhouettes needed.
+    features_[j] = std::make_unique<ScanFeatures>(source_(j), s_.icp, ScanFeatures::Role::kTarget);
+    ++cached_, ++stats_.feature_rebuilds;
+    evict_beyond_cache(j);
+  }
+  return *features_[j];
 }
 
 LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
@@ -193,24 +239,25 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       if (st.cands.empty()) try_references(st, sign * k * step), retried = true;
   vote_and_add_edges(st, retried);
   optimize(st, t0);
-  footprints_.push_back({st.fp, st.predicted});
+  footprints_.push_back({st.fp, st.predicted, std::move(st.fp_xy)});
   drift_m_.push_back(st.fixed ? 0.0 : st.sig_m);
   st.out.drift_m = drift_m_.back();
   unregistered_.push_back(st.out.registrations == 0);
   drift_rad_.push_back(
       st.fixed ? 0.0 : (st.out.registrations > 0 ? deg2rad(s_.min_sigma_deg) : st.sig_rad));
-  features_.push_back(std::move(st.f));
+  keep_features(std::move(st.f));
   odometry_.push_back(odom);
   return st.out;
 }
 
 LocalizeResult ScanLocalizer::add_first(ScanFeatures&& f, const Pose2& odom) {
   graph_.add_node(odom);
-  footprints_.push_back({footprint(f, odom), odom});
+  auto xy = footprint_points(f);
+  footprints_.push_back({footprint(xy, odom), odom, std::move(xy)});
   drift_m_.push_back(0.0);
   drift_rad_.push_back(0.0);
   unregistered_.push_back(false);  // the map frame
-  features_.push_back(std::move(f));
+  keep_features(std::move(f));
   odometry_.push_back(odom);
   LocalizeResult out;
   out.pose = odom;
@@ -244,7 +291,8 @@ void ScanLocalizer::add_odometry_node(Step& st, const Pose2& odom) {
 
 // References: the earlier images sharing most of the new one's footprint (overlap on the grid).
 void ScanLocalizer::rank_references(Step& st) {
-  st.fp = footprint(st.f, st.predicted);
+  st.fp_xy = footprint_points(st.f);
+  st.fp = footprint(st.fp_xy, st.predicted);
   const double reach = 2.0 * s_.max_image_reach_m;
   for (int j = 0; j < st.k; ++j) {
     const Pose2 pj = graph_.node(j);
@@ -253,7 +301,7 @@ void ScanLocalizer::rank_references(Step& st) {
     auto& c = footprints_[static_cast<std::size_t>(j)];
     if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m ||
         std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
-      c = {footprint(features_[static_cast<std::size_t>(j)], pj), pj};
+      c.cells = footprint(c.base_xy, pj), c.at = pj;
     std::vector<std::uint64_t> both;
     std::set_intersection(st.fp.begin(), st.fp.end(), c.cells.begin(), c.cells.end(),
                           std::back_inserter(both));
@@ -304,7 +352,7 @@ void ScanLocalizer::try_references(Step& st, double yaw_offset) {
     const Iso3 T_w_r = to_iso3(graph_.node(j)) * T_base_sensor_;
     const Iso3 T_guess = T_w_r.inverse() * T_w_s_pred;
     const IcpResult r =
-        register_scans(st.f, features_[static_cast<std::size_t>(j)], T_guess, s_.icp);
+        register_scans(st.f, reference(static_cast<std::size_t>(j)), T_guess, s_.icp);
     st.out.detail +=
         registration_line(st.out.detail.empty(), j, st.ranked[n].first, yaw_offset, r, T_guess);
     if (!r.accepted) {

@@ -124,22 +124,33 @@ TEST(MapModel, KeepsTheReturnsAndAVolumeOnlyWhenAsked) {
   EXPECT_NE(with_volume.revision(), rev);  // a plan made before is stale
 }
 
-// At the end of a mission the model moves out of the map, without a copy, as world_clouds has it.
-TEST(MapModel, TheModelIsTakenOnceAndTheGridStays) {
+// The model is visited one image at a time, as world_clouds has it, and registration gets each
+// image's returns back with their pixels, within the storage's quantisation.
+TEST(MapModel, TheModelIsVisitedImageByImageAndImagesComeBack) {
   Images im;
   MapModel m(GridSettings{}, im.sc.settings().T_base_sensor());
-  m.add(im.at({2.0, 1.2, 0.0}, 1), {2.0, 1.2, 0.0});
+  const PointCloud first = im.at({2.0, 1.2, 0.0}, 1);
+  m.add(first, {2.0, 1.2, 0.0});
   m.add(im.at({4.0, 1.5, 0.5}, 2), {4.0, 1.5, 0.5});
   const auto copy = m.world_clouds();
-  const std::size_t explored = m.grid().count_explored();
-  const auto taken = m.take_world_clouds();
-  ASSERT_EQ(taken.size(), copy.size());
-  for (std::size_t i = 0; i < copy.size(); ++i) {
-    ASSERT_EQ(taken[i].size(), copy[i].size());
-    EXPECT_EQ(taken[i].points.back(), copy[i].points.back());
+  std::size_t k = 0;
+  m.world_model()([&](const PointCloud& c) {
+    ASSERT_LT(k, copy.size());
+    ASSERT_EQ(c.size(), copy[k].size());
+    EXPECT_EQ(c.points.back(), copy[k].points.back());
+    ++k;
+  });
+  EXPECT_EQ(k, copy.size());
+  const PointCloud back = m.sensor_image(0);
+  ASSERT_EQ(back.size(), first.count_returns());
+  ASSERT_TRUE(back.has_line() && back.has_beam() && back.has_range());
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    if (!first.is_return(i)) continue;
+    EXPECT_EQ(back.line[j], first.line[i]);
+    EXPECT_LT((back.points[j] - first.points[i]).norm(), 0.001f);
+    ++j;
   }
-  EXPECT_EQ(m.grid().count_explored(), explored);
-  EXPECT_THROW(m.add(im.at({2.0, 1.2, 0.0}, 3), {2.0, 1.2, 0.0}), Error);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "../../bench/icp_pair.hpp"
+#include "gridnbv/core/compact_cloud.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/registration/localizer.hpp"
@@ -276,6 +277,42 @@ TEST(Localizer, RingOfSimulatedImagesIsClosed) {
     EXPECT_LT(std::hypot(loc.poses()[k].x - truth.x, loc.poses()[k].y - truth.y), 0.01) << k;
   }
   EXPECT_GT(worst_odo, deg2rad(8));
+}
+
+// With an image source, a few images keep their features and the others are rebuilt when they
+// serve as references again: the poses are those of a localizer that keeps them all, within the
+// stored returns' quantisation.
+TEST(Localizer, FeaturesDroppedFromTheCacheComeBackFromTheImageSource) {
+  const World w = load_world("builtin:lab");
+  const RayCaster rc(w.mesh);
+  const RosiScanner sc;
+  LocalizerSettings small;
+  small.cached_images = 4;
+  ScanLocalizer all(LocalizerSettings{}, sc.settings().T_base_sensor());
+  ScanLocalizer few(small, sc.settings().T_base_sensor());
+  std::vector<CompactCloud> stored;
+  few.set_image_source([&](std::size_t i) { return stored.at(i).decode(); });
+  // Along the corridor and back: the way back registers against images long out of the cache.
+  std::vector<Pose2> way;
+  for (int k = 0; k < 8; ++k) way.push_back({2.0 + 1.0 * k, 1.2, 0.0});
+  for (int k = 7; k >= 0; --k) way.push_back({2.3 + 1.0 * k, 1.3, 3.1});
+  for (std::size_t k = 0; k < way.size(); ++k) {
+    const PointCloud img = sc.scan(rc, sc.sensor_pose(way[k]), 40 + k).cloud;
+    all.add(img, way[k]);
+    few.add(img, way[k]);
+    stored.emplace_back(img);
+  }
+  EXPECT_GT(few.stats().feature_rebuilds, 0);
+  EXPECT_EQ(all.stats().feature_rebuilds, 0);
+  EXPECT_EQ(few.stats().accepted, all.stats().accepted);
+  for (std::size_t k = 0; k < way.size(); ++k) {
+    EXPECT_LT(std::hypot(few.poses()[k].x - all.poses()[k].x, few.poses()[k].y - all.poses()[k].y),
+              0.005)
+        << k;
+    EXPECT_LT(std::abs(wrap_angle(few.poses()[k].yaw - all.poses()[k].yaw)), deg2rad(0.1)) << k;
+  }
+  few.release_images();
+  EXPECT_THROW(few.add(sc.scan(rc, sc.sensor_pose(way[0]), 1).cloud, way[0]), Error);
 }
 
 TEST(Localizer, AHeadingBeyondTheBasinIsFoundFromTurnedGuesses) {

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,10 @@ struct PointCloud {
   // finite.
   void validate(const std::string& name) const;
 };
+
+// A sequence of clouds visited one at a time (a model too large to hold as one set of floats):
+// calls its argument with each cloud in turn, as often as it is called.
+using CloudVisitor = std::function<void(const std::function<void(const PointCloud&)>&)>;
+CloudVisitor visit_each(const std::vector<PointCloud>& clouds);
 
 }  // namespace gridnbv

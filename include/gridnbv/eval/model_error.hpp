@@ -14,7 +14,10 @@ namespace gridnbv {
 // paper by marching intersections). Here by volumetric resampling: the returns are binned into
 // cubes of merge_resolution_m and each occupied cube gives the centroid of its points. Points are
 // ordered by cube, so the result does not depend on the order of the images (up to rounding).
-PointCloud merge_model(const std::vector<PointCloud>& clouds, double resolution_m);
+PointCloud merge_model(const CloudVisitor& clouds, double resolution_m);
+inline PointCloud merge_model(const std::vector<PointCloud>& clouds, double resolution_m) {
+  return merge_model(visit_each(clouds), resolution_m);
+}
 
 struct ErrorStats {
   std::size_t points = 0;

@@ -61,12 +61,13 @@ class Explorer {
   // Throws Error for impossible settings, or ground-truth poses on a robot without them.
   Explorer(Robot& robot, const ExplorationSettings& settings);
   ~Explorer();
+  // Registration reads images back from this explorer's map: it stays where it was built.
+  Explorer(const Explorer&) = delete;
+  Explorer& operator=(const Explorer&) = delete;
   // The whole mission (once); `on_scan` is called after every depth image.
   ExplorationResult run(const StepCallback& on_scan = {});
   const MapModel& map() const { return map_; }
-  // After run(): the model (every image's returns in the world frame, by the final poses), moved
-  // out of the map without a copy; the grid stays.
-  std::vector<PointCloud> take_model() { return map_.take_world_clouds(); }
+
   const NavGrid& grid() const { return map_.grid(); }
 
  private:

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -31,6 +32,8 @@ class PoseTracker {
   LocalizerStats stats() const;
   // The mission is over: registration's per-image memory is freed (poses and stats stay).
   void release_images();
+  // Where registration gets an earlier image back (ScanLocalizer::set_image_source).
+  void set_image_source(std::function<PointCloud(std::size_t)> source);
 
  private:
   Robot& robot_;

@@ -29,7 +29,10 @@ void write_pcd(const std::string& path, const PointCloud& cloud,
                PcdFormat format = PcdFormat::kBinaryCompressed);
 
 // The points (x y z only) of many clouds as one binary PLY, without merging them in memory.
-void write_ply_points(const std::string& path, const std::vector<PointCloud>& clouds);
+void write_ply_points(const std::string& path, const CloudVisitor& clouds);
+inline void write_ply_points(const std::string& path, const std::vector<PointCloud>& clouds) {
+  write_ply_points(path, visit_each(clouds));
+}
 
 // How write_cloud encodes: ascii, binary or binary_compressed (PCD only); none: binary for PLY,
 // binary_compressed for PCD.

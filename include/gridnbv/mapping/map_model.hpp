@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "gridnbv/core/compact_cloud.hpp"
 #include "gridnbv/grid/nav_grid.hpp"
 #include "gridnbv/mapping/volumetric_map.hpp"
 
@@ -50,9 +51,11 @@ class MapModel {
   const PointCloud& last_points() const { return last_world_; }
   // Every image's returns in the world frame, by the current poses.
   std::vector<PointCloud> world_clouds() const;
-  // The same, moved out without a copy: the map keeps its grid but no images (add() and
-  // rebuilds are refused afterwards).
-  std::vector<PointCloud> take_world_clouds();
+  // The same, one image at a time (no copy of the whole model), valid while the map lives.
+  CloudVisitor world_model() const;
+  // Image i's returns in its sensor frame, with line, beam and range where it had them (for
+  // registration references, ScanLocalizer::set_image_source).
+  PointCloud sensor_image(std::size_t i) const { return sensor_returns_.at(i).decode(); }
   int rebuilds() const { return rebuilds_; }
   // Changes with every image and mark: a plan made at one revision is stale at another.
   std::uint64_t revision() const { return revision_; }
@@ -66,13 +69,12 @@ class MapModel {
   std::optional<VolumetricMap> volume_;
   std::vector<Pose2> poses_;  // per image, the current estimate
   void cover_view(const PointCloud& cloud, const Eigen::Isometry3f& T_world_sensor);
-  std::vector<PointCloud> sensor_returns_;         // per image: its returns, sensor frame
-  std::vector<PointCloud> sensor_misses_;          // per image: its no-returns (for the volume)
-  std::vector<std::vector<Vec2>> crossings_base_;  // per image: floor crossings, base frame
+  std::vector<CompactCloud> sensor_returns_;  // per image: its returns, sensor frame
+  std::vector<PointCloud> sensor_misses_;     // per image: its no-returns (for the volume)
+  std::vector<std::vector<Eigen::Vector2f>> crossings_base_;  // per image: floor crossings
   std::vector<Vec2> unseen_;
   PointCloud last_world_;
   int rebuilds_ = 0;
-  bool taken_ = false;
   std::uint64_t revision_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,7 +19,10 @@ struct LocalizerSettings {
   int max_references = 3;              // registrations per new image
   double min_reference_overlap = 0.2;  // share of the new image's footprint a reference must share
   double footprint_cell_m = 0.5;       // the grid an image's footprint (overlap) is counted on
-  double max_image_reach_m = 8.0;      // images further apart than twice this share nothing
+  // With an image source (ScanLocalizer::set_image_source), at most this many images keep their
+  // registration features; the least recently used are rebuilt from the source when needed.
+  int cached_images = 64;
+  double max_image_reach_m = 8.0;  // images further apart than twice this share nothing
   double odom_sigma_share = 0.05;  // the robot's odometry model (edges, gate; a Config's follows
                                    // the simulated robot's, follow_odometry): per metre driven ...
   double odom_yaw_sigma_deg_per_m = 2.0;
@@ -50,6 +54,7 @@ struct LocalizerStats {
   int images = 0, accepted = 0, failed = 0, no_reference = 0, optimizations = 0, loop_edges = 0;
   double rms_sum_m = 0.0;  // over accepted registrations
   double icp_s = 0.0, graph_s = 0.0;
+  int feature_rebuilds = 0;  // reference features rebuilt from the image source
 };
 
 // The agreement vote among a new image's accepted registrations (ScanLocalizer::add). Each
@@ -89,10 +94,23 @@ class ScanLocalizer {
   // Frees every image's features (the mission is over; poses, graph and stats stay). add() is
   // refused afterwards.
   void release_images();
+  // Where images whose features were dropped come back from: image i's returns in its sensor
+  // frame, with line, beam and range where it has them (MapModel::sensor_image). With a source
+  // only cached_images images keep their features; without, every image does.
+  void set_image_source(std::function<PointCloud(std::size_t)> source) {
+    source_ = std::move(source);
+  }
 
  private:
   struct Step;  // a new image on its way into the graph (localizer.cpp)
-  std::vector<std::uint64_t> footprint(const ScanFeatures& f, const Pose2& base) const;
+  // An image's sample as footprint points, xy in the base frame.
+  std::vector<Eigen::Vector2f> footprint_points(const ScanFeatures& f) const;
+  std::vector<std::uint64_t> footprint(const std::vector<Eigen::Vector2f>& base_xy,
+                                       const Pose2& base) const;
+  // Image j's features as a reference: cached, or rebuilt from the source.
+  const ScanFeatures& reference(std::size_t j);
+  void keep_features(ScanFeatures&& f);
+  void evict_beyond_cache(std::size_t keep);
   LocalizeResult add_first(ScanFeatures&& f, const Pose2& odometry);
   void add_odometry_node(Step& st, const Pose2& odometry);
   void rank_references(Step& st);
@@ -103,11 +121,16 @@ class ScanLocalizer {
   LocalizerSettings s_;
   Iso3 T_base_sensor_;
   PoseGraph graph_;
-  std::vector<ScanFeatures> features_;
+  std::vector<std::unique_ptr<ScanFeatures>> features_;  // per image; null: dropped
+  std::vector<std::uint64_t> last_used_;                 // per image: when it last served
+  std::uint64_t use_clock_ = 0;
+  std::size_t cached_ = 0;
+  std::function<PointCloud(std::size_t)> source_;
   std::vector<Pose2> odometry_;
   struct Footprint {
     std::vector<std::uint64_t> cells;
     Pose2 at;
+    std::vector<Eigen::Vector2f> base_xy;
   };
   std::vector<Footprint> footprints_;
   // Per image: odometry sigma accumulated since a registration last fixed the whole pose.

@@ -1,0 +1,37 @@
+#pragma once
+// A depth image's returns stored for later (map rebuilds, registration references, the model):
+// coordinates as 16-bit integers on a per-image step (0.25 mm for a RoSi's 8 m), with the line
+// and beam of each return where the image has them. 10 bytes a return instead of 12 (or 21 with
+// line, beam and range as floats).
+#include <cstdint>
+#include <vector>
+
+#include "gridnbv/core/point_cloud.hpp"
+
+namespace gridnbv {
+
+class CompactCloud {
+ public:
+  CompactCloud() = default;
+  // The returns of `cloud` (its no-returns are left out); line and beam kept if it has both.
+  explicit CompactCloud(const PointCloud& cloud);
+
+  std::size_t size() const { return xyz_.size() / 3; }
+  bool empty() const { return xyz_.empty(); }
+  bool has_structure() const { return !line_.empty(); }
+  // The largest coordinate error of the stored points: half a step.
+  float max_error_m() const { return 0.5f * step_m_; }
+  std::size_t bytes() const;
+
+  // The stored points (and line, beam and range where kept), every one a return.
+  PointCloud decode() const;
+  // The points only, mapped by T.
+  PointCloud decode_points(const Iso3& T) const;
+
+ private:
+  float step_m_ = 0.0f;
+  std::vector<std::int16_t> xyz_;
+  std::vector<std::uint16_t> line_, beam_;
+};
+
+}  // namespace gridnbv

@@ -1,0 +1,58 @@
+#include "gridnbv/core/compact_cloud.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gridnbv/core/error.hpp"
+
+namespace gridnbv {
+
+CompactCloud::CompactCloud(const PointCloud& cloud) {
+  float extent = 0.0f;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.is_return(i)) {
+      if (!cloud.points[i].allFinite()) throw Error("cloud", "a point is not finite");
+      extent = std::max(extent, cloud.points[i].cwiseAbs().maxCoeff());
+      ++n;
+    }
+  // The step: the farthest coordinate at 32767 steps (a power of two: exact to scale back).
+  step_m_ = extent > 0 ? std::exp2(std::ceil(std::log2(extent / 32767.0f))) : 1.0f;
+  const float inv = 1.0f / step_m_;
+  const bool structured = cloud.has_line() && cloud.has_beam();
+  xyz_.reserve(3 * n);
+  if (structured) line_.reserve(n), beam_.reserve(n);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.is_return(i)) continue;
+    for (int a = 0; a < 3; ++a)
+      xyz_.push_back(static_cast<std::int16_t>(std::lround(cloud.points[i][a] * inv)));
+    if (structured) line_.push_back(cloud.line[i]), beam_.push_back(cloud.beam[i]);
+  }
+}
+
+std::size_t CompactCloud::bytes() const {
+  return xyz_.capacity() * sizeof(std::int16_t) +
+         (line_.capacity() + beam_.capacity()) * sizeof(std::uint16_t);
+}
+
+PointCloud CompactCloud::decode() const {
+  PointCloud out = decode_points(Iso3::Identity());
+  if (has_structure()) {
+    out.line = line_;
+    out.beam = beam_;
+    out.range_m.resize(out.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out.range_m[i] = out.points[i].norm();
+  }
+  return out;
+}
+
+PointCloud CompactCloud::decode_points(const Iso3& T) const {
+  PointCloud out;
+  out.points.resize(size());
+  const Eigen::Isometry3f Tf = T.cast<float>();
+  for (std::size_t i = 0; i < out.points.size(); ++i)
+    out.points[i] = Tf * (Vec3f(xyz_[3 * i], xyz_[3 * i + 1], xyz_[3 * i + 2]) * step_m_);
+  return out;
+}
+
+}  // namespace gridnbv
