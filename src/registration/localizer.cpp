@@ -32,23 +32,18 @@ ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sens
   s_.validate();
 }
 
-std::vector<Eigen::Vector2f> ScanLocalizer::footprint_points(const ScanFeatures& f) const {
-  const Eigen::Isometry3f T = T_base_sensor_.cast<float>();
-  std::vector<Eigen::Vector2f> out;
-  out.reserve(f.sample().size());
-  for (const auto& p : f.sample()) out.push_back((T * p).head<2>());
-  return out;
+std::vector<Vec3f> ScanLocalizer::footprint_points(const ScanFeatures& f) const {
+  return f.sample();
 }
 
-std::vector<std::uint64_t> ScanLocalizer::footprint(const std::vector<Eigen::Vector2f>& base_xy,
+std::vector<std::uint64_t> ScanLocalizer::footprint(const std::vector<Vec3f>& sample,
                                                     const Pose2& base) const {
-  const Eigen::Rotation2Df R(static_cast<float>(base.yaw));
-  const Eigen::Vector2f t(static_cast<float>(base.x), static_cast<float>(base.y));
+  const Eigen::Isometry3f T = (to_iso3(base) * T_base_sensor_).cast<float>();
   const float inv = static_cast<float>(1.0 / s_.footprint_cell_m);
   std::vector<std::uint64_t> cells;
-  cells.reserve(base_xy.size());
-  for (const auto& b : base_xy) {
-    const Eigen::Vector2f q = R * b + t;
+  cells.reserve(sample.size());
+  for (const auto& p : sample) {
+    const Vec3f q = T * p;
     const auto x = static_cast<std::int64_t>(std::floor(q.x() * inv)) + (1 << 30);
     const auto y = static_cast<std::int64_t>(std::floor(q.y() * inv)) + (1 << 30);
     cells.push_back((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y));
@@ -167,7 +162,7 @@ struct ScanLocalizer::Step {
   int k_prev = 0, k = 0;
   Pose2 inc, predicted;
   std::vector<std::uint64_t> fp;               // the new image's footprint at the prediction
-  std::vector<Eigen::Vector2f> fp_xy;          // its points, base frame
+  std::vector<Vec3f> fp_points;                // its points (the sample)
   std::vector<std::pair<double, int>> ranked;  // references: (overlap, image), best first
   double sig_m = 0, sig_rad = 0;               // the prediction's uncertainty
   double gate_m = 0, gate_rad = 0;
@@ -239,7 +234,7 @@ LocalizeResult ScanLocalizer::add(const PointCloud& cloud, const Pose2& odom) {
       if (st.cands.empty()) try_references(st, sign * k * step), retried = true;
   vote_and_add_edges(st, retried);
   optimize(st, t0);
-  footprints_.push_back({st.fp, st.predicted, std::move(st.fp_xy)});
+  footprints_.push_back({st.fp, st.predicted, std::move(st.fp_points)});
   drift_m_.push_back(st.fixed ? 0.0 : st.sig_m);
   st.out.drift_m = drift_m_.back();
   unregistered_.push_back(st.out.registrations == 0);
@@ -291,8 +286,8 @@ void ScanLocalizer::add_odometry_node(Step& st, const Pose2& odom) {
 
 // References: the earlier images sharing most of the new one's footprint (overlap on the grid).
 void ScanLocalizer::rank_references(Step& st) {
-  st.fp_xy = footprint_points(st.f);
-  st.fp = footprint(st.fp_xy, st.predicted);
+  st.fp_points = footprint_points(st.f);
+  st.fp = footprint(st.fp_points, st.predicted);
   const double reach = 2.0 * s_.max_image_reach_m;
   for (int j = 0; j < st.k; ++j) {
     const Pose2 pj = graph_.node(j);
@@ -301,7 +296,7 @@ void ScanLocalizer::rank_references(Step& st) {
     auto& c = footprints_[static_cast<std::size_t>(j)];
     if (std::hypot(pj.x - c.at.x, pj.y - c.at.y) > 0.5 * s_.footprint_cell_m ||
         std::abs(wrap_angle(pj.yaw - c.at.yaw)) > 0.02)
-      c.cells = footprint(c.base_xy, pj), c.at = pj;
+      c.cells = footprint(c.points, pj), c.at = pj;
     std::vector<std::uint64_t> both;
     std::set_intersection(st.fp.begin(), st.fp.end(), c.cells.begin(), c.cells.end(),
                           std::back_inserter(both));
