@@ -291,8 +291,8 @@ void fields(LocalizerSettings& s, V& v) {
     "share of the new image's footprint an earlier image must share");
   v("footprint_cell_m", s.footprint_cell_m, "cell size the footprints' overlap is counted on");
   v("cached_images", s.cached_images,
-    "images that keep their registration features in memory in a mission; the least recently "
-    "used others are rebuilt from the map's stored returns when needed as references");
+    "0: every image keeps its registration features; n: only the n least recently used do in a "
+    "mission, the others are rebuilt from the map's stored returns when needed as references");
   v("max_image_reach_m", s.max_image_reach_m,
     "images further apart than twice this are not compared");
   v("yaw_retry_deg", s.yaw_retry_deg,

@@ -20,6 +20,10 @@ CompactCloud::CompactCloud(const PointCloud& cloud) {
   step_m_ = extent > 0 ? std::exp2(std::ceil(std::log2(extent / 32767.0f))) : 1.0f;
   const float inv = 1.0f / step_m_;
   const bool structured = cloud.has_line() && cloud.has_beam();
+  if (structured)
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      lines_ = std::max<int>(lines_, cloud.line[i] + 1),
+      beams_ = std::max<int>(beams_, cloud.beam[i] + 1);
   xyz_.reserve(3 * n);
   if (structured) line_.reserve(n), beam_.reserve(n);
   for (std::size_t i = 0; i < cloud.size(); ++i) {

@@ -37,7 +37,7 @@ const std::vector<Pose2>& PoseTracker::graph_poses() const {
   return localizer_->poses();
 }
 
-void PoseTracker::set_image_source(std::function<PointCloud(std::size_t)> source) {
+void PoseTracker::set_image_source(std::function<DepthImage(std::size_t)> source) {
   if (localizer_) localizer_->set_image_source(std::move(source));
 }
 

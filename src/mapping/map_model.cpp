@@ -86,6 +86,15 @@ std::vector<PointCloud> MapModel::world_clouds() const {
   return out;
 }
 
+DepthImage MapModel::sensor_image(std::size_t i) const {
+  const CompactCloud& c = sensor_returns_.at(i);
+  DepthImage img;
+  img.lines = c.image_lines();
+  img.beams = c.image_beams();
+  img.cloud = c.decode();
+  return img;
+}
+
 CloudVisitor MapModel::world_model() const {
   return [this](const std::function<void(const PointCloud&)>& fn) {
     for (std::size_t i = 0; i < sensor_returns_.size(); ++i)

@@ -267,7 +267,9 @@ std::vector<std::size_t> find_silhouettes(const PointCloud& c, double jump_m) {
   return out;
 }
 
-ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role role) : role_(role) {
+ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role role,
+                           int image_lines, int image_beams)
+    : role_(role) {
   thread_local std::vector<Vec3f> returns;         // scratch, reused (see thin_to_resolution)
   thread_local std::vector<std::uint32_t> raw_of;  // index into cloud
   returns.clear();
@@ -299,7 +301,7 @@ ScanFeatures::ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role r
       silhouettes_.push_back(sil[i]);
   }
   if (role == Role::kSource) return;
-  int lines = 0, beams = 0;  // the image's size (structured clouds)
+  int lines = image_lines, beams = image_beams;  // the image's size (structured clouds)
   if (structured_) {
     for (std::size_t i = 0; i < cloud.size(); ++i)
       lines = std::max<int>(lines, cloud.line[i] + 1),

@@ -18,8 +18,8 @@ void LocalizerSettings::validate() const {
   if (!(min_reference_overlap >= 0 && min_reference_overlap <= 1))
     bad("min_reference_overlap", "must lie in [0, 1]");
   if (!(footprint_cell_m > 0.05)) bad("footprint_cell_m", "must be > 0.05");
-  if (cached_images < max_references + 1 || cached_images > 100000)
-    bad("cached_images", "must lie in [max_references + 1, 100000]");
+  if (cached_images != 0 && (cached_images < max_references + 1 || cached_images > 100000))
+    bad("cached_images", "must be 0 (all) or lie in [max_references + 1, 100000]");
   if (!(odom_sigma_share > 0) || !(odom_yaw_sigma_deg_per_m > 0) || !(odom_yaw_sigma_share > 0))
     bad("odom_sigma_share", "odometry sigmas must be > 0");
   if (!(min_sigma_m > 0) || !(min_sigma_deg > 0)) bad("min_sigma_m", "must be > 0");
@@ -188,7 +188,7 @@ void ScanLocalizer::keep_features(ScanFeatures&& f) {
 
 // The least recently used features go while more than cached_images are held (never `keep`).
 void ScanLocalizer::evict_beyond_cache(std::size_t keep) {
-  if (!source_) return;
+  if (!source_ || s_.cached_images == 0) return;
   while (cached_ > static_cast<std::size_t>(s_.cached_images)) {
     std::size_t oldest = features_.size();
     for (std::size_t i = 0; i < features_.size(); ++i)
@@ -205,7 +205,9 @@ const ScanFeatures& ScanLocalizer::reference(std::size_t j) {
   last_used_[j] = ++use_clock_;
   if (!features_[j]) {
     // A reference only: no sample or silhouettes needed.
-    features_[j] = std::make_unique<ScanFeatures>(source_(j), s_.icp, ScanFeatures::Role::kTarget);
+    const DepthImage img = source_(j);
+    features_[j] = std::make_unique<ScanFeatures>(img.cloud, s_.icp, ScanFeatures::Role::kTarget,
+                                                  img.lines, img.beams);
     ++cached_, ++stats_.feature_rebuilds;
     evict_beyond_cache(j);
   }

@@ -141,7 +141,14 @@ TEST(MapModel, TheModelIsVisitedImageByImageAndImagesComeBack) {
     ++k;
   });
   EXPECT_EQ(k, copy.size());
-  const PointCloud back = m.sensor_image(0);
+  const DepthImage back_img = m.sensor_image(0);
+  const PointCloud& back = back_img.cloud;
+  int lines = 0, beams = 0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    lines = std::max<int>(lines, first.line[i] + 1),
+    beams = std::max<int>(beams, first.beam[i] + 1);
+  EXPECT_EQ(back_img.lines, lines);  // the image's size, no-returns included
+  EXPECT_EQ(back_img.beams, beams);
   ASSERT_EQ(back.size(), first.count_returns());
   ASSERT_TRUE(back.has_line() && back.has_beam() && back.has_range());
   std::size_t j = 0;

@@ -291,7 +291,13 @@ TEST(Localizer, FeaturesDroppedFromTheCacheComeBackFromTheImageSource) {
   ScanLocalizer all(LocalizerSettings{}, sc.settings().T_base_sensor());
   ScanLocalizer few(small, sc.settings().T_base_sensor());
   std::vector<CompactCloud> stored;
-  few.set_image_source([&](std::size_t i) { return stored.at(i).decode(); });
+  few.set_image_source([&](std::size_t i) {
+    DepthImage img;
+    img.lines = stored.at(i).image_lines();
+    img.beams = stored.at(i).image_beams();
+    img.cloud = stored.at(i).decode();
+    return img;
+  });
   // Along the corridor and back: the way back registers against images long out of the cache.
   std::vector<Pose2> way;
   for (int k = 0; k < 8; ++k) way.push_back({2.0 + 1.0 * k, 1.2, 0.0});

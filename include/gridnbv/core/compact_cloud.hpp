@@ -19,6 +19,10 @@ class CompactCloud {
   std::size_t size() const { return xyz_.size() / 3; }
   bool empty() const { return xyz_.empty(); }
   bool has_structure() const { return !line_.empty(); }
+  // The image's size over all its pixels, no-returns included (0 without structure): its
+  // returns alone may miss the last lines or beams.
+  int image_lines() const { return lines_; }
+  int image_beams() const { return beams_; }
   // The largest coordinate error of the stored points: half a step.
   float max_error_m() const { return 0.5f * step_m_; }
   std::size_t bytes() const;
@@ -30,6 +34,7 @@ class CompactCloud {
 
  private:
   float step_m_ = 0.0f;
+  int lines_ = 0, beams_ = 0;
   std::vector<std::int16_t> xyz_;
   std::vector<std::uint16_t> line_, beam_;
 };

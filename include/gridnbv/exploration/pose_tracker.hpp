@@ -33,7 +33,7 @@ class PoseTracker {
   // The mission is over: registration's per-image memory is freed (poses and stats stay).
   void release_images();
   // Where registration gets an earlier image back (ScanLocalizer::set_image_source).
-  void set_image_source(std::function<PointCloud(std::size_t)> source);
+  void set_image_source(std::function<DepthImage(std::size_t)> source);
 
  private:
   Robot& robot_;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gridnbv/core/compact_cloud.hpp"
+#include "gridnbv/core/depth_image.hpp"
 #include "gridnbv/grid/nav_grid.hpp"
 #include "gridnbv/mapping/volumetric_map.hpp"
 
@@ -53,9 +54,9 @@ class MapModel {
   std::vector<PointCloud> world_clouds() const;
   // The same, one image at a time (no copy of the whole model), valid while the map lives.
   CloudVisitor world_model() const;
-  // Image i's returns in its sensor frame, with line, beam and range where it had them (for
-  // registration references, ScanLocalizer::set_image_source).
-  PointCloud sensor_image(std::size_t i) const { return sensor_returns_.at(i).decode(); }
+  // Image i's returns in its sensor frame, with line, beam and range and the image's size where
+  // it had them (for registration references, ScanLocalizer::set_image_source).
+  DepthImage sensor_image(std::size_t i) const;
   int rebuilds() const { return rebuilds_; }
   // Changes with every image and mark: a plan made at one revision is stale at another.
   std::uint64_t revision() const { return revision_; }

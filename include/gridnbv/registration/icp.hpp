@@ -92,7 +92,10 @@ struct IcpSettings {
 class ScanFeatures {
  public:
   enum class Role { kBoth, kSource, kTarget };  // a source needs no normals and no k-d tree
-  ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role role = Role::kBoth);
+  // `lines` and `beams`: the image's size when the cloud holds its returns only (its last lines
+  // or beams may have none); 0: taken from the cloud.
+  ScanFeatures(const PointCloud& cloud, const IcpSettings& s, Role role = Role::kBoth,
+               int lines = 0, int beams = 0);
   ~ScanFeatures();
   ScanFeatures(ScanFeatures&&) noexcept;
   ScanFeatures& operator=(ScanFeatures&&) noexcept;

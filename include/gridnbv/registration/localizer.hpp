@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnbv/core/depth_image.hpp"
 #include "gridnbv/registration/icp.hpp"
 #include "gridnbv/registration/pose_graph.hpp"
 
@@ -19,8 +20,9 @@ struct LocalizerSettings {
   int max_references = 3;              // registrations per new image
   double min_reference_overlap = 0.2;  // share of the new image's footprint a reference must share
   double footprint_cell_m = 0.5;       // the grid an image's footprint (overlap) is counted on
-  // With an image source (ScanLocalizer::set_image_source), at most this many images keep their
-  // registration features; the least recently used are rebuilt from the source when needed.
+  // With an image source (ScanLocalizer::set_image_source) and > 0, at most this many images
+  // keep their registration features; the least recently used are rebuilt from the source when
+  // needed (0: every image keeps them, about 0.85 MB each).
   int cached_images = 64;
   double max_image_reach_m = 8.0;  // images further apart than twice this share nothing
   double odom_sigma_share = 0.05;  // the robot's odometry model (edges, gate; a Config's follows
@@ -97,7 +99,7 @@ class ScanLocalizer {
   // Where images whose features were dropped come back from: image i's returns in its sensor
   // frame, with line, beam and range where it has them (MapModel::sensor_image). With a source
   // only cached_images images keep their features; without, every image does.
-  void set_image_source(std::function<PointCloud(std::size_t)> source) {
+  void set_image_source(std::function<DepthImage(std::size_t)> source) {
     source_ = std::move(source);
   }
 
@@ -124,7 +126,7 @@ class ScanLocalizer {
   std::vector<std::uint64_t> last_used_;                 // per image: when it last served
   std::uint64_t use_clock_ = 0;
   std::size_t cached_ = 0;
-  std::function<PointCloud(std::size_t)> source_;
+  std::function<DepthImage(std::size_t)> source_;
   std::vector<Pose2> odometry_;
   struct Footprint {
     std::vector<std::uint64_t> cells;
