@@ -225,7 +225,8 @@ double floored_fraction(const Footprint& fp, const TriangleMesh& mesh, const Ray
                                   Vec3f(0, 0, -1), 0.6f, &tri);
       floored += tri >= 0 && std::abs(t - 0.5f) <= 0.1f && upward(mesh, tri);
     }
-  return probed ? static_cast<double>(floored) / static_cast<double>(probed) : 0.0;
+  // Nothing probed (an inside too thin for the lattice): nothing to judge, the mesh stays as it is.
+  return probed ? static_cast<double>(floored) / static_cast<double>(probed) : 1.0;
 }
 
 namespace {

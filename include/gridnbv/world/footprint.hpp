@@ -53,7 +53,7 @@ Footprint mesh_footprint(const TriangleMesh& mesh, const RayCaster& caster, doub
                          const FootprintSettings& s = {});
 
 // Share of the footprint's inside with a floor at floor_z_m (+- 0.1 m) under it, probed on a
-// 0.2 m lattice.
+// 0.2 m lattice (1 when no lattice point falls inside).
 double floored_fraction(const Footprint& fp, const TriangleMesh& mesh, const RayCaster& rc,
                         double floor_z_m);
 
