@@ -5,13 +5,12 @@
 
 namespace gridnbv {
 
-bool inside_solid(const World& w, const RayCaster& rc, const Vec3f& p) {
+bool inside_solid(const TriangleMesh& m, const RayCaster& rc, const Vec3f& p) {
   int tri = -1;
   rc.cast_one(p, Vec3f(0, 0, 1), 1e4f, &tri);
   if (tri < 0) return false;
-  const auto& f = w.mesh.triangles[tri];
-  const Vec3f n = (w.mesh.vertices[f[1]] - w.mesh.vertices[f[0]])
-                      .cross(w.mesh.vertices[f[2]] - w.mesh.vertices[f[0]]);
+  const auto& f = m.triangles[tri];
+  const Vec3f n = (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
   return n.z() > 0;
 }
 

@@ -8,6 +8,7 @@
 #include "gridnbv/core/format.hpp"
 #include "gridnbv/core/raster_components.hpp"
 #include "gridnbv/core/raster_distance.hpp"
+#include "gridnbv/world/analysis.hpp"
 #include "gridnbv/world/ray_caster.hpp"
 
 namespace gridnbv {
@@ -98,7 +99,14 @@ void mark_polygon(OccupancyPlan& p, const std::vector<Vec3f>& poly) {
     }
 }
 
-bool upward(const TriangleMesh& m, int tri) {
+// A floor's top face within tol_m of floor_z_m right under xy (probed from half a metre above).
+bool floor_at(const TriangleMesh& m, const RayCaster& rc, const Vec2& xy, double floor_z_m,
+              float tol_m) {
+  int tri = -1;
+  const float t = rc.cast_one(Vec3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()),
+                                    static_cast<float>(floor_z_m + 0.5)),
+                              Vec3f(0, 0, -1), 0.6f, &tri);
+  if (tri < 0 || std::abs(t - 0.5f) > tol_m) return false;
   const auto& f = m.triangles[tri];
   return (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]).z() > 0;
 }
@@ -138,12 +146,10 @@ void drop_solid_parts(Footprint& fp, const TriangleMesh& mesh, const RayCaster& 
       const std::size_t i = cells[k][cells[k].size() * j / 5];
       const Vec2 q =
           p.cell_center(static_cast<double>(i % p.width), static_cast<double>(i / p.width));
-      int tri = -1;
-      rc.cast_one(
-          Vec3f(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(z)),
-          Vec3f(0, 0, 1), 1e4f, &tri);
       ++cast;
-      votes += tri >= 0 && upward(mesh, tri);
+      votes += inside_solid(
+          mesh, rc,
+          Vec3f(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(z)));
     }
     solid[k] = 2 * votes > cast;
   }
@@ -219,11 +225,7 @@ double floored_fraction(const Footprint& fp, const TriangleMesh& mesh, const Ray
       if (!fp.inside[static_cast<std::size_t>(r) * p.width + c]) continue;
       const Vec2 q = p.cell_center(c, r);
       ++probed;
-      int tri = -1;
-      const float t = rc.cast_one(Vec3f(static_cast<float>(q.x()), static_cast<float>(q.y()),
-                                        static_cast<float>(floor_z_m + 0.5)),
-                                  Vec3f(0, 0, -1), 0.6f, &tri);
-      floored += tri >= 0 && std::abs(t - 0.5f) <= 0.1f && upward(mesh, tri);
+      floored += floor_at(mesh, rc, q, floor_z_m, 0.1f);
     }
   // Nothing probed (an inside too thin for the lattice): nothing to judge, the mesh stays as it is.
   return probed ? static_cast<double>(floored) / static_cast<double>(probed) : 1.0;
@@ -240,12 +242,8 @@ void take_inside(World& w, const Footprint& fp) {
 
 void take_start(World& w, const Footprint& fp, const RayCaster& rc) {
   if (w.start || !fp.start) return;
-  int tri = -1;
   const Vec2 s = *fp.start;
-  const float t =
-      rc.cast_one(Vec3f(static_cast<float>(s.x()), static_cast<float>(s.y()), w.floor_z_m + 0.5f),
-                  Vec3f(0, 0, -1), 0.6f, &tri);
-  if (tri < 0 || std::abs(t - 0.5f) > 0.05f) return;  // no floor right there: a mission picks one
+  if (!floor_at(w.mesh, rc, s, w.floor_z_m, 0.05f)) return;  // no floor there: a mission picks one
   w.start = Pose2{s.x(), s.y(), 0.0};
   w.notes.push_back(
       "start chosen by rule: the cell of the largest area the walls enclose farthest from any "

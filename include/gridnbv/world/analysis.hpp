@@ -11,7 +11,10 @@ namespace gridnbv {
 // Whether p lies inside a closed solid: the first surface straight above is then a top face seen
 // from below. A downward ray alone cannot tell: from inside a wall it meets the wall's bottom face
 // and the floor at the same distance. (A roof modelled as one upward face reads as a solid.)
-bool inside_solid(const World& world, const RayCaster& caster, const Vec3f& p);
+bool inside_solid(const TriangleMesh& mesh, const RayCaster& caster, const Vec3f& p);
+inline bool inside_solid(const World& world, const RayCaster& caster, const Vec3f& p) {
+  return inside_solid(world.mesh, caster, p);
+}
 
 double estimate_floor_area_m2(const World& world, const RayCaster& caster, double cell_m = 0.1,
                               double probe_height_m = 0.5);
