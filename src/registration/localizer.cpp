@@ -32,24 +32,45 @@ ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sens
   s_.validate();
 }
 
-std::vector<Vec3f> ScanLocalizer::footprint_points(const ScanFeatures& f) const {
-  return f.sample();
+std::vector<Eigen::Vector2f> ScanLocalizer::footprint_points(const ScanFeatures& f) const {
+  const Eigen::Isometry3f T = T_base_sensor_.cast<float>();
+  const double step = s_.footprint_cell_m / 8;
+  const float inv = static_cast<float>(1.0 / step);
+  std::vector<std::uint64_t> keys;
+  keys.reserve(f.sample().size());
+  for (const auto& p : f.sample()) {
+    const Vec3f q = T * p;
+    const auto x = static_cast<std::int64_t>(std::floor(q.x() * inv)) + (1 << 30);
+    const auto y = static_cast<std::int64_t>(std::floor(q.y() * inv)) + (1 << 30);
+    keys.push_back((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y));
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<Eigen::Vector2f> out;
+  out.reserve(keys.size());
+  for (const auto k : keys)
+    out.emplace_back(
+        static_cast<float>((static_cast<double>(k >> 32) - (1 << 30) + 0.5) * step),
+        static_cast<float>((static_cast<double>(k & 0xffffffffu) - (1 << 30) + 0.5) * step));
+  return out;
 }
 
-std::vector<std::uint64_t> ScanLocalizer::footprint(const std::vector<Vec3f>& sample,
+std::vector<std::uint64_t> ScanLocalizer::footprint(const std::vector<Eigen::Vector2f>& points,
                                                     const Pose2& base) const {
-  const Eigen::Isometry3f T = (to_iso3(base) * T_base_sensor_).cast<float>();
+  const Eigen::Rotation2Df R(static_cast<float>(base.yaw));
+  const Eigen::Vector2f t(static_cast<float>(base.x), static_cast<float>(base.y));
   const float inv = static_cast<float>(1.0 / s_.footprint_cell_m);
   std::vector<std::uint64_t> cells;
-  cells.reserve(sample.size());
-  for (const auto& p : sample) {
-    const Vec3f q = T * p;
+  cells.reserve(points.size());
+  for (const auto& p : points) {
+    const Eigen::Vector2f q = R * p + t;
     const auto x = static_cast<std::int64_t>(std::floor(q.x() * inv)) + (1 << 30);
     const auto y = static_cast<std::int64_t>(std::floor(q.y() * inv)) + (1 << 30);
     cells.push_back((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y));
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  cells.shrink_to_fit();  // kept per image
   return cells;
 }
 
@@ -162,7 +183,7 @@ struct ScanLocalizer::Step {
   int k_prev = 0, k = 0;
   Pose2 inc, predicted;
   std::vector<std::uint64_t> fp;               // the new image's footprint at the prediction
-  std::vector<Vec3f> fp_points;                // its points (the sample)
+  std::vector<Eigen::Vector2f> fp_points;      // its points (the sample on the floor plane)
   std::vector<std::pair<double, int>> ranked;  // references: (overlap, image), best first
   double sig_m = 0, sig_rad = 0;               // the prediction's uncertainty
   double gate_m = 0, gate_rad = 0;

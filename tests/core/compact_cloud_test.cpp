@@ -45,5 +45,49 @@ TEST(CompactCloud, KeepsTheReturnsWithinHalfAStepAndTheirPixels) {
   EXPECT_THROW(CompactCloud{far}, Error);
 }
 
+// A depth image in pixel order keeps its pixels as runs (about 6 bytes a return); one in any other
+// order keeps every return's line and beam, and both give them back.
+TEST(CompactCloud, KeepsPixelsInAnyOrder) {
+  PointCloud ordered, shuffled;
+  for (int l = 0; l < 180; ++l)
+    for (int b = 0; b < 360; ++b) {
+      const bool ret = (b / 40 + l) % 5 != 0;  // gaps of no-returns
+      ordered.points.emplace_back(0.01f * b, 0.02f * l, 1.0f);
+      ordered.line.push_back(static_cast<std::uint16_t>(l));
+      ordered.beam.push_back(static_cast<std::uint16_t>(b));
+      ordered.returned.push_back(ret);
+    }
+  for (std::size_t i = 0; i < ordered.size(); ++i) {
+    const std::size_t k = (i * 7919) % ordered.size();  // a permutation (7919 is prime)
+    shuffled.points.push_back(ordered.points[k]);
+    shuffled.line.push_back(ordered.line[k]);
+    shuffled.beam.push_back(ordered.beam[k]);
+    shuffled.returned.push_back(ordered.returned[k]);
+  }
+  for (const PointCloud* c : {&ordered, &shuffled}) {
+    const CompactCloud k(*c);
+    EXPECT_EQ(k.image_lines(), 180);
+    EXPECT_EQ(k.image_beams(), 360);
+    const PointCloud d = k.decode();
+    ASSERT_EQ(d.size(), c->count_returns());
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < c->size(); ++i) {
+      if (!c->is_return(i)) continue;
+      ASSERT_EQ(d.line[j], c->line[i]) << i;
+      ASSERT_EQ(d.beam[j], c->beam[i]) << i;
+      EXPECT_LE((d.points[j] - c->points[i]).cwiseAbs().maxCoeff(), k.max_error_m() + 1e-6f);
+      ++j;
+    }
+  }
+  EXPECT_LT(CompactCloud(ordered).bytes(), ordered.count_returns() * 6 + 4096);
+  EXPECT_LE(CompactCloud(shuffled).bytes(), shuffled.count_returns() * 10);
+  // A structured cloud without returns keeps its size and gives back nothing.
+  PointCloud none = ordered;
+  none.returned.assign(none.size(), 0);
+  const CompactCloud kn(none);
+  EXPECT_TRUE(kn.has_structure());
+  EXPECT_EQ(kn.decode().size(), 0u);
+}
+
 }  // namespace
 }  // namespace gridnbv

@@ -105,9 +105,11 @@ class ScanLocalizer {
 
  private:
   struct Step;  // a new image on its way into the graph (localizer.cpp)
-  // An image's footprint points: its sample (sensor frame), kept while its features may go.
-  std::vector<Vec3f> footprint_points(const ScanFeatures& f) const;
-  std::vector<std::uint64_t> footprint(const std::vector<Vec3f>& sample, const Pose2& base) const;
+  // An image's footprint points: its sample on the floor plane (base frame), one point per eighth
+  // of a footprint cell, kept while its features may go.
+  std::vector<Eigen::Vector2f> footprint_points(const ScanFeatures& f) const;
+  std::vector<std::uint64_t> footprint(const std::vector<Eigen::Vector2f>& points,
+                                       const Pose2& base) const;
   // Image j's features as a reference: cached, or rebuilt from the source.
   const ScanFeatures& reference(std::size_t j);
   void keep_features(ScanFeatures&& f);
@@ -131,7 +133,7 @@ class ScanLocalizer {
   struct Footprint {
     std::vector<std::uint64_t> cells;
     Pose2 at;
-    std::vector<Vec3f> points;
+    std::vector<Eigen::Vector2f> points;
   };
   std::vector<Footprint> footprints_;
   // Per image: odometry sigma accumulated since a registration last fixed the whole pose.
