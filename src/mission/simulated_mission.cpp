@@ -55,17 +55,27 @@ void check_start(const Pose2& s, const World& w, const SimulatedRobot& robot,
     throw Error(source, at + " is outside the building (the plan's inside, docs/world-format.md)");
 }
 
-// Sec. V-A: the merged model against the ground-truth surface, and its picture.
+// Sec. V-A: the merged model against the ground-truth surface, and its picture, a slab of the
+// model at a time (neither the merged model nor its distances are held whole).
 void evaluate(MissionReport& r, const CloudVisitor& clouds, const World& w, const EvalSettings& s,
               const std::string& dir) {
-  const PointCloud merged = merge_model(clouds, s.merge_resolution_m);
-  if (merged.empty()) return;
+  // The picture: the world and the model's points within 5 m of it (a stray point does not
+  // make it huge).
+  const Bounds3 wb = w.bounds();
+  const Vec3 lo = wb.min - Vec3::Constant(5.0), hi = wb.max + Vec3::Constant(5.0);
+  Bounds3 b = wb;
+  bool any = false;
+  clouds([&](const PointCloud& c) {
+    for (const auto& p : c.points) b.extend(p.cast<double>().cwiseMax(lo).cwiseMin(hi)), any = true;
+  });
+  if (!any) return;
   const SurfaceDistance surface(w.mesh);
-  ModelErrorResult me = evaluate_model(merged, w, surface, s, "model");
-  write_png((fs::path(dir) / "model_error.png").string(),
-            render_error_top_view(merged, me.distances, w, s));
-  me.distances = {};
-  r.model_error = std::move(me);
+  ModelEvaluator ev(w, surface, s, "model");
+  ErrorTopView top(b, w, s);
+  merge_model_slabs(clouds, s.merge_resolution_m,
+                    [&](const PointCloud& slab) { top.add(slab.points, ev.add(slab.points)); });
+  r.model_error = ev.finish();
+  write_png((fs::path(dir) / "model_error.png").string(), top.image());
 }
 
 // The final grid cut into regions (regions.png/.json, aligned with map.pgm) and, where the world

@@ -52,39 +52,60 @@ ImageRgb render_error_histogram(const std::vector<float>& d, const ErrorStats& s
   return img;
 }
 
+struct ErrorTopView::View {
+  TopView tv;
+  std::vector<float> worst;  // per pixel: the largest |distance| drawn there
+};
+
+ErrorTopView::ErrorTopView(const Bounds3& bounds, const World& world, const EvalSettings& s)
+    : v_(new View{TopView(bounds, s.top_view_m_per_px, 0.5), {}}), s_(s) {
+  v_->tv.draw_world(world);
+  v_->worst.assign(static_cast<std::size_t>(v_->tv.img.width) * v_->tv.img.height, -1.0f);
+}
+
+ErrorTopView::~ErrorTopView() = default;
+
+void ErrorTopView::add(const std::vector<Vec3f>& points, const std::vector<float>& d) {
+  TopView& tv = v_->tv;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    int x, y;
+    if (!tv.to_px(points[i].head<2>().cast<double>(), x, y)) continue;
+    float& w = v_->worst[static_cast<std::size_t>(y) * tv.img.width + x];
+    if (std::abs(d[i]) <= w) continue;
+    w = std::abs(d[i]);
+    // Diverging: blue behind the surface, white on it, red in front.
+    const double t = std::clamp(d[i] / s_.error_clip_m, -1.0, 1.0);
+    const auto fade = static_cast<std::uint8_t>(255 * (1 - std::abs(t)));
+    tv.img.set(x, y, t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
+  }
+}
+
+ImageRgb ErrorTopView::image() const {
+  const ImageRgb& img = v_->tv.img;
+  // Legend: the colour scale from -clip to +clip.
+  ImageRgb out(img.width, img.height + 40, {255, 255, 255});
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) out.set(x, y, img.get(x, y));
+  const int lw = std::min(200, img.width - 20);
+  for (int x = 0; x < lw; ++x) {
+    const double t = 2.0 * x / std::max(1, lw - 1) - 1.0;
+    const auto fade = static_cast<std::uint8_t>(255 * (1 - std::abs(t)));
+    fill_rect(out, 10 + x, img.height + 5, 10 + x, img.height + 15,
+              t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
+  }
+  char t[64];
+  std::snprintf(t, sizeof(t), "-%g .. +%g cm", 100 * s_.error_clip_m, 100 * s_.error_clip_m);
+  draw_text(out, 10, img.height + 20, t, {0, 0, 0}, 1);
+  return out;
+}
+
 ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& d,
                                const World& world, const EvalSettings& s) {
   Bounds3 b = world.bounds();
   for (const auto& p : model.points) b.extend(p.cast<double>());
-  TopView tv(b, s.top_view_m_per_px, 0.5);
-  tv.draw_world(world);
-  std::vector<float> worst(static_cast<std::size_t>(tv.img.width) * tv.img.height, -1.0f);
-  for (std::size_t i = 0; i < model.size(); ++i) {
-    int x, y;
-    if (!tv.to_px(model.points[i].head<2>().cast<double>(), x, y)) continue;
-    float& w = worst[static_cast<std::size_t>(y) * tv.img.width + x];
-    if (std::abs(d[i]) <= w) continue;
-    w = std::abs(d[i]);
-    // Diverging: blue behind the surface, white on it, red in front.
-    const double t = std::clamp(d[i] / s.error_clip_m, -1.0, 1.0);
-    const auto fade = static_cast<std::uint8_t>(255 * (1 - std::abs(t)));
-    tv.img.set(x, y, t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
-  }
-  // Legend: the colour scale from -clip to +clip.
-  ImageRgb out(tv.img.width, tv.img.height + 40, {255, 255, 255});
-  for (int y = 0; y < tv.img.height; ++y)
-    for (int x = 0; x < tv.img.width; ++x) out.set(x, y, tv.img.get(x, y));
-  const int lw = std::min(200, tv.img.width - 20);
-  for (int x = 0; x < lw; ++x) {
-    const double t = 2.0 * x / std::max(1, lw - 1) - 1.0;
-    const auto fade = static_cast<std::uint8_t>(255 * (1 - std::abs(t)));
-    fill_rect(out, 10 + x, tv.img.height + 5, 10 + x, tv.img.height + 15,
-              t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
-  }
-  char t[64];
-  std::snprintf(t, sizeof(t), "-%g .. +%g cm", 100 * s.error_clip_m, 100 * s.error_clip_m);
-  draw_text(out, 10, tv.img.height + 20, t, {0, 0, 0}, 1);
-  return out;
+  ErrorTopView view(b, world, s);
+  view.add(model.points, d);
+  return view.image();
 }
 
 }  // namespace gridnbv

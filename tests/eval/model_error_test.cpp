@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -69,6 +70,70 @@ TEST(ModelError, StatisticsUseTheCorrectedSigma) {
   EXPECT_NEAR(s.within_share, 0.6, 1e-9);
   EXPECT_NEAR(s.max_abs_m, 0.3, 1e-6);
   EXPECT_EQ(error_stats({}, 0.05).points, 0u);
+}
+
+// Beyond kExactValues the median and p95 come from 0.05 mm bins: within 0.05 mm of the exact
+// figures, the rest exact, values beyond the bins (+-2 m) included.
+TEST(ModelError, ManyDistancesKeepTheirStatistics) {
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.004f, 0.02f);
+  std::vector<float> d(ErrorAccumulator::kExactValues * 2 + 12345);
+  for (auto& v : d) v = noise(rng);
+  for (std::size_t i = 0; i < 3000; ++i) d[i * 97] = (i % 2 ? 1.0f : -1.0f) * (2.5f + 0.01f * i);
+  ErrorAccumulator a(0.05);
+  for (const float v : d) a.add(v);
+  const ErrorStats got = a.stats();
+  // The exact figures, computed here directly.
+  std::vector<float> sd = d, absd(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) absd[i] = std::abs(d[i]);
+  std::sort(sd.begin(), sd.end());
+  std::sort(absd.begin(), absd.end());
+  double sum = 0;
+  for (const float v : d) sum += v;
+  EXPECT_EQ(got.points, d.size());
+  EXPECT_NEAR(got.mean_m, sum / d.size(), 1e-9);
+  EXPECT_NEAR(got.median_m, sd[d.size() / 2], 5e-5);
+  EXPECT_NEAR(got.p95_m, absd[static_cast<std::size_t>(0.95 * d.size())], 5e-5);
+  EXPECT_FLOAT_EQ(got.max_abs_m, absd.back());
+  // A share beyond the bins moves the p95 into the exact values beyond.
+  ErrorAccumulator far(0.05);
+  for (std::size_t i = 0; i < ErrorAccumulator::kExactValues + 10; ++i)
+    far.add(i % 10 == 0 ? 3.0f + 1e-6f * i : 0.001f);
+  EXPECT_GT(far.stats().p95_m, 3.0);
+  EXPECT_NEAR(far.stats().median_m, 0.001, 5e-5);
+}
+
+// A model evaluated a slab at a time gives the figures of the whole.
+TEST(ModelError, SlabsGiveTheWholeModelsFigures) {
+  World w = box_world();
+  w.rooms.push_back({"east", RegionType::kRoom, {{0.5, -2}, {3, -2}, {3, 2}, {0.5, 2}}});
+  PointCloud raw;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.9f, 0.9f), off(-0.01f, 0.03f);
+  for (int i = 0; i < 20000; ++i) {
+    raw.points.emplace_back(1.0f + off(rng), u(rng), u(rng));   // +x face
+    raw.points.emplace_back(u(rng), -1.0f - off(rng), u(rng));  // -y face
+  }
+  const SurfaceDistance sd(w.mesh);
+  const EvalSettings s;
+  const PointCloud merged = merge_model({raw}, s.merge_resolution_m);
+  const ModelErrorResult whole = evaluate_model(merged, w, sd, s);
+  ModelEvaluator ev(w, sd, s);
+  std::size_t slabs = 0, points = 0;
+  merge_model_slabs(visit_each({raw}), s.merge_resolution_m, [&](const PointCloud& slab) {
+    ev.add(slab.points);
+    ++slabs, points += slab.size();
+  });
+  EXPECT_EQ(points, merged.size());
+  const ModelErrorResult parts = ev.finish();
+  EXPECT_EQ(parts.all.points, whole.all.points);
+  EXPECT_NEAR(parts.all.mean_m, whole.all.mean_m, 1e-9);
+  EXPECT_NEAR(parts.all.median_m, whole.all.median_m, 1e-9);
+  EXPECT_NEAR(parts.all.p95_m, whole.all.p95_m, 1e-9);
+  ASSERT_EQ(parts.regions.size(), whole.regions.size());
+  EXPECT_EQ(parts.regions[0].stats.points, whole.regions[0].stats.points);
+  EXPECT_TRUE(parts.distances.empty());
+  EXPECT_THROW(ModelEvaluator(w, sd, s).finish(), Error);  // nothing added: no model
 }
 
 // Points on the +x face of the box, shifted along x by `shift`.

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "gridnbv/core/image.hpp"
@@ -13,5 +14,20 @@ ImageRgb render_error_histogram(const std::vector<float>& signed_m, const ErrorS
 // the surface, white: on it, red: in front), rooms outlined.
 ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& signed_m,
                                const World& world, const EvalSettings& s);
+
+// The same picture drawn from parts of a model (ModelEvaluator's), over bounds known in advance.
+class ErrorTopView {
+ public:
+  // `bounds`: the world's and the model's points'.
+  ErrorTopView(const Bounds3& bounds, const World& world, const EvalSettings& s);
+  ~ErrorTopView();
+  void add(const std::vector<Vec3f>& points, const std::vector<float>& signed_m);
+  ImageRgb image() const;
+
+ private:
+  struct View;
+  std::unique_ptr<View> v_;
+  EvalSettings s_;
+};
 
 }  // namespace gridnbv
