@@ -197,12 +197,28 @@ void NavGrid::recheck(std::size_t i) {
     if (interior) c->flags |= kInterior;
     if (c->flags & kGround) {
       const int g = c->z_min_mm;
-      for (const std::ptrdiff_t d : ring)
-        edge = edge || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > step_mm_);
+      // A height change the points show: the higher side a level (two of its neighbours with a
+      // floor within a step of it), not one cell whose floor was not sampled (a wall's foot seen
+      // from afar, a spike); against an obstacle's cell only downwards (its lowest point below
+      // this ground: a drop), as an obstacle's lowest point above it says nothing of the floor.
+      auto level = [&](const GridCell* h) {
+        int near = 0;
+        for (const std::ptrdiff_t d : ring)
+          near += (h[d].flags & kHasFloor) && std::abs(h[d].z_min_mm - h->z_min_mm) <= step_mm_;
+        return near >= 2;
+      };
+      auto differs = [&](std::ptrdiff_t d, int limit_mm) {
+        const GridCell& n = c[d];
+        if (!(n.flags & kHasFloor)) return false;
+        const int dz = n.z_min_mm - g;
+        if (!(n.flags & kGround)) return -dz > limit_mm && level(c);
+        return std::abs(dz) > limit_mm && level(dz > 0 ? c + d : c);
+      };
+      for (const std::ptrdiff_t d : ring) edge = edge || differs(d, step_mm_);
       step = edge;
       const std::ptrdiff_t k = slope_cells_;
       for (const std::ptrdiff_t d : {k, -k, k * w, -k * w})
-        step = step || ((c[d].flags & kHasFloor) && std::abs(c[d].z_min_mm - g) > slope_rise_mm_);
+        step = step || differs(d, slope_rise_mm_);
       if (step) c->flags |= kStep;
       if (edge) c->flags |= kStepEdge;
     }
@@ -326,16 +342,21 @@ std::size_t NavGrid::bin_points(const PointCloud& pc, InsertStats& st) {
   return n_before;
 }
 
-// Re-reads the touched cells; a change of a cell's ground marks its neighbours (and the cells a
-// slope baseline away) for a recheck. Touched cells lie the guard band inside the grid, so the
-// offsets need no bounds checks; marked cells are then swept in memory order.
+// Re-reads the touched cells; a change of a cell's ground marks the cells within two (and the
+// cells a slope baseline away) for a recheck. Touched cells lie the guard band inside the grid, so
+// the offsets need no bounds checks; marked cells are then swept in memory order.
 void NavGrid::reclassify(std::size_t touched, InsertStats& st) {
   const std::uint32_t w = static_cast<std::uint32_t>(width_),
                       h = static_cast<std::uint32_t>(height_);
   GridCell* cells = cells_.data();
   const std::int64_t sw = width_, sk = slope_cells_;
-  const std::int64_t around[13] = {-sw - 1, -sw,    -sw + 1, -1,  0,       1,       sw - 1,
-                                   sw,      sw + 1, sk,      -sk, sk * sw, -sk * sw};
+  // The 5 x 5 block (a step's higher side is judged by its own neighbours, recheck) and the
+  // cells a slope baseline away.
+  std::int64_t around[29];
+  int n_around = 0;
+  for (std::int64_t dy = -2; dy <= 2; ++dy)
+    for (std::int64_t dx = -2; dx <= 2; ++dx) around[n_around++] = dy * sw + dx;
+  for (const std::int64_t d : {sk, -sk, sk * sw, -sk * sw}) around[n_around++] = d;
   constexpr std::uint16_t kShape =
       kExplored | kGround | kHasFloor | kLowObstacle;  // what neighbours read
   std::uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
@@ -356,7 +377,7 @@ void NavGrid::reclassify(std::size_t touched, InsertStats& st) {
     }
   }
   if (x_lo > x_hi) return;
-  const std::uint32_t k = static_cast<std::uint32_t>(sk);
+  const std::uint32_t k = static_cast<std::uint32_t>(std::max<std::int64_t>(sk, 2));
   for (std::uint32_t y = y_lo - k; y <= y_hi + k; ++y)
     for (std::uint32_t i = y * w + x_lo - k, end = y * w + x_hi + k; i <= end; ++i) {
       if (!(cells[i].flags & kRecheck)) continue;

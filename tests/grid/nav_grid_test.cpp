@@ -111,6 +111,29 @@ TEST(NavGrid, StepsDownAndUpAreNotDrivable) {
   EXPECT_TRUE(g.is_ground(up.x(), up.y()));
 }
 
+// Issue 26: a step is a height change the points show, not a cell whose floor was not sampled.
+// A wall seen from afar has no floor points at its foot: its cells' lowest points lie 2 to 30 cm
+// up, within the ground band (a wall cell 7 cm up even counts as ground: its points below 8 cm).
+TEST(NavGrid, UnsampledFloorAtAWallsFootIsNoStep) {
+  PointCloud c;
+  fill(c, 0, 0, 2, 2, {0.0});
+  fill(c, 2, 0, 2.1, 2, {0.2, 0.5, 1.5});     // wall cells, their lowest points 20 cm up
+  fill(c, 0, 2, 2.1, 2.1, {0.07, 0.5, 1.5});  // another wall, lowest points 7 cm up
+  NavGrid g;
+  g.insert(c);
+  std::size_t steps = 0;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) steps += g.is_step(x, y);
+  EXPECT_EQ(steps, 0u);
+  EXPECT_TRUE(g.is_drivable(at(g, 1.5, 1.0).x(), at(g, 1.5, 1.0).y()));
+  // A real step beside a wall is still one: two levels of several cells each.
+  fill(c, 0, -2, 2, 0, {-0.15});
+  NavGrid h;
+  h.insert(c);
+  EXPECT_TRUE(h.is_step(at(h, 1.0, 0.01).x(), at(h, 1.0, 0.01).y()));
+  EXPECT_TRUE(h.is_step(at(h, 1.0, -0.01).x(), at(h, 1.0, -0.01).y()));
+}
+
 TEST(NavGrid, UnexploredHolesAreNotDrivableNextToThem) {
   PointCloud c;
   for (double x = 0.025; x < 3; x += 0.05)
