@@ -48,7 +48,9 @@ SegmentSource segment_source_from_grid(const NavGrid& g, const std::string& path
   if (g.empty()) throw Error(path, "empty grid: nothing to segment");
   SegmentSource s;
   s.path = path;
-  s.map = grid_free_space(g, true);  // on map.pgm
+  // On map.pgm; free: every explored cell that is no obstacle (the far floor is seen sparsely,
+  // the ceiling over it densely: cells seen only from above are no walls between rooms).
+  s.map = grid_free_space(g, true, FreeCells::kExplored);
   s.occupied.assign(s.map.free.size(), 0);
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width(); ++x)
