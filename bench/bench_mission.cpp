@@ -1,6 +1,7 @@
 // Whole missions on real maps, each in a child process so that its peak resident memory is its
 // own (issue 26: a 1,300 m2 building's mission under 1 GiB). Default settings (registration as
-// pose source), no step images.
+// pose source), no step images. map:2 is the NLB plan of the room segmentation benchmark
+// (1,258 m2 of floor at its 0.05 m/px).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -17,10 +18,12 @@ namespace {
 
 struct Case {
   const char* name;
-  const char* path;  // under the data folder
+  const char* path;             // under the data folder
+  double meters_per_pixel = 0;  // plain bitmaps
 };
 const Case kCases[] = {{"building_31", "floorplans/mit-racecar/building_31.yaml"},
-                       {"stata_basement", "floorplans/mit-racecar/stata_basement.yaml"}};
+                       {"stata_basement", "floorplans/mit-racecar/stata_basement.yaml"},
+                       {"nlb", "floorplans/ipa-room-segmentation/NLB.png", 0.05}};
 
 struct Figures {
   double images = 0, reachable_m2 = 0, floor = 0;
@@ -53,7 +56,9 @@ void BM_MissionPeakMemory(benchmark::State& state) {
         o.world = world;
         o.out_dir = out;
         o.images = false;
-        const gridnbv::MissionReport r = gridnbv::run_simulated_mission(o, gridnbv::Config{});
+        gridnbv::Config cfg;
+        cfg.floorplan.meters_per_pixel = c.meters_per_pixel;
+        const gridnbv::MissionReport r = gridnbv::run_simulated_mission(o, cfg);
         f = {static_cast<double>(r.exploration.scans), r.reachable_floor_m2, r.floor_coverage};
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: %s\n", c.name, e.what());
@@ -81,7 +86,7 @@ void BM_MissionPeakMemory(benchmark::State& state) {
   std::filesystem::remove_all(out);
 }
 BENCHMARK(BM_MissionPeakMemory)
-    ->DenseRange(0, 1)
+    ->DenseRange(0, 2)
     ->ArgName("map")
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
