@@ -46,6 +46,9 @@ void fields(FloorPlanSettings& s, V& v) {
     "a door's two sides meet within this radius only through it (0: no such test)");
   v("seal_gaps_below_m", s.seal_gaps_below_m,
     "narrower wall gaps do not join inside and outside (SLAM maps)");
+  v("entrances_below_m", s.entrances_below_m,
+    "the largest part the walls enclose once narrower openings are closed (a wide entrance, a "
+    "corridor cut off at the plan's edge) is inside too; 0: none");
   v("unknown", s.unknown,
     "unknown cells, and free cells cut off from the main free area: solid (extruded like walls), "
     "void (no floor: nothing returns, nothing drives) or free (open floor)");
@@ -481,6 +484,8 @@ void Config::validate() const {
     bad("floorplan.door_separation_radius_m", "must lie in [0, 50)");
   if (!(f.seal_gaps_below_m >= 0 && f.seal_gaps_below_m < 10))
     bad("floorplan.seal_gaps_below_m", "must lie in [0, 10)");
+  if (!(f.entrances_below_m >= 0 && f.entrances_below_m < 20))
+    bad("floorplan.entrances_below_m", "must lie in [0, 20)");
   if (!(f.free_thresh >= 0 && f.free_thresh < f.occupied_thresh && f.occupied_thresh <= 1))
     bad("floorplan.free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1");
   if (!(mesh.unit_scale > 0)) bad("mesh.unit_scale", "must be > 0");

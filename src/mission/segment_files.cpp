@@ -37,7 +37,8 @@ SegmentSource segment_source_from_plan(const OccupancyPlan& plan, const std::str
   }
   s.frame = {plan.resolution_m, plan.origin, plan.origin_yaw, plan.height};
   if (inside_only) {
-    const std::vector<std::uint8_t> inside = plan_inside(plan, seal_gaps_below_m);
+    const std::vector<std::uint8_t> inside =
+        plan_inside(plan, seal_gaps_below_m, FloorPlanSettings{}.entrances_below_m);
     if (std::find(inside.begin(), inside.end(), 1) != inside.end())
       for (std::size_t i = 0; i < inside.size(); ++i) s.map.free[i] = s.map.free[i] && inside[i];
   }

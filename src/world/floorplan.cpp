@@ -153,6 +153,27 @@ Mask inside_mask(const OccupancyPlan& p, const std::vector<int>& wall_dist, doub
   return inside;
 }
 
+// The inside at seal_m, and the building: the largest part the walls enclose once openings
+// narrower than entrances_m are closed. A building's wide entrance or a corridor cut off at the
+// plan's edge lets the outside flood in at seal_m, while closing such openings holds it; an
+// outline drawn beside the building (a neighbouring wing) is enclosed then too but is a part of
+// its own, and stays outside.
+Mask building_inside(const OccupancyPlan& p, const std::vector<int>& wall_dist, double seal_m,
+                     double entrances_m) {
+  Mask inside = inside_mask(p, wall_dist, seal_m);
+  if (!(entrances_m > seal_m) || seal_m <= 0) return inside;
+  const auto big =
+      label_components(inside_mask(p, wall_dist, entrances_m), p.width, p.height, false);
+  std::vector<std::size_t> size(*std::max_element(big.begin(), big.end()) + 1, 0);
+  for (const int k : big) ++size[k];
+  size[0] = 0;
+  const auto largest = std::max_element(size.begin(), size.end()) - size.begin();
+  if (largest == 0) return inside;
+  for (std::size_t i = 0; i < big.size(); ++i)
+    if (big[i] == largest) inside[i] = 1;
+  return inside;
+}
+
 }  // namespace
 
 namespace {
@@ -314,10 +335,12 @@ bool unknown_around(const OccupancyPlan& p) {
 // (walls: whatever bounds the robot). The inside is the free space not connected to the plan's
 // border (inside_mask) or, given (a SLAM map whose unknown is not free), its main free area.
 void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& walls,
-                          double seal_gaps_below_m, const Mask* main_inside) {
+                          const FloorPlanSettings& s, const Mask* main_inside) {
   const double res = p.resolution_m;
   const auto dist = chamfer_distance(walls, p.width, p.height);
-  const Mask inside = main_inside ? *main_inside : inside_mask(p, dist, seal_gaps_below_m);
+  const Mask inside = main_inside
+                          ? *main_inside
+                          : building_inside(p, dist, s.seal_gaps_below_m, s.entrances_below_m);
   const auto n_inside = std::count(inside.begin(), inside.end(), 1);
   world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
   // Walls count as inside too (so coverage may ask about the cells next to them).
@@ -365,12 +388,14 @@ void add_plan_floor(TriangleMesh& mesh, const OccupancyPlan& p,
   for (const CellRect& rc : rectangles_of(mask, p.width, p.height)) add_level(mesh, p, rc, z, true);
 }
 
-std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_gaps_below_m) {
+std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_gaps_below_m,
+                                      double entrances_below_m) {
   OccupancyPlan p = input;
   close_diagonal_gaps(p);
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
-  return inside_mask(p, chamfer_distance(walls, p.width, p.height), seal_gaps_below_m);
+  return building_inside(p, chamfer_distance(walls, p.width, p.height), seal_gaps_below_m,
+                         entrances_below_m);
 }
 
 World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
@@ -405,7 +430,7 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   // The main area is never outer: marking the outer cells leaves it as it was.
   const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
   const Mask main = slam_map ? areas.main_mask() : Mask{};
-  set_inside_and_start(world, p, bounds, s.seal_gaps_below_m, slam_map ? &main : nullptr);
+  set_inside_and_start(world, p, bounds, s, slam_map ? &main : nullptr);
   add_doors(world, p, s);
   return world;
 }

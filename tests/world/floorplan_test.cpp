@@ -118,6 +118,44 @@ TEST(FloorPlan, InsideStartAndAreaByRule) {
   EXPECT_EQ(w.start->y, w2.start->y);
 }
 
+// Issue 26: a building on free background whose corridor runs out through a 1.5 m entrance, and
+// whose wing's outer wall has a 1.2 m gap: the outside floods in through both at
+// seal_gaps_below_m, yet both are inside (they join the building). A closed box drawn beside the
+// building with 1.2 m gaps stays outside, and entrances_below_m 0 gives the old inside.
+TEST(FloorPlan, WideEntrancesKeepTheBuildingsInside) {
+  // 0.05 m/px, 300 x 200 px on white: the building x 40..200, y 40..160 (8 m x 6 m); a corridor
+  // 1.5 m wide (30 px) from its bottom wall to the plan's edge; a wing x 200..260 with a gap.
+  ImageRgb img(300, 200);
+  auto wall = [&](int c0, int r0, int c1, int r1) {
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) img.set(c, r, {0, 0, 0});
+  };
+  wall(40, 40, 200, 41), wall(40, 159, 200, 160), wall(40, 40, 41, 160), wall(199, 40, 200, 160);
+  wall(100, 160, 101, 199), wall(132, 160, 133, 199);  // the corridor's walls
+  for (int c = 102; c < 132; ++c)
+    img.set(c, 159, {255, 255, 255}), img.set(c, 160, {255, 255, 255});
+  wall(200, 60, 260, 61), wall(200, 139, 260, 140), wall(259, 60, 260, 100);
+  wall(259, 125, 260, 140);  // the wing's outer wall, a 1.2 m gap at rows 101..124
+  for (int r = 80; r < 100; ++r) img.set(199, r, {255, 255, 255}), img.set(200, r, {255, 255, 255});
+  // The box, its right side open at rows 8..29 (1.1 m).
+  wall(5, 5, 30, 6), wall(5, 30, 30, 31), wall(5, 5, 6, 31), wall(29, 5, 30, 7);
+  test::TempDir tmp;
+  write_png(tmp.file("b.png"), img);
+  FloorPlanSettings s;
+  s.meters_per_pixel = 0.05;
+  const double building = 156 * 116 * 0.0025, corridor = 30 * 39 * 0.0025, wing = 57 * 77 * 0.0025;
+  const World w = load_world(tmp.file("b.png"), {s, {}});
+  EXPECT_NEAR(w.floor_area_m2, building + corridor + wing, 0.05 * (building + corridor + wing));
+  // Row r lies at y = (199 - r) * 0.05.
+  EXPECT_TRUE(w.inside.contains({5.8, 1.6}));    // in the corridor, 1.6 m from the plan's edge
+  EXPECT_TRUE(w.inside.contains({11.5, 5.0}));   // in the wing
+  EXPECT_FALSE(w.inside.contains({0.9, 9.0}));   // in the box
+  EXPECT_FALSE(w.inside.contains({14.0, 9.0}));  // the background
+  s.entrances_below_m = 0;
+  const World old = load_world(tmp.file("b.png"), {s, {}});
+  EXPECT_LT(old.floor_area_m2, building);  // the outside flooded in
+}
+
 TEST(FloorPlan, RosMapUsesOriginResolutionAndNegate) {
   test::TempDir tmp;
   // A 40 x 20 P5 PGM: a closed box, free inside (254), walls 0.

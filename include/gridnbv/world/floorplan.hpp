@@ -42,6 +42,10 @@ struct FloorPlanSettings {
   // Inside vs outside: gaps in walls narrower than this (broken walls in SLAM maps) do not
   // connect the building's inside to the free space around it. 0: every gap connects.
   double seal_gaps_below_m = 1.0;
+  // The building: the largest part the walls enclose once openings narrower than this are closed
+  // (a wide entrance, a corridor cut off at the plan's edge) is inside too. 0 (or at most
+  // seal_gaps_below_m): no such part.
+  double entrances_below_m = 2.5;
   UnknownCells unknown = UnknownCells::kSolid;
   // Plain bitmaps: darkness p = (255 - gray) / 255 (inverted when negate); p > occupied: wall,
   // p < free: free, else unknown. The defaults are map_server's.
@@ -80,8 +84,10 @@ OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s);
 // inside: they give floor_area_m2 and the start (the inside cell farthest from any wall; ties:
 // lowest row, then column).
 // The building's inside as build_plan_world finds it: per cell 1 for free cells not connected to
-// the plan's border through gaps of at least seal_gaps_below_m.
-std::vector<std::uint8_t> plan_inside(const OccupancyPlan& plan, double seal_gaps_below_m);
+// the plan's border through gaps of at least seal_gaps_below_m, and the largest part enclosed
+// once openings narrower than entrances_below_m are closed.
+std::vector<std::uint8_t> plan_inside(const OccupancyPlan& plan, double seal_gaps_below_m,
+                                      double entrances_below_m = 0.0);
 // The cell of the largest 4-connected part of `inside` farthest from any wall (wall_dist: a
 // distance raster, core/raster_distance.hpp; ties: raster order), or none if nothing is inside.
 std::optional<std::size_t> plan_start_cell(const std::vector<std::uint8_t>& inside,
