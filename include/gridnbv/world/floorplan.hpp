@@ -45,7 +45,7 @@ struct FloorPlanSettings {
   // The building: the largest part the walls enclose once openings narrower than this are closed
   // (a wide entrance, a corridor cut off at the plan's edge) is inside too. 0 (or at most
   // seal_gaps_below_m): no such part.
-  double entrances_below_m = 2.5;
+  double entrances_below_m = 3.0;
   UnknownCells unknown = UnknownCells::kSolid;
   // Plain bitmaps: darkness p = (255 - gray) / 255 (inverted when negate); p > occupied: wall,
   // p < free: free, else unknown. The defaults are map_server's.
