@@ -34,24 +34,9 @@ ScanLocalizer::ScanLocalizer(const LocalizerSettings& s, const Iso3& T_base_sens
 
 std::vector<Eigen::Vector2f> ScanLocalizer::footprint_points(const ScanFeatures& f) const {
   const Eigen::Isometry3f T = T_base_sensor_.cast<float>();
-  const double step = s_.footprint_cell_m / 8;
-  const float inv = static_cast<float>(1.0 / step);
-  std::vector<std::uint64_t> keys;
-  keys.reserve(f.sample().size());
-  for (const auto& p : f.sample()) {
-    const Vec3f q = T * p;
-    const auto x = static_cast<std::int64_t>(std::floor(q.x() * inv)) + (1 << 30);
-    const auto y = static_cast<std::int64_t>(std::floor(q.y() * inv)) + (1 << 30);
-    keys.push_back((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y));
-  }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<Eigen::Vector2f> out;
-  out.reserve(keys.size());
-  for (const auto k : keys)
-    out.emplace_back(
-        static_cast<float>((static_cast<double>(k >> 32) - (1 << 30) + 0.5) * step),
-        static_cast<float>((static_cast<double>(k & 0xffffffffu) - (1 << 30) + 0.5) * step));
+  out.reserve(f.sample().size());
+  for (const auto& p : f.sample()) out.push_back((T * p).head<2>());
   return out;
 }
 

@@ -105,8 +105,8 @@ class ScanLocalizer {
 
  private:
   struct Step;  // a new image on its way into the graph (localizer.cpp)
-  // An image's footprint points: its sample on the floor plane (base frame), one point per eighth
-  // of a footprint cell, kept while its features may go.
+  // An image's footprint points: its sample on the floor plane (base frame), kept while its
+  // features may go. (Thinned further, the references chosen change, and with them missions.)
   std::vector<Eigen::Vector2f> footprint_points(const ScanFeatures& f) const;
   std::vector<std::uint64_t> footprint(const std::vector<Eigen::Vector2f>& points,
                                        const Pose2& base) const;
