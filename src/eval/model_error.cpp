@@ -92,11 +92,15 @@ void merge_model_slabs(const CloudVisitor& clouds, double res,
 }
 
 PointCloud merge_model(const CloudVisitor& clouds, double res) {
+  // At most one cube a point: reserved (address space only, pages are touched as filled), so the
+  // output never grows by copying.
+  std::size_t total = 0;
+  clouds([&](const PointCloud& c) { total += c.size(); });
   PointCloud out;
+  out.points.reserve(total);
   merge_model_slabs(clouds, res, [&](const PointCloud& slab) {
     out.points.insert(out.points.end(), slab.points.begin(), slab.points.end());
   });
-  out.points.shrink_to_fit();
   return out;
 }
 
@@ -112,6 +116,7 @@ constexpr std::size_t kHalfBins = 40000;      // kSpanM / kBinM
 }  // namespace
 
 void ErrorAccumulator::add(float v) {
+  if (!std::isfinite(v)) throw Error("distances", "a distance is not finite");
   ++n_;
   sum_ += v;
   sum2_ += static_cast<double>(v) * v;

@@ -70,6 +70,7 @@ TEST(ModelError, StatisticsUseTheCorrectedSigma) {
   EXPECT_NEAR(s.within_share, 0.6, 1e-9);
   EXPECT_NEAR(s.max_abs_m, 0.3, 1e-6);
   EXPECT_EQ(error_stats({}, 0.05).points, 0u);
+  EXPECT_THROW(error_stats({0.01f, std::nanf("")}, 0.05), Error);
 }
 
 // Beyond kExactValues the median and p95 come from 0.05 mm bins: within 0.05 mm of the exact
