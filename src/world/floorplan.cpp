@@ -398,6 +398,24 @@ std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_ga
                          entrances_below_m);
 }
 
+namespace {
+
+// The free cells outside the building's inside (building_inside) join `outer`; their count. None
+// when nothing is enclosed (then the plan has no inside, and the world stays as drawn).
+std::size_t mark_surroundings(const OccupancyPlan& p, const FloorPlanSettings& s, Mask& outer) {
+  Mask walls(p.cells.size());
+  for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
+  const Mask inside = building_inside(p, chamfer_distance(walls, p.width, p.height),
+                                      s.seal_gaps_below_m, s.entrances_below_m);
+  if (std::find(inside.begin(), inside.end(), 1) == inside.end()) return 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (p.cells[i] == OccupancyPlan::kFree && !inside[i]) outer[i] = 1, ++n;
+  return n;
+}
+
+}  // namespace
+
 World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
                        const std::string& name) {
   if (input.width <= 0 || input.height <= 0) throw Error(name, "empty plan");
@@ -409,29 +427,45 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   World world;
   world.name = name;
   const FreeAreas areas = s.unknown == UnknownCells::kFree ? FreeAreas{} : free_areas(p);
-  const Mask outer = s.unknown == UnknownCells::kFree ? Mask{} : outer_cells(p, areas);
+  Mask outer = s.unknown == UnknownCells::kFree ? Mask{} : outer_cells(p, areas);
+  const auto mark_outer = [&] {
+    for (std::size_t i = 0; i < outer.size(); ++i)
+      if (outer[i])
+        p.cells[i] =
+            s.unknown == UnknownCells::kSolid ? OccupancyPlan::kOccupied : OccupancyPlan::kUnknown;
+  };
+  mark_outer();
   const auto n_outer = std::count(outer.begin(), outer.end(), 1);
-  for (std::size_t i = 0; i < outer.size(); ++i)
-    if (outer[i])
-      p.cells[i] =
-          s.unknown == UnknownCells::kSolid ? OccupancyPlan::kOccupied : OccupancyPlan::kUnknown;
+  // Doors are read off the plan as drawn: the surroundings made solid below would make every
+  // outer wall look thick, and a corridor's narrowing beside it a door.
+  const OccupancyPlan drawn = p;
+  // A plan on free background (not a SLAM map): the free space around the building is no more
+  // the building than unknown space is, and a simulated robot must not drive out into it.
+  const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
+  const auto n_around =
+      s.unknown == UnknownCells::kFree || slam_map ? 0 : mark_surroundings(p, s, outer);
+  mark_outer();
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
   for (const Rect& rc : rectangles_of(walls, p.width, p.height))
     add_cells(world.mesh, p, rc, 0.0, s.wall_height_m);
   add_floor_and_ceiling(world.mesh, p, outer, s.unknown != UnknownCells::kVoid, s.ceiling_height_m);
+  const double cell2 = p.resolution_m * p.resolution_m;
   if (n_outer > 0)
-    world.notes.push_back(fmt_g(static_cast<double>(n_outer) * p.resolution_m * p.resolution_m, 4) +
+    world.notes.push_back(fmt_g(static_cast<double>(n_outer) * cell2, 4) +
                           " m2 of unknown or cut-off cells made " + to_string(s.unknown) +
+                          " (floorplan.unknown)");
+  if (n_around > 0)
+    world.notes.push_back(fmt_g(static_cast<double>(n_around) * cell2, 4) +
+                          " m2 of free space around the building made " + to_string(s.unknown) +
                           " (floorplan.unknown)");
   // The void bounds the start as a wall does.
   Mask bounds = walls;
   for (std::size_t i = 0; i < outer.size(); ++i) bounds[i] = bounds[i] || outer[i];
   // The main area is never outer: marking the outer cells leaves it as it was.
-  const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
   const Mask main = slam_map ? areas.main_mask() : Mask{};
   set_inside_and_start(world, p, bounds, s, slam_map ? &main : nullptr);
-  add_doors(world, p, s);
+  add_doors(world, drawn, s);
   return world;
 }
 

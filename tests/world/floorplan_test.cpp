@@ -147,10 +147,16 @@ TEST(FloorPlan, WideEntrancesKeepTheBuildingsInside) {
   const World w = load_world(tmp.file("b.png"), {s, {}});
   EXPECT_NEAR(w.floor_area_m2, building + corridor + wing, 0.05 * (building + corridor + wing));
   // Row r lies at y = (199 - r) * 0.05.
-  EXPECT_TRUE(w.inside.contains({5.8, 1.6}));    // in the corridor, 1.6 m from the plan's edge
-  EXPECT_TRUE(w.inside.contains({11.5, 5.0}));   // in the wing
-  EXPECT_FALSE(w.inside.contains({0.9, 9.0}));   // in the box
-  EXPECT_FALSE(w.inside.contains({14.0, 9.0}));  // the background
+  EXPECT_TRUE(w.inside.contains({5.8, 1.6}));   // in the corridor, 1.6 m from the plan's edge
+  EXPECT_TRUE(w.inside.contains({11.5, 5.0}));  // in the wing
+  // The box and the background are no floor: solid up to the walls' top.
+  const RayCaster rc(w.mesh);
+  for (const Vec3f& top : {Vec3f(0.9f, 9.0f, 5.0f), Vec3f(14.0f, 9.0f, 5.0f)})
+    EXPECT_NEAR(rc.cast_one(top, Vec3f(0, 0, -1), 10.0f), 5.0 - s.wall_height_m, 1e-3);
+  // The corridor ends before the plan's edge: no robot drives out.
+  EXPECT_LT(rc.cast_one(Vec3f(5.8f, 2.5f, 0.5f), Vec3f(0, -1, 0), 10.0f), 2.5f);
+  EXPECT_NE(w.notes[0].find("free space around the building made solid"), std::string::npos)
+      << w.notes[0];
   s.entrances_below_m = 0;
   const World old = load_world(tmp.file("b.png"), {s, {}});
   EXPECT_LT(old.floor_area_m2, building);  // the outside flooded in
