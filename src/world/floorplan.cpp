@@ -335,11 +335,11 @@ bool unknown_around(const OccupancyPlan& p) {
 // (walls: whatever bounds the robot). The inside is the free space not connected to the plan's
 // border (inside_mask) or, given (a SLAM map whose unknown is not free), its main free area.
 void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& walls,
-                          const FloorPlanSettings& s, const Mask* main_inside) {
+                          const FloorPlanSettings& s, const Mask* given_inside, bool slam_map) {
   const double res = p.resolution_m;
   const auto dist = chamfer_distance(walls, p.width, p.height);
-  const Mask inside = main_inside
-                          ? *main_inside
+  const Mask inside = given_inside
+                          ? *given_inside
                           : building_inside(p, dist, s.seal_gaps_below_m, s.entrances_below_m);
   const auto n_inside = std::count(inside.begin(), inside.end(), 1);
   world.floor_area_m2 = static_cast<double>(n_inside) * res * res;
@@ -359,10 +359,10 @@ void set_inside_and_start(World& world, const OccupancyPlan& p, const Mask& wall
       p.cell_center(static_cast<double>(best % p.width), static_cast<double>(best / p.width));
   world.start = Pose2{sp.x(), sp.y(), 0.0};
   world.notes.push_back(
-      main_inside ? "start chosen by rule: the cell of the main free area farthest from any wall "
-                    "(a SLAM map: its border is mostly unknown)"
-                  : "start chosen by rule: the cell of the inside's largest part farthest from "
-                    "any wall");
+      slam_map ? "start chosen by rule: the cell of the main free area farthest from any wall "
+                 "(a SLAM map: its border is mostly unknown)"
+               : "start chosen by rule: the cell of the inside's largest part farthest from "
+                 "any wall");
 }
 
 }  // namespace
@@ -400,17 +400,23 @@ std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_ga
 
 namespace {
 
-// The free cells outside the building's inside (building_inside) join `outer`; their count. None
-// when nothing is enclosed (then the plan has no inside, and the world stays as drawn).
-std::size_t mark_surroundings(const OccupancyPlan& p, const FloorPlanSettings& s, Mask& outer) {
+// The free cells around the building join `outer`; their count. Around: outside the inside
+// (building_inside) and outside every part enclosed once openings narrower than
+// entrances_below_m are closed (a wing of a plan cut off at its edge, an outline drawn beside
+// the building: not the open background). None when nothing is enclosed (then the plan has no
+// inside, and the world stays as drawn).
+// `inside` is left as building_inside found it on the plan as drawn.
+std::size_t mark_surroundings(const OccupancyPlan& p, const FloorPlanSettings& s, Mask& outer,
+                              Mask& inside) {
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
-  const Mask inside = building_inside(p, chamfer_distance(walls, p.width, p.height),
-                                      s.seal_gaps_below_m, s.entrances_below_m);
+  const auto dist = chamfer_distance(walls, p.width, p.height);
+  inside = building_inside(p, dist, s.seal_gaps_below_m, s.entrances_below_m);
   if (std::find(inside.begin(), inside.end(), 1) == inside.end()) return 0;
+  const Mask enclosed = inside_mask(p, dist, std::max(s.seal_gaps_below_m, s.entrances_below_m));
   std::size_t n = 0;
   for (std::size_t i = 0; i < inside.size(); ++i)
-    if (p.cells[i] == OccupancyPlan::kFree && !inside[i]) outer[i] = 1, ++n;
+    if (p.cells[i] == OccupancyPlan::kFree && !inside[i] && !enclosed[i]) outer[i] = 1, ++n;
   return n;
 }
 
@@ -442,8 +448,10 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   // A plan on free background (not a SLAM map): the free space around the building is no more
   // the building than unknown space is, and a simulated robot must not drive out into it.
   const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
-  const auto n_around =
-      s.unknown == UnknownCells::kFree || slam_map ? 0 : mark_surroundings(p, s, outer);
+  Mask drawn_inside;  // the inside as drawn, before the surroundings are made solid
+  const auto n_around = s.unknown == UnknownCells::kFree || slam_map
+                            ? 0
+                            : mark_surroundings(p, s, outer, drawn_inside);
   mark_outer();
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
@@ -463,8 +471,9 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   Mask bounds = walls;
   for (std::size_t i = 0; i < outer.size(); ++i) bounds[i] = bounds[i] || outer[i];
   // The main area is never outer: marking the outer cells leaves it as it was.
-  const Mask main = slam_map ? areas.main_mask() : Mask{};
-  set_inside_and_start(world, p, bounds, s, slam_map ? &main : nullptr);
+  if (slam_map) drawn_inside = areas.main_mask();
+  set_inside_and_start(world, p, bounds, s, drawn_inside.empty() ? nullptr : &drawn_inside,
+                       slam_map);
   add_doors(world, drawn, s);
   return world;
 }
