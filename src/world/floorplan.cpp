@@ -406,17 +406,30 @@ namespace {
 // the building: not the open background). None when nothing is enclosed (then the plan has no
 // inside, and the world stays as drawn).
 // `inside` is left as building_inside found it on the plan as drawn.
+// An inside under a quarter of the free space is more likely a building whose outer wall has an
+// opening wider than entrances_below_m than a building on a large sheet: then nothing is marked,
+// and `warning` says why.
 std::size_t mark_surroundings(const OccupancyPlan& p, const FloorPlanSettings& s, Mask& outer,
-                              Mask& inside) {
+                              Mask& inside, std::string& warning) {
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
   const auto dist = chamfer_distance(walls, p.width, p.height);
   inside = building_inside(p, dist, s.seal_gaps_below_m, s.entrances_below_m);
-  if (std::find(inside.begin(), inside.end(), 1) == inside.end()) return 0;
+  const auto n_inside = static_cast<std::size_t>(std::count(inside.begin(), inside.end(), 1));
+  if (n_inside == 0) return 0;
   const Mask enclosed = inside_mask(p, dist, std::max(s.seal_gaps_below_m, s.entrances_below_m));
+  Mask around(inside.size(), 0);
   std::size_t n = 0;
   for (std::size_t i = 0; i < inside.size(); ++i)
-    if (p.cells[i] == OccupancyPlan::kFree && !inside[i] && !enclosed[i]) outer[i] = 1, ++n;
+    if (p.cells[i] == OccupancyPlan::kFree && !inside[i] && !enclosed[i]) around[i] = 1, ++n;
+  if (4 * n_inside < n_inside + n) {
+    warning = "the building's inside (" + fmt_g(n_inside * p.resolution_m * p.resolution_m, 4) +
+              " m2) is under a quarter of the plan's free space, so the space around it is left "
+              "free: an outer wall may have an opening wider than floorplan.entrances_below_m (" +
+              fmt_g(s.entrances_below_m, 3) + " m)";
+    return 0;
+  }
+  for (std::size_t i = 0; i < around.size(); ++i) outer[i] = outer[i] || around[i];
   return n;
 }
 
@@ -449,9 +462,10 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
   // the building than unknown space is, and a simulated robot must not drive out into it.
   const bool slam_map = s.unknown != UnknownCells::kFree && unknown_around(input);
   Mask drawn_inside;  // the inside as drawn, before the surroundings are made solid
+  std::string around_warning;
   const auto n_around = s.unknown == UnknownCells::kFree || slam_map
                             ? 0
-                            : mark_surroundings(p, s, outer, drawn_inside);
+                            : mark_surroundings(p, s, outer, drawn_inside, around_warning);
   mark_outer();
   Mask walls(p.cells.size());
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i] = p.cells[i] == OccupancyPlan::kOccupied;
@@ -467,6 +481,7 @@ World build_plan_world(const OccupancyPlan& input, const FloorPlanSettings& s,
     world.notes.push_back(fmt_g(static_cast<double>(n_around) * cell2, 4) +
                           " m2 of free space around the building made " + to_string(s.unknown) +
                           " (floorplan.unknown)");
+  if (!around_warning.empty()) world.warnings.push_back(around_warning);
   // The void bounds the start as a wall does.
   Mask bounds = walls;
   for (std::size_t i = 0; i < outer.size(); ++i) bounds[i] = bounds[i] || outer[i];

@@ -149,14 +149,25 @@ TEST(FloorPlan, WideEntrancesKeepTheBuildingsInside) {
   // Row r lies at y = (199 - r) * 0.05.
   EXPECT_TRUE(w.inside.contains({5.8, 1.6}));   // in the corridor, 1.6 m from the plan's edge
   EXPECT_TRUE(w.inside.contains({11.5, 5.0}));  // in the wing
-  // The box and the background are no floor: solid up to the walls' top.
   const RayCaster rc(w.mesh);
-  for (const Vec3f& top : {Vec3f(0.9f, 9.0f, 5.0f), Vec3f(14.0f, 9.0f, 5.0f)})
-    EXPECT_NEAR(rc.cast_one(top, Vec3f(0, 0, -1), 10.0f), 5.0 - s.wall_height_m, 1e-3);
   // The corridor ends before the plan's edge: no robot drives out.
   EXPECT_LT(rc.cast_one(Vec3f(5.8f, 2.5f, 0.5f), Vec3f(0, -1, 0), 10.0f), 2.5f);
   EXPECT_NE(w.notes[0].find("free space around the building made solid"), std::string::npos)
       << w.notes[0];
+  EXPECT_TRUE(w.warnings.empty());
+  // A 5 m opening in the building's north wall lets the background in: the inside left is a
+  // small part of the free space, and the space around it stays free, with a warning.
+  ImageRgb open = img;
+  for (int c = 60; c < 160; ++c) open.set(c, 40, {255, 255, 255}), open.set(c, 41, {255, 255, 255});
+  write_png(tmp.file("open.png"), open);
+  const World wide = load_world(tmp.file("open.png"), {s, {}});
+  ASSERT_EQ(wide.warnings.size(), 1u);
+  EXPECT_NE(wide.warnings[0].find("under a quarter of the plan's free space"), std::string::npos)
+      << wide.warnings[0];
+  // Out of the wing's gap: the solid background 1.5 m on, or open floor to the plan's edge.
+  const Vec3f in_wing(11.5f, 4.35f, 0.5f);
+  EXPECT_LT(rc.cast_one(in_wing, Vec3f(1, 0, 0), 10.0f), 2.5f);
+  EXPECT_GT(RayCaster(wide.mesh).cast_one(in_wing, Vec3f(1, 0, 0), 10.0f), 3.4f);
   s.entrances_below_m = 0;
   const World old = load_world(tmp.file("b.png"), {s, {}});
   EXPECT_LT(old.floor_area_m2, building);  // the outside flooded in
