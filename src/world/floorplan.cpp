@@ -400,15 +400,13 @@ std::vector<std::uint8_t> plan_inside(const OccupancyPlan& input, double seal_ga
 
 namespace {
 
-// The free cells around the building join `outer`; their count. Around: outside the inside
-// (building_inside) and outside every part enclosed once openings narrower than
-// entrances_below_m are closed (a wing of a plan cut off at its edge, an outline drawn beside
-// the building: not the open background). None when nothing is enclosed (then the plan has no
-// inside, and the world stays as drawn).
-// `inside` is left as building_inside found it on the plan as drawn.
-// An inside under a quarter of the free space is more likely a building whose outer wall has an
-// opening wider than entrances_below_m than a building on a large sheet: then nothing is marked,
-// and `warning` says why.
+// The free cells around the building join `outer`; returns their count and leaves in `inside`
+// the building's inside as drawn. Around: outside the inside and outside every part enclosed once
+// openings narrower than entrances_below_m are closed (a wing cut off at the plan's edge, an
+// outline drawn beside the building), i.e. the open background. Nothing is marked when nothing
+// is enclosed, or when the inside is under a quarter of the free space: more likely a building
+// whose outer wall has an opening wider than entrances_below_m than one on a large sheet
+// (`warning` says so).
 std::size_t mark_surroundings(const OccupancyPlan& p, const FloorPlanSettings& s, Mask& outer,
                               Mask& inside, std::string& warning) {
   Mask walls(p.cells.size());
