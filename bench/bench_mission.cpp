@@ -1,7 +1,7 @@
 // Whole missions on real maps, each in a child process so that its peak resident memory is its
 // own (issue 26: a 1,300 m2 building's mission under 1 GiB). Default settings (registration as
-// pose source), no step images. map:2 is the NLB plan of the room segmentation benchmark
-// (1,258 m2 of floor at its 0.05 m/px).
+// pose source), no step images. map:2 and map:3 are the NLB and office_a maps of the room
+// segmentation benchmark (1,258 and 1,532 m2 of floor at their 0.05 m/px).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -23,7 +23,8 @@ struct Case {
 };
 const Case kCases[] = {{"building_31", "floorplans/mit-racecar/building_31.yaml"},
                        {"stata_basement", "floorplans/mit-racecar/stata_basement.yaml"},
-                       {"nlb", "floorplans/ipa-room-segmentation/NLB.png", 0.05}};
+                       {"nlb", "floorplans/ipa-room-segmentation/NLB.png", 0.05},
+                       {"office_a", "floorplans/ipa-room-segmentation/office_a.png", 0.05}};
 
 struct Figures {
   double images = 0, reachable_m2 = 0, floor = 0;
@@ -86,7 +87,7 @@ void BM_MissionPeakMemory(benchmark::State& state) {
   std::filesystem::remove_all(out);
 }
 BENCHMARK(BM_MissionPeakMemory)
-    ->DenseRange(0, 2)
+    ->DenseRange(0, 3)
     ->ArgName("map")
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
