@@ -234,15 +234,15 @@ ModelEvaluator::ModelEvaluator(const World& world, const SurfaceDistance& surfac
       s_(s),
       name_(std::move(name)),
       all_(s.within_m),
-      rooms_(world.rooms.empty() ? 0 : world.rooms.size() + 1, ErrorAccumulator(s.within_m)) {}
+      rooms_(world.rooms.empty() ? 0 : world.rooms.size() + 1, ErrorAccumulator(s.within_m)),
+      world_bounds_(world.bounds()) {}
 
 std::vector<float> ModelEvaluator::add(const std::vector<Vec3f>& points) {
-  const Bounds3 wb = world_.bounds();
   for (const auto& p : points) {
     if (!p.allFinite()) throw Error(name_, "a point is not finite");
     const Vec3 q = p.cast<double>();
     bounds_.extend(q);
-    inside_ += near_world(q, wb);
+    inside_ += near_world(q, world_bounds_);
   }
   std::vector<float> d = surface_.signed_distances(points, s_.threads);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -261,7 +261,7 @@ std::vector<float> ModelEvaluator::add(const std::vector<Vec3f>& points) {
 }
 
 ModelErrorResult ModelEvaluator::finish() const {
-  check_frame(inside_, all_.size(), bounds_, world_.bounds(), name_);
+  check_frame(inside_, all_.size(), bounds_, world_bounds_, name_);
   ModelErrorResult r;
   r.all = all_.stats();
   for (std::size_t j = 0; j < rooms_.size(); ++j) {

@@ -94,8 +94,9 @@ class ModelEvaluator {
   std::string name_;
   ErrorAccumulator all_;
   std::vector<ErrorAccumulator> rooms_;  // per room of the world, and last: outside rooms
-  std::size_t inside_ = 0;               // within 1 m of the world's bounds
-  Bounds3 bounds_;
+  Bounds3 world_bounds_;                 // the mesh's, read once
+  std::size_t inside_ = 0;               // within 1 m of them
+  Bounds3 bounds_;                       // the model's
 };
 
 // Signed distances of every point of `model` (world frame) to the world's surface and their
