@@ -9,7 +9,7 @@ DEB_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libembree-dev libnanoflann-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev \
   libcli11-dev libassimp-dev libtinyxml2-dev libpng-dev libstb-dev \
   liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev libgif-dev \
-  libpcl-dev libopen3d-dev python3-matplotlib clang-format
+  libpcl-dev libopen3d-dev python3-matplotlib clang-format time
 
 .PHONY: deps build test test-asan demo bench clean
 

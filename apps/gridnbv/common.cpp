@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/world/load.hpp"
 
 namespace gridnbv::cli {
@@ -65,25 +66,19 @@ World load_world_for_cli(const std::string& spec, const Config& c) {
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& option,
                                   const std::string& form) {
-  std::stringstream ss(text);
-  std::string tok;
-  std::vector<double> v;
-  while (std::getline(ss, tok, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(tok, &used));
-      if (used != tok.size() || !std::isfinite(v.back())) throw std::invalid_argument(tok);
-    } catch (const std::exception&) {
-      throw Error(option, "'" + text + "' is not " + form + " (numbers)");
-    }
-  }
-  return v;
+  const auto v = parse_csv_numbers(text);
+  if (!v) throw Error(option, "'" + text + "' is not " + form + " (numbers)");
+  return *v;
 }
 
 Pose2 parse_pose(const std::string& text, const std::string& option) {
   const std::vector<double> v = parse_numbers(text, option, "x,y,yaw_deg");
   if (v.size() != 2 && v.size() != 3) throw Error(option, "'" + text + "' is not x,y[,yaw_deg]");
-  return {v[0], v[1], v.size() == 3 ? deg2rad(v[2]) : 0.0};
+  if (v.size() == 3 && std::abs(v[2]) > 3600)
+    throw Error(option, "yaw " + text + ": must lie within +-3600 deg");
+  for (int k = 0; k < 2; ++k)
+    if (std::abs(v[k]) > 1e4) throw Error(option, "'" + text + "': x and y must lie within 10 km");
+  return {v[0], v[1], v.size() == 3 ? wrap_angle(deg2rad(v[2])) : 0.0};
 }
 
 }  // namespace gridnbv::cli

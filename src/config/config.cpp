@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/io/text_file.hpp"
 #include "io/yaml_util.hpp"
 
 namespace gridnbv {
@@ -55,6 +56,17 @@ void fields(FloorPlanSettings& s, V& v) {
   v("occupied_thresh", s.occupied_thresh, "bitmaps: darkness above which a pixel is a wall");
   v("free_thresh", s.free_thresh, "bitmaps: darkness below which a pixel is free");
   v("negate", s.negate, "bitmaps: white is occupied");
+}
+
+template <class V>
+void fields(WorldLimits& s, V& v) {
+  v("max_extent_m", s.max_extent_m, "worlds spanning more in x or y are refused (docs/limits.md)");
+  v("max_image_pixels", s.max_image_pixels,
+    "floor-plan and map images with more pixels are refused");
+  v("max_sdf_models", s.max_sdf_models,
+    "SDF worlds with more models (includes expanded) are refused");
+  v("max_mesh_triangles", s.max_mesh_triangles,
+    "SDF worlds whose meshes add up to more are refused");
 }
 
 template <class V>
@@ -153,7 +165,7 @@ void fields(NbvSettings& s, V& v) {
   v("room_travel_weight_per_m", s.room_travel_weight_per_m,
     "the same in a room (0: as in the paper)");
   v("max_ranked", s.max_ranked, "views kept in the ranked list");
-  v("threads", s.threads, "threads for the rating; 0: all");
+  v("threads", s.threads, "threads for the rating; 0: all (clamped to the machine)");
 }
 
 template <class V>
@@ -211,7 +223,7 @@ void fields(VolumetricSettings& s, V& v) {
   v("min_z_m", s.map.min_z_m, "the explored volume's lower bound above the floor");
   v("max_z_m", s.map.max_z_m, "the explored volume's upper bound above the floor");
   v("seed", s.seed, "seed of the candidate sampling");
-  v("threads", s.threads, "threads rating candidates; 0: all");
+  v("threads", s.threads, "threads rating candidates; 0: all (clamped to the machine)");
 }
 
 template <class V>
@@ -241,7 +253,7 @@ void fields(EvalSettings& s, V& v) {
   v("histogram_bins", s.histogram_bins, "bins of the error histogram");
   v("error_clip_m", s.error_clip_m, "colours of the error top view saturate at this distance");
   v("top_view_m_per_px", s.top_view_m_per_px, "scale of the error top view");
-  v("threads", s.threads, "threads for the distance queries; 0: all");
+  v("threads", s.threads, "threads for the distance queries; 0: all (clamped to the machine)");
 }
 
 template <class V>
@@ -343,6 +355,8 @@ void sections(Config& c, V& v) {
             [&](auto& f) { fields(c.registration, f); });
   v.section("evaluation", "the model against ground truth (Sec. V-A)",
             [&](auto& f) { fields(c.evaluation, f); });
+  v.section("limits", "what inputs may hold before they are refused (docs/limits.md)",
+            [&](auto& f) { fields(c.limits, f); });
 }
 
 struct Loader {
@@ -466,6 +480,7 @@ struct SectionNames {
 
 void Config::validate() const {
   scanner.validate();
+  limits.validate();
   auto bad = [](const std::string& key, const std::string& what) {
     throw Error("config", key + ": " + what);
   };
@@ -534,11 +549,7 @@ Config parse_config(const std::string& text, const std::string& source, Config b
 }
 
 Config load_config(const std::string& path, Config base) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open config file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_config(ss.str(), path, std::move(base));
+  return parse_config(read_text_file(path), path, std::move(base));
 }
 
 std::string dump_config(const Config& c) {

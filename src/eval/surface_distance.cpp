@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/threads.hpp"
 #include "world/embree_scene.hpp"
 
 namespace gridnbv {
@@ -118,7 +119,7 @@ double SurfaceDistance::signed_distance(const Vec3f& p, int* triangle) const {
 std::vector<float> SurfaceDistance::signed_distances(const std::vector<Vec3f>& points,
                                                      int threads) const {
   std::vector<float> out(points.size());
-  const int nt = threads > 0 ? threads : omp_get_max_threads();
+  const int nt = worker_threads(threads);
   const long long n = static_cast<long long>(points.size());
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 4096)
   for (long long i = 0; i < n; ++i) out[i] = static_cast<float>(signed_distance(points[i]));

@@ -1,5 +1,6 @@
 #pragma once
 // Internal: maps file fields (PLY properties, PCD fields) onto PointCloud members.
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -75,12 +76,14 @@ class CloudAssembler {
           c_.beam.push_back(to_u16(x, "beam"));
           break;
         case kRange:
+          if (!(x >= 0 && std::isfinite(x))) bad_value("range", x, "a finite range >= 0");
           c_.range_m.push_back(static_cast<float>(x));
           break;
         case kReturned:
           c_.returned.push_back(x != 0 ? 1 : 0);
           break;
         case kIntensity:
+          if (!std::isfinite(x)) bad_value("intensity", x, "a finite number");
           c_.intensity.push_back(static_cast<float>(x));
           break;
         case kIgnore:
@@ -97,6 +100,11 @@ class CloudAssembler {
   PointCloud finish() { return std::move(c_); }
 
  private:
+  [[noreturn]] void bad_value(const char* name, double x, const char* wanted) const {
+    throw Error(file_, std::string("field '") + name + "' of point " +
+                           std::to_string(c_.points.size()) + " is " + std::to_string(x) +
+                           ", expected " + wanted);
+  }
   std::uint16_t to_u16(double x, const char* name) const {
     if (!(x >= 0 && x <= 65535))
       throw Error(file_, std::string("field '") + name + "' of point " +

@@ -211,6 +211,10 @@ PcdHeader read_header(std::ifstream& in, const std::string& path) {
   if (h.width * h.height != h.points)
     throw Error(path, "WIDTH x HEIGHT (" + std::to_string(h.width * h.height) +
                           ") differs from POINTS (" + std::to_string(h.points) + ")");
+  // Keeps POINTS x row size from wrapping around: no cloud of 2^40 bytes (1 TiB) is real.
+  if (h.points > (1ull << 40) / h.stride)
+    throw Error(path, "POINTS (" + std::to_string(h.points) + ") x " + std::to_string(h.stride) +
+                          " bytes a point is more than 2^40 bytes");
   return h;
 }
 

@@ -169,6 +169,16 @@ PlyHeader read_header(PlyInput& f) {
 // Skips an element before the vertices.
 void skip_element(PlyInput& f, const PlyElement& e, bool ascii, bool swap) {
   const std::string truncated = "truncated in element '" + e.name + "'";
+  // The least an item takes (an ascii line, or its fixed values and list counts) bounds the count
+  // by the file size before any loop runs; an item of no properties takes no bytes.
+  std::uint64_t min_bytes = ascii ? 1 : 0;
+  if (!ascii)
+    for (const auto& p : e.props) min_bytes += p.is_list ? p.count_size : p.type_size;
+  if (min_bytes == 0) return;
+  const std::uint64_t left = f.file_size - static_cast<std::uint64_t>(f.in.tellg());
+  if (e.count > left / min_bytes)
+    throw Error(f.path, "element '" + e.name + "' promises " + std::to_string(e.count) +
+                            " items, more than the file holds");
   for (std::uint64_t i = 0; i < e.count; ++i) {
     if (ascii) {
       if (!f.next_line()) throw Error(f.path, truncated);
@@ -179,7 +189,11 @@ void skip_element(PlyInput& f, const PlyElement& e, bool ascii, bool swap) {
       if (p.is_list) {
         unsigned char b[8];
         if (!f.in.read(reinterpret_cast<char*>(b), p.count_size)) throw Error(f.path, truncated);
-        n = static_cast<std::uint64_t>(decode(b, p.count_size, p.count_kind, swap));
+        const double count = decode(b, p.count_size, p.count_kind, swap);
+        if (count < 0)
+          throw Error(f.path,
+                      "element '" + e.name + "': list '" + p.name + "' has a negative count");
+        n = static_cast<std::uint64_t>(count);
       }
       if (n > f.file_size) throw Error(f.path, truncated);
       f.in.seekg(static_cast<std::streamoff>(n * p.type_size), std::ios::cur);

@@ -1,24 +1,103 @@
 #include "io/yaml_util.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "gridnbv/io/text_file.hpp"
 
 namespace gridnbv::yamlu {
 
-YAML::Node load_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw Error(path,
-                "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+namespace {
+
+std::string at_line(const YAML::Node& n) {
+  const int line = n.Mark().line;
+  return line >= 0 ? "line " + std::to_string(line + 1) + ": " : "";
+}
+
+// What yaml-cpp accepts but gridnbv's files never mean: keys that are lists or maps, a key given
+// twice (yaml-cpp keeps both, a reader sees one), and trees that aliases blow up (each alias is
+// counted as the copy it stands for).
+void check_tree(const YAML::Node& root, const std::string& name) {
+  std::vector<YAML::Node> todo = {root};
+  std::size_t nodes = 0;
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (++nodes > kMaxNodes)
+      throw Error(name, "more than " + std::to_string(kMaxNodes) +
+                            " YAML nodes (aliases counted as copies; docs/limits.md)");
+    if (n.IsSequence()) {
+      for (const auto& item : n) todo.push_back(item);
+    } else if (n.IsMap()) {
+      std::set<std::string> keys;
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar())
+          throw Error(name, at_line(kv.first) + "a key must be a plain value, not a list or map");
+        if (!keys.insert(kv.first.Scalar()).second)
+          throw Error(name, at_line(kv.first) + "duplicate key '" + kv.first.Scalar() + "'");
+        todo.push_back(kv.second);
+      }
+    }
   }
 }
 
+// Aliases are counted on the parser's events, before a tree shares (or a reader copies) them.
+class AliasCounter : public YAML::EventHandler {
+ public:
+  explicit AliasCounter(const std::string& name) : name_(name) {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (++aliases_ > kMaxAliases)
+      throw Error(name_, "line " + std::to_string(mark.line + 1) + ": more than " +
+                             std::to_string(kMaxAliases) + " YAML aliases (docs/limits.md)");
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  const std::string& name_;
+  std::size_t aliases_ = 0;
+};
+
+void count_aliases(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  AliasCounter counter(name);
+  while (parser.HandleNextDocument(counter)) {
+  }
+}
+
+YAML::Node checked(YAML::Node n, const std::string& name) {
+  check_tree(n, name);
+  return n;
+}
+
+}  // namespace
+
+YAML::Node load_file(const std::string& path) {
+  return load_string(read_text_file(path, kMaxFileBytes), path);
+}
+
 YAML::Node load_string(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxFileBytes)
+    throw Error(name, "larger than " + std::to_string(kMaxFileBytes >> 20) +
+                          " MiB, too large for a YAML file (docs/limits.md)");
   try {
-    return YAML::Load(text);
+    count_aliases(text, name);
+    return checked(YAML::Load(text), name);
   } catch (const YAML::Exception& e) {
     throw Error(name,
                 "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);

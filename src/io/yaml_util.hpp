@@ -12,7 +12,14 @@
 
 namespace gridnbv::yamlu {
 
-// Loads a YAML file; throws Error(path, ...) if it is missing or does not parse.
+// Limits of every YAML file gridnbv reads (docs/limits.md): a world of thousands of walls has
+// some 10^5 nodes.
+inline constexpr std::size_t kMaxNodes = 2'000'000;
+inline constexpr std::size_t kMaxAliases = 1'000;
+inline constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+// Loads a YAML file; throws Error(path, ...) if it is missing, does not parse, has a key twice or
+// a key that is not a plain value, more aliases than kMaxAliases or more nodes than kMaxNodes.
 YAML::Node load_file(const std::string& path);
 YAML::Node load_string(const std::string& text, const std::string& name);
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/threads.hpp"
 
 namespace gridnbv {
 
@@ -238,7 +239,7 @@ NbvResult rate_views(const NavGrid& g, const PathField& paths, RegionType region
   const int L = std::min(2 * half + 1, M);
   std::vector<ViewCandidate> all(lat.cells.size());
   std::vector<char> rated(lat.cells.size(), 0);
-  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
+  const int threads = worker_threads(s.threads);
 #pragma omp parallel num_threads(threads)
   {
     // One polar profile per candidate, shared by all K headings: a heading's score is a window

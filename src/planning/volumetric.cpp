@@ -8,6 +8,7 @@
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/core/format.hpp"
+#include "gridnbv/core/threads.hpp"
 
 namespace gridnbv {
 
@@ -35,7 +36,7 @@ VolumetricDecision decide_volumetric_view(const VolumetricMap& map, const NavGri
     out.path.reason = "no reachable drivable cell to sample views from";
     return out;
   }
-  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
+  const int threads = worker_threads(s.threads);
   bool worth = false;
   while (!worth && out.sampled < static_cast<std::size_t>(s.max_candidates)) {
     std::vector<VolumetricCandidate> batch(static_cast<std::size_t>(s.candidates));

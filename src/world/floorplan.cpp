@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/core/format.hpp"
@@ -32,20 +35,79 @@ Vec2 OccupancyPlan::cell_center(double col, double row) const {
   return origin + Eigen::Rotation2Dd(origin_yaw) * local;
 }
 
-OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s) {
+namespace {
+
+// Binary PGM/PPM (P5, P6) and BMP state their pixel data's size in the header; stb_image fills a
+// short file's missing pixels with zeros (walls) instead of failing, so the size is checked first.
+void check_pixel_data(const std::string& path, int w, int h, int comp) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64, '\0');
+  in.read(head.data(), 64);
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  std::error_code ec;
+  const std::uint64_t file = std::filesystem::file_size(path, ec);
+  std::uint64_t need = 0;  // bytes the header promises
+  if (head.size() >= 2 && head[0] == 'P' && (head[1] == '5' || head[1] == '6')) {
+    std::istringstream hs(head.substr(2));
+    std::string tok;
+    std::vector<long long> v;
+    while (v.size() < 3 && hs >> tok) {
+      if (tok[0] == '#') {
+        std::getline(hs, tok);
+        continue;
+      }
+      v.push_back(std::atoll(tok.c_str()));
+    }
+    const std::uint64_t sample = v.size() == 3 && v[2] > 255 ? 2 : 1;
+    need = static_cast<std::uint64_t>(w) * h * (head[1] == '6' ? 3 : 1) * sample;
+  } else if (head.size() >= 30 && head[0] == 'B' && head[1] == 'M') {
+    std::uint32_t offset = 0;
+    std::uint16_t bpp = 0, compression_lo = 0;
+    std::memcpy(&offset, head.data() + 10, 4);
+    std::memcpy(&bpp, head.data() + 28, 2);
+    if (head.size() >= 32) std::memcpy(&compression_lo, head.data() + 30, 2);
+    if (compression_lo != 0) return;  // run-length coded: no fixed size
+    const std::uint64_t row = (static_cast<std::uint64_t>(w) * bpp + 31) / 32 * 4;
+    need = offset + row * h;
+  } else {
+    (void)comp;
+    return;  // PNG and JPEG are compressed: the decoder itself fails on a short file
+  }
+  if (file < need)
+    throw Error(path, "truncated: the header promises " + std::to_string(w) + "x" +
+                          std::to_string(h) + " pixels (" + std::to_string(need) +
+                          " bytes), the file has " + std::to_string(file) + " bytes");
+}
+
+void check_resolution(const std::string& path, const std::string& key, double m) {
+  if (!(m >= kMinResolutionM && m <= kMaxResolutionM))
+    throw Error(path, key + " must lie in [" + fmt_g(kMinResolutionM) + ", " +
+                          fmt_g(kMaxResolutionM) + "] m a pixel, got " + fmt_g(m));
+}
+
+}  // namespace
+
+OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s,
+                              const WorldLimits& limits) {
   if (!(s.meters_per_pixel > 0) || !std::isfinite(s.meters_per_pixel))
     throw Error(path,
                 "a floor-plan bitmap needs its scale: meters_per_pixel must be > 0 "
                 "(CLI: --meters-per-pixel)");
+  check_resolution(path, "meters_per_pixel", s.meters_per_pixel);
   if (!(s.free_thresh < s.occupied_thresh))
     throw Error(path, "free_thresh must be below occupied_thresh");
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder, not an image");
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
   int w = 0, h = 0, comp = 0;
   if (!stbi_info(path.c_str(), &w, &h, &comp))
     throw Error(path, std::string("not a readable image: ") + stbi_failure_reason());
-  if (static_cast<long long>(w) * h > 400'000'000LL)
-    throw Error(path, "image too large (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+  if (w <= 0 || h <= 0) throw Error(path, "empty image");
+  if (static_cast<std::uint64_t>(w) * h > limits.max_image_pixels)
+    throw Error(path, "image of " + std::to_string(w) + "x" + std::to_string(h) +
+                          " pixels, more than limits.max_image_pixels (" +
+                          std::to_string(limits.max_image_pixels) + ")");
+  check_pixel_data(path, w, h, comp);
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &comp, 0);
   if (!data) throw Error(path, std::string("cannot decode image: ") + stbi_failure_reason());
   OccupancyPlan plan;
@@ -69,7 +131,8 @@ OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& 
   return plan;
 }
 
-OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s) {
+OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s,
+                           const WorldLimits& limits) {
   const yamlu::Reader r{yaml_path};
   const YAML::Node n = yamlu::load_file(yaml_path);
   if (!n.IsMap() || !n["image"]) r.fail("", "not a ROS map_server map (no 'image' key)");
@@ -78,7 +141,7 @@ OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s) {
   const std::string mode = r.get_string(n, "mode", "", "trinary");
   if (mode != "trinary") r.fail("mode", "only 'trinary' maps are supported, got '" + mode + "'");
   s.meters_per_pixel = r.get_double(n, "resolution", "");
-  if (s.meters_per_pixel <= 0) r.fail("resolution", "must be > 0");
+  check_resolution(yaml_path, "resolution", s.meters_per_pixel);
   if (n["negate"]) {
     const YAML::Node neg = n["negate"];
     s.negate = neg.Scalar() == "1" || (neg.Scalar() != "0" && r.to_bool(neg, "negate"));
@@ -88,9 +151,14 @@ OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s) {
   std::vector<double> origin = {0, 0, 0};
   if (n["origin"]) origin = r.to_doubles(n["origin"], "origin");
   if (origin.size() != 3) r.fail("origin", "expected [x, y, yaw]");
+  if (std::max(std::abs(origin[0]), std::abs(origin[1])) > 1e4)
+    r.fail("origin", "must lie within 10 km of the map frame's origin");
+  if (std::abs(origin[2]) > 20 * std::numbers::pi)
+    r.fail("origin", "yaw must lie within +-20 pi rad");
+  origin[2] = std::remainder(origin[2], 2 * std::numbers::pi);
   std::filesystem::path img = r.to_string(n["image"], "image");
   if (img.is_relative()) img = std::filesystem::path(yaml_path).parent_path() / img;
-  OccupancyPlan plan = read_plan_image(img.string(), s);
+  OccupancyPlan plan = read_plan_image(img.string(), s, limits);
   plan.origin = {origin[0], origin[1]};
   plan.origin_yaw = origin[2];
   return plan;

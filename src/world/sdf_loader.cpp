@@ -24,7 +24,8 @@ using tinyxml2::XMLElement;
 
 class SdfReader {
  public:
-  SdfReader(std::string path, const MeshLoadSettings& s) : path_(std::move(path)), s_(s) {
+  SdfReader(std::string path, const MeshLoadSettings& s, const WorldLimits& l)
+      : path_(std::move(path)), s_(s), limits_(l) {
     for (const auto& p : s.model_paths) roots_.emplace_back(p);
     for (const char* env :
          {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"})
@@ -225,6 +226,9 @@ class SdfReader {
   void read_model(const XMLElement* model, const Eigen::Affine3d& T_parent, const std::string& file,
                   int depth, bool use_own_pose = true) {
     if (depth > 32) fail(file, "models nested more than 32 deep (an include cycle?)");
+    if (++models_ > limits_.max_sdf_models)
+      fail(file, "more than limits.max_sdf_models (" + std::to_string(limits_.max_sdf_models) +
+                     ") models, includes expanded");
     const Eigen::Affine3d T = use_own_pose ? T_parent * pose_of(model, file) : T_parent;
     for (auto* e = model->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string tag = e->Name();
@@ -295,12 +299,17 @@ class SdfReader {
       const std::string mpath = found->string();
       auto it = cache_.find(mpath);
       if (it == cache_.end()) it = cache_.emplace(mpath, load_mesh_file(mpath, ms)).first;
+      if (world_.mesh.num_triangles() + it->second.num_triangles() > limits_.max_mesh_triangles)
+        fail(file, "more than limits.max_mesh_triangles (" +
+                       std::to_string(limits_.max_mesh_triangles) + ") triangles");
       world_.mesh.append(it->second, Ts);
     }
   }
 
   std::string path_;
   MeshLoadSettings s_;
+  WorldLimits limits_;
+  std::uint64_t models_ = 0;
   std::vector<fs::path> roots_;
   std::map<std::string, TriangleMesh> cache_;
   World world_;
@@ -316,8 +325,8 @@ class SdfReader {
 
 }  // namespace
 
-World load_sdf_world(const std::string& path, const MeshLoadSettings& s) {
-  return SdfReader(path, s).read();
+World load_sdf_world(const std::string& path, const MeshLoadSettings& s, const WorldLimits& l) {
+  return SdfReader(path, s, l).read();
 }
 
 }  // namespace gridnbv

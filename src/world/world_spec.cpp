@@ -1,8 +1,11 @@
 #include "gridnbv/world/world_spec.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "gridnbv/io/text_file.hpp"
 #include "io/yaml_util.hpp"
 
 namespace gridnbv {
@@ -10,6 +13,29 @@ namespace gridnbv {
 namespace {
 
 using yamlu::Reader;
+
+// A heading in degrees: refused beyond ten turns (a unit mix-up), else normalised to (-pi, pi].
+double yaw_of(const Reader& r, const YAML::Node& m, const std::string& where) {
+  const double deg = r.get_double(m, "yaw_deg", where, 0.0);
+  if (std::abs(deg) > 3600)
+    r.fail(Reader::join(where, "yaw_deg"),
+           "must lie within +-3600 deg, got " + m["yaw_deg"].Scalar());
+  return wrap_angle(deg2rad(deg));
+}
+
+// A wall given twice (a copy-paste, or a YAML alias) doubles every surface the simulator and the
+// evaluation sample; refused.
+void refuse_repeated_walls(const Reader& r, const std::vector<WallSpec>& walls) {
+  std::map<std::vector<double>, std::size_t> seen;
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    std::vector<double> key = {walls[i].closed ? 1.0 : 0.0};
+    for (const auto& p : walls[i].points) key.insert(key.end(), {p.x(), p.y()});
+    const auto [it, fresh] = seen.emplace(std::move(key), i);
+    if (!fresh)
+      r.fail(Reader::index("walls", i),
+             "the same wall as walls[" + std::to_string(it->second) + "]");
+  }
+}
 
 WallSpec parse_wall(const Reader& r, const YAML::Node& n, const std::string& where,
                     const WallSpec& defaults) {
@@ -64,7 +90,7 @@ BoxSpec parse_box(const Reader& r, const YAML::Node& n, const std::string& w, st
   b.size = (hi - lo).head<2>();
   b.z_min_m = lo.z();
   b.z_max_m = hi.z();
-  b.yaw = deg2rad(r.get_double(n, "yaw_deg", w, 0.0));
+  b.yaw = yaw_of(r, n, w);
   return b;
 }
 
@@ -150,6 +176,7 @@ WorldSpec parse_world_spec(const std::string& text, const std::string& source) {
   using W = const std::string&;
   parse_list(r, root, "walls", spec.walls,
              [&](N n, W w, std::size_t) { return parse_wall(r, n, w, wall_defaults); });
+  refuse_repeated_walls(r, spec.walls);
   parse_list(r, root, "doors", spec.doors,
              [&](N n, W w, std::size_t) { return parse_door(r, n, w, door_defaults); });
   parse_list(r, root, "boxes", spec.boxes,
@@ -162,19 +189,15 @@ WorldSpec parse_world_spec(const std::string& text, const std::string& source) {
              [&](N n, W w, std::size_t i) { return parse_room(r, n, w, i); });
   if (const auto s = root["start"]) {
     r.check_keys(s, {"x", "y", "yaw_deg"}, "start");
-    spec.start = Pose2{r.get_double(s, "x", "start"), r.get_double(s, "y", "start"),
-                       deg2rad(r.get_double(s, "yaw_deg", "start", 0.0))};
+    spec.start =
+        Pose2{r.get_double(s, "x", "start"), r.get_double(s, "y", "start"), yaw_of(r, s, "start")};
   }
   if (spec.walls.empty() && spec.boxes.empty()) r.fail("walls", "a world needs walls or boxes");
   return spec;
 }
 
 WorldSpec load_world_spec_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_world_spec(ss.str(), path);
+  return parse_world_spec(read_text_file(path), path);
 }
 
 }  // namespace gridnbv

@@ -274,7 +274,7 @@ TEST(Coverage, ThinOutlineWallsAreNotFloor) {
   write_png(tmp.file("plan.png"), img);
   FloorPlanSettings s;
   s.meters_per_pixel = 0.0455;
-  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const World w = load_world(tmp.file("plan.png"), {s, {}, {}});
   const RayCaster rc(w.mesh);
   const double mpp = s.meters_per_pixel;
   auto at = [&](double col, double row) { return Vec2((col + 0.5) * mpp, (79 - row + 0.5) * mpp); };

@@ -42,7 +42,7 @@ TEST(FloorPlan, WallsLieWithinOneCellOfTheBitmap) {
   write_png(tmp.file("plan.png"), make_plan());
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
-  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const World w = load_world(tmp.file("plan.png"), {s, {}, {}});
   const RayCaster rc(w.mesh);
   // Image row r spans y in [(59 - r) * 0.05, (60 - r) * 0.05]; column c spans x in [c, c+1] * 0.05.
   // From (1.0, 1.5) at 1 m height: the left wall's inner face is x = 0.10, the inner wall's x
@@ -62,7 +62,7 @@ TEST(FloorPlan, DoorWideGapsGetALintelAndBecomeDoors) {
   write_png(tmp.file("plan.png"), make_plan());
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
-  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const World w = load_world(tmp.file("plan.png"), {s, {}, {}});
   ASSERT_EQ(w.doors.size(), 1u);
   const Door& d = w.doors[0];
   // Rows 25..42 -> y in [0.85, 1.75]; columns 49..50 -> x in [2.45, 2.55].
@@ -82,7 +82,7 @@ TEST(FloorPlan, OnePixelDiagonalWallsDoNotLeak) {
   write_png(tmp.file("plan.png"), make_plan());
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
-  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const World w = load_world(tmp.file("plan.png"), {s, {}, {}});
   const RayCaster rc(w.mesh);
   // The diagonal runs from pixel (60, 10) to (89, 39): in metres from (3.0, 2.45) down to
   // (4.45, 1.0). From below-left of it, rays aimed across it at many angles must all stop on it.
@@ -104,7 +104,7 @@ TEST(FloorPlan, InsideStartAndAreaByRule) {
   write_png(tmp.file("plan.png"), make_plan());
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
-  const World w = load_world(tmp.file("plan.png"), {s, {}});
+  const World w = load_world(tmp.file("plan.png"), {s, {}, {}});
   // Inside: all free cells (the plan is closed). 96 x 56 interior minus the inner wall and
   // diagonal.
   EXPECT_GT(w.floor_area_m2, 12.0);
@@ -113,7 +113,7 @@ TEST(FloorPlan, InsideStartAndAreaByRule) {
   EXPECT_GT(w.start->x, 0.1);
   EXPECT_LT(w.start->x, 4.9);
   // Deterministic.
-  const World w2 = load_world(tmp.file("plan.png"), {s, {}});
+  const World w2 = load_world(tmp.file("plan.png"), {s, {}, {}});
   EXPECT_EQ(w.start->x, w2.start->x);
   EXPECT_EQ(w.start->y, w2.start->y);
 }
@@ -144,7 +144,7 @@ TEST(FloorPlan, WideEntrancesKeepTheBuildingsInside) {
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
   const double building = 156 * 116 * 0.0025, corridor = 30 * 39 * 0.0025, wing = 57 * 77 * 0.0025;
-  const World w = load_world(tmp.file("b.png"), {s, {}});
+  const World w = load_world(tmp.file("b.png"), {s, {}, {}});
   EXPECT_NEAR(w.floor_area_m2, building + corridor + wing, 0.05 * (building + corridor + wing));
   // Row r lies at y = (199 - r) * 0.05.
   EXPECT_TRUE(w.inside.contains({5.8, 1.6}));   // in the corridor, 1.6 m from the plan's edge
@@ -160,7 +160,7 @@ TEST(FloorPlan, WideEntrancesKeepTheBuildingsInside) {
   ImageRgb open = img;
   for (int c = 60; c < 160; ++c) open.set(c, 40, {255, 255, 255}), open.set(c, 41, {255, 255, 255});
   write_png(tmp.file("open.png"), open);
-  const World wide = load_world(tmp.file("open.png"), {s, {}});
+  const World wide = load_world(tmp.file("open.png"), {s, {}, {}});
   ASSERT_EQ(wide.warnings.size(), 1u);
   EXPECT_NE(wide.warnings[0].find("under a quarter of the plan's free space"), std::string::npos)
       << wide.warnings[0];
@@ -169,7 +169,7 @@ TEST(FloorPlan, WideEntrancesKeepTheBuildingsInside) {
   EXPECT_LT(rc.cast_one(in_wing, Vec3f(1, 0, 0), 10.0f), 2.5f);
   EXPECT_GT(RayCaster(wide.mesh).cast_one(in_wing, Vec3f(1, 0, 0), 10.0f), 3.4f);
   s.entrances_below_m = 0;
-  const World old = load_world(tmp.file("b.png"), {s, {}});
+  const World old = load_world(tmp.file("b.png"), {s, {}, {}});
   EXPECT_LT(old.floor_area_m2, building);  // the outside flooded in
 }
 
@@ -249,12 +249,12 @@ TEST(FloorPlan, BadInputsGiveClearErrors) {
   test::write_text(tmp.file("junk.png"), "not an image");
   FloorPlanSettings s;
   s.meters_per_pixel = 0.05;
-  EXPECT_THROW(load_world(tmp.file("junk.png"), {s, {}}), Error);
+  EXPECT_THROW(load_world(tmp.file("junk.png"), {s, {}, {}}), Error);
   test::write_text(tmp.file("m.yaml"), "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   EXPECT_THROW(load_world(tmp.file("m.yaml")), Error);
   test::write_text(tmp.file("r.yaml"), "image: m.pgm\nresolution: -1\n");
   EXPECT_THROW(load_world(tmp.file("r.yaml")), Error);
-  EXPECT_THROW(load_world(tmp.file("nothing.png"), {s, {}}), Error);
+  EXPECT_THROW(load_world(tmp.file("nothing.png"), {s, {}, {}}), Error);
 }
 
 // The plan's own start stands on its floor in the open (tests/world_checks.hpp).
@@ -267,7 +267,7 @@ TEST(FloorPlanRealData, HospitalSection) {
   GRIDNBV_REQUIRE_DATA(path, "floorplans/stage-hospital/hospital_section.png");
   FloorPlanSettings s;
   s.meters_per_pixel = 0.0455;  // the scale bar's, see SOURCES.md
-  const World w = load_world(path, {s, {}});
+  const World w = load_world(path, {s, {}, {}});
   const Vec3 size = w.bounds().size();
   EXPECT_NEAR(size.x(), 1086 * 0.0455, 0.1);
   EXPECT_NEAR(size.y(), 443 * 0.0455, 0.1);
@@ -311,9 +311,9 @@ TEST(FloorPlanRealData, StageLabsAndBuilding31StartInTheOpen) {
   GRIDNBV_REQUIRE_DATA(b31, "floorplans/mit-racecar/building_31.yaml");
   FloorPlanSettings s;
   s.meters_per_pixel = 0.027;  // autolab.world: 20 m over 689 to 809 px
-  expect_open_start(load_world(autolab, {s, {}}), 0.8);
+  expect_open_start(load_world(autolab, {s, {}, {}}), 0.8);
   s.meters_per_pixel = 0.0118;  // uoa_robotics_lab.world: 6.27 m x 15.7 m
-  expect_open_start(load_world(uoa, {s, {}}), 0.8);
+  expect_open_start(load_world(uoa, {s, {}, {}}), 0.8);
   expect_open_start(load_world(b31), 0.8);
 }
 
@@ -348,7 +348,7 @@ TEST(FloorPlanRealData, DoorsOfTheHospitalAreDoors) {
   GRIDNBV_REQUIRE_DATA(path, "floorplans/stage-hospital/hospital.png");
   FloorPlanSettings s;
   s.meters_per_pixel = 0.0455;
-  expect_door_precision(load_world(path, {s, {}}), "hospital.txt");
+  expect_door_precision(load_world(path, {s, {}, {}}), "hospital.txt");
 }
 
 TEST(FloorPlanRealData, DoorsOfBuilding31AreDoors) {

@@ -37,10 +37,11 @@ struct Config {
   VolumetricSettings volumetric;
   SimSettings sim;
   EvalSettings evaluation;
+  WorldLimits limits;
   LocalizerSettings registration =
       localizer_for(sim);  // odometry model: the sim's, unless a file sets it
 
-  WorldLoadSettings world_load() const { return {floorplan, mesh}; }
+  WorldLoadSettings world_load() const { return {floorplan, mesh, limits}; }
   // The coverage reference of a simulated mission: the simulated robot's footprint.
   CoverageSettings coverage() const {
     CoverageSettings s;

@@ -6,6 +6,7 @@
 
 #include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/core/raster_openings.hpp"
+#include "gridnbv/world/limits.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
@@ -74,10 +75,12 @@ struct OccupancyPlan {
 };
 
 // Reads an image (PNG, PGM, BMP, ...) and classifies it; throws Error naming the file.
-OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s);
+OccupancyPlan read_plan_image(const std::string& path, const FloorPlanSettings& s,
+                              const WorldLimits& limits = {});
 // Reads a ROS map_server YAML (image, resolution, origin, negate, occupied_thresh, free_thresh,
 // mode) and its image.
-OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s);
+OccupancyPlan read_ros_map(const std::string& yaml_path, FloorPlanSettings s,
+                           const WorldLimits& limits = {});
 // Extrudes occupied cells to walls (diagonal pixel gaps closed first so rays cannot leak), puts a
 // lintel over door-wide gaps and reports them as doors, adds floor and ceiling. Free cells not
 // connected to the plan's border (through gaps of at least seal_gaps_below_m) are the building's

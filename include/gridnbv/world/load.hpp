@@ -2,6 +2,7 @@
 #include <string>
 
 #include "gridnbv/world/floorplan.hpp"
+#include "gridnbv/world/limits.hpp"
 #include "gridnbv/world/mesh_loader.hpp"
 #include "gridnbv/world/world.hpp"
 
@@ -10,6 +11,7 @@ namespace gridnbv {
 struct WorldLoadSettings {
   FloorPlanSettings floorplan;
   MeshLoadSettings mesh;
+  WorldLimits limits;
 };
 
 // Loads a world from a spec (docs/world-format.md):
@@ -19,7 +21,7 @@ struct WorldLoadSettings {
 //   *.png, *.pgm, *.bmp, *.jpg             a floor plan bitmap (floorplan.meters_per_pixel needed)
 //   *.obj, *.ply, *.stl, *.dae, *.off ...  a triangle mesh (Assimp)
 //   *.world, *.sdf                         a Gazebo SDF world or model
-// Throws Error naming the input for anything it cannot read.
+// Throws Error naming the input for anything it cannot read, and for worlds beyond s.limits.
 World load_world(const std::string& spec, const WorldLoadSettings& s = {});
 
 }  // namespace gridnbv

@@ -4,6 +4,7 @@
 
 #include "gridnbv/core/enum_names.hpp"
 #include "gridnbv/world/footprint.hpp"
+#include "gridnbv/world/limits.hpp"
 #include "gridnbv/world/world.hpp"
 
 namespace gridnbv {
@@ -36,6 +37,7 @@ World load_mesh_world(const std::string& path, const MeshLoadSettings& s);
 // collision geometry). Models from the network (fuel URIs) are skipped with a note; a ground
 // plane (Fuel's, model://ground_plane, a <plane> under everything) floors the building's
 // footprint (settle_mesh_floor). Models that cannot be found are listed together in one Error.
-World load_sdf_world(const std::string& path, const MeshLoadSettings& s);
+World load_sdf_world(const std::string& path, const MeshLoadSettings& s,
+                     const WorldLimits& limits = {});
 
 }  // namespace gridnbv
