@@ -36,7 +36,7 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
 
 demo: deps build
-	$(BUILD)/bin/gridnbv explore --world builtin:lab --out out/demo
+	$(BUILD)/bin/gridnbv explore --world builtin:lab --out out/demo --force
 
 bench: build
 	@set -e; for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done

@@ -47,24 +47,49 @@ void register_explore(CLI::App& app) {
       ->check(CLI::IsMember(planner_names()));
   cmd->add_flag("--no-images", *no_images,
                 "no steps/*.png and explore.gif (faster; the benchmark uses it)");
+  auto force = std::make_shared<bool>(false);
+  auto resume = std::make_shared<std::string>();
+  cmd->add_flag("--force", *force, "clear a non-empty --out folder first");
+  cmd->add_option("--resume", *resume,
+                  "continue the interrupted mission in this folder (its checkpoint.json); every "
+                  "other option is the checkpoint's")
+      ->excludes("--world", "--start", "--seed", "--out", "--planner", "--no-images", "--force");
+  cmd->add_option("--checkpoint-every", m->checkpoint_every,
+                  "images between two checkpoints (0: only at the end)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   add_world_options(*cmd, *o);
   cmd->callback([=] {
-    Config c = make_config(*o);
-    c.sim.seed = *seed;
-    if (!planner->empty()) c.explorer.planner = *parse_enum<PlannerKind>(*planner);
-    MissionOptions options = *m;
-    if (!start->empty()) options.start = parse_pose(*start, "--start");
-    options.images = !*no_images;
-    options.warn = [&](const std::string& m) {
-      std::fprintf(stderr, "warning: %s: %s\n", options.world.c_str(), m.c_str());
+    const StopOnSignals signals;
+    const auto on_step = [&](const StepView& v, const CoveragePoint& p) {
+      if (!*quiet)
+        std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n",
+                    v.step, v.mode_name, p.scan, 100 * p.floor, 100 * p.walls, p.path_m);
     };
-    const MissionReport r =
-        run_simulated_mission(options, c, [&](const StepView& v, const CoveragePoint& p) {
-          if (!*quiet)
-            std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n",
-                        v.step, v.mode_name, p.scan, 100 * p.floor, 100 * p.walls, p.path_m);
-        });
-    print_summary(r, options.out_dir);
+    MissionReport r;
+    std::string out = m->out_dir;
+    if (!resume->empty()) {
+      if (!o->config_file.empty())
+        throw Error("--resume", "takes the checkpoint's settings, not --config");
+      out = *resume;
+      r = resume_simulated_mission(*resume, StopOnSignals::flag(), on_step);
+    } else {
+      Config c = make_config(*o);
+      c.sim.seed = *seed;
+      if (!planner->empty()) c.explorer.planner = *parse_enum<PlannerKind>(*planner);
+      MissionOptions options = *m;
+      if (!start->empty()) options.start = parse_pose(*start, "--start");
+      options.images = !*no_images;
+      options.warn = [&](const std::string& m) {
+        std::fprintf(stderr, "warning: %s: %s\n", options.world.c_str(), m.c_str());
+      };
+      options.folder = *force ? FolderUse::kForce : FolderUse::kNew;
+      options.stop = StopOnSignals::flag();
+      r = run_simulated_mission(options, c, on_step);
+    }
+    print_summary(r, out);
+    const ExplorationResult& x = r.exploration;
+    exit_status() = x.interrupted ? kExitInterrupted : x.finished ? 0 : kExitNotFinished;
   });
 }
 

@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,33 @@
 #include "gridnbv/world/load.hpp"
 
 namespace gridnbv::cli {
+
+int& exit_status() {
+  static int status = 0;
+  return status;
+}
+
+namespace {
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+}  // namespace
+
+StopOnSignals::StopOnSignals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sa.sa_flags = SA_RESETHAND;  // a second signal kills the process as usual
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+StopOnSignals::~StopOnSignals() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+const std::atomic<bool>* StopOnSignals::flag() { return &g_stop; }
 
 void add_world_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--config", o.config_file, "YAML config file (see gridnbv config --dump)");

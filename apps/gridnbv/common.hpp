@@ -1,6 +1,7 @@
 #pragma once
 // Options shared by the subcommands of the gridnbv CLI.
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <string>
 
 #include "gridnbv/config/config.hpp"
@@ -31,6 +32,21 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
                                   const std::string& form);
 // "x,y,yaw_deg" -> Pose2 (yaw in degrees on the command line).
 Pose2 parse_pose(const std::string& text, const std::string& option);
+
+// Exit statuses (docs/exploration.md): 0 finished, 1 an error, these for a mission that ended
+// without finishing (a collision, the step limit) and for one stopped by SIGINT or SIGTERM.
+inline constexpr int kExitNotFinished = 2;
+inline constexpr int kExitInterrupted = 3;
+// What main returns once the subcommand's callback is done (0 unless a callback sets it).
+int& exit_status();
+
+// Until the returned guard goes, SIGINT and SIGTERM set the flag instead of killing the process
+// (a second one kills it); the flag is what Explorer::stop_when reads.
+struct StopOnSignals {
+  StopOnSignals();
+  ~StopOnSignals();
+  static const std::atomic<bool>* flag();
+};
 
 void register_world(CLI::App& app);
 void register_scan(CLI::App& app);

@@ -20,9 +20,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "gridnbv: error: out of memory (an input larger than this machine can hold? "
+                 "docs/limits.md)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "gridnbv: error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  return gridnbv::cli::exit_status();
 }

@@ -133,7 +133,8 @@ void record_outcome(Job& j, int status, bool timed_out) {
   if (timed_out) {
     j.rec.status = RunStatus::kTimeout;
     j.rec.reason = "killed after " + fmt_hms(j.timeout_s) + " (timeout_s)";
-  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(summary)) {
+  } else if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 2) &&
+             fs::exists(summary)) {  // 2: ended without finishing, a result all the same
     try {
       std::ifstream in(summary);
       j.rec.summary = nlohmann::json::parse(in);

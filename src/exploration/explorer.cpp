@@ -16,6 +16,9 @@
 namespace gridnbv {
 
 namespace {
+// Unwinds Sec. IV's nested loops from the image after which a stop was asked for.
+struct StopRequested {};
+
 const ExplorationSettings& validated(const ExplorationSettings& s) {
   s.validate();
   return s;
@@ -52,11 +55,17 @@ void Explorer::end_by_collision() { r_.finish_reason = "collision: " + r_.events
 ExplorationResult Explorer::run(const StepCallback& on_scan) {
   const auto t0 = std::chrono::steady_clock::now();
   on_scan_ = on_scan;
-  scan(Mode::kMakeFirstScan);
-  if (planner_->explores_by_region())
-    run_rooms();
-  else
-    run_views();
+  try {
+    scan(Mode::kMakeFirstScan);
+    if (planner_->explores_by_region())
+      run_rooms();
+    else
+      run_views();
+  } catch (const StopRequested&) {
+    r_.finished = false;
+    r_.interrupted = true;
+    r_.finish_reason = "interrupted";
+  }
   conclude();
   pose_.release_images();  // the model's peak memory comes after, in the caller's outputs
   r_.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -106,6 +115,7 @@ double Explorer::scan(Mode mode, const ViewPlan* plan) {
       static_cast<double>(added.cells_newly_explored) * grid().cell_m() * grid().cell_m();
   log_scan(mode, img, est, gain_m2);
   if (on_scan_) on_scan_({step_, mode, label(mode), map_, map_.last_points(), plan, r_, est});
+  if (stop_ && stop_->load()) throw StopRequested{};
   // Beyond the paper: RoSi sees the half-space ahead, and in a corridor that holds little along
   // it (a door jamb's face); the view back holds the doors and the end wall passed, seen before.
   const double look_back_m = s_.explorer.look_back_drift_m;

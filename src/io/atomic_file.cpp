@@ -1,5 +1,6 @@
 #include "gridnbv/io/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,6 +11,20 @@
 namespace gridnbv {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Data on disk before the rename makes it visible, and the rename itself on disk after: a crash
+// or power cut leaves the old file or the new one, never an empty one.
+bool fsync_path(const std::string& p, int flags) {
+  const int fd = ::open(p.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
+}  // namespace
 
 void write_path_atomic(const std::string& path,
                        const std::function<void(const std::string&)>& write) {
@@ -24,11 +39,17 @@ void write_path_atomic(const std::string& path,
     fs::remove(tmp, ec);
     throw;
   }
+  if (!fsync_path(tmp, O_RDONLY)) {
+    fs::remove(tmp, ec);
+    throw Error(path, "cannot write: fsync failed");
+  }
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp, ec);
     throw Error(path, "cannot write: " + ec.message());
   }
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  fsync_path(dir.string(), O_RDONLY | O_DIRECTORY);  // best effort: some file systems refuse
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {

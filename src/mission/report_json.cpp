@@ -1,5 +1,7 @@
 #include "gridnbv/mission/report_json.hpp"
 
+#include <sstream>
+
 #include "gridnbv/io/atomic_file.hpp"
 
 namespace gridnbv {
@@ -53,6 +55,7 @@ nlohmann::json localization_json(const MissionReport& r) {
 nlohmann::json exploration_json(const ExplorationResult& x) {
   nlohmann::json s;
   s["finished"] = x.finished;
+  s["interrupted"] = x.interrupted;
   s["finish_reason"] = x.finish_reason;
   s["modes"] = nlohmann::json::array();
   for (const auto& m : x.modes) s["modes"].push_back({{"mode", m.mode}, {"scans", m.scans}});
@@ -128,35 +131,45 @@ nlohmann::json summary_json(const MissionReport& r) {
   return s;
 }
 
+const char* const kTrajectoryHeader =
+    "scan,time_s,x,y,yaw_deg,final_x,final_y,final_yaw_deg,true_x,true_y,true_yaw_deg\n";
+
+// x, y, yaw: the estimate when the image was taken; final_*: after the last graph update (empty
+// while the mission runs); true_*: the simulator's ground truth.
+std::string trajectory_row(const ExplorationResult& r, std::size_t i) {
+  std::ostringstream f;
+  f << i + 1 << ',' << r.trajectory_t[i] << ',' << r.trajectory[i].x << ',' << r.trajectory[i].y
+    << ',' << rad2deg(r.trajectory[i].yaw);
+  for (const auto* v : {&r.final_poses, &r.truth}) {
+    if (i < v->size())
+      f << ',' << (*v)[i].x << ',' << (*v)[i].y << ',' << rad2deg((*v)[i].yaw);
+    else
+      f << ",,,";
+  }
+  f << '\n';
+  return f.str();
+}
+
+std::string event_line(const MissionEvent& e) {
+  return nlohmann::json{{"step", e.step},
+                        {"time_s", e.time_s},
+                        {"mode", e.mode},
+                        {"type", to_string(e.type)},
+                        {"detail", e.detail}}
+             .dump() +
+         '\n';
+}
+
 void write_trajectory_csv(const std::string& path, const ExplorationResult& r) {
   write_file_atomic(path, [&](std::ostream& f) {
-    // x, y, yaw: the estimate when the image was taken; final_*: after the last graph update;
-    // true_*: the simulator's ground truth.
-    f << "scan,time_s,x,y,yaw_deg,final_x,final_y,final_yaw_deg,true_x,true_y,true_yaw_deg\n";
-    for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
-      f << i + 1 << ',' << r.trajectory_t[i] << ',' << r.trajectory[i].x << ',' << r.trajectory[i].y
-        << ',' << rad2deg(r.trajectory[i].yaw);
-      for (const auto* v : {&r.final_poses, &r.truth}) {
-        if (i < v->size())
-          f << ',' << (*v)[i].x << ',' << (*v)[i].y << ',' << rad2deg((*v)[i].yaw);
-        else
-          f << ",,,";
-      }
-      f << '\n';
-    }
+    f << kTrajectoryHeader;
+    for (std::size_t i = 0; i < r.trajectory.size(); ++i) f << trajectory_row(r, i);
   });
 }
 
 void write_events_jsonl(const std::string& path, const ExplorationResult& r) {
   write_file_atomic(path, [&](std::ostream& f) {
-    for (const auto& e : r.events)
-      f << nlohmann::json{{"step", e.step},
-                          {"time_s", e.time_s},
-                          {"mode", e.mode},
-                          {"type", to_string(e.type)},
-                          {"detail", e.detail}}
-               .dump()
-        << '\n';
+    for (const auto& e : r.events) f << event_line(e);
   });
 }
 

@@ -9,6 +9,7 @@
 #include "gridnbv/io/atomic_file.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/png.hpp"
+#include "gridnbv/io/text_file.hpp"
 #include "gridnbv/mission/report_json.hpp"
 #include "gridnbv/mission/segment_files.hpp"
 #include "gridnbv/render/coverage_image.hpp"
@@ -129,8 +130,33 @@ void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference
 
 }  // namespace
 
-MissionReport run_simulated_mission(
-    const MissionOptions& o, const Config& c,
+namespace {
+
+// checkpoint.json: what resume_simulated_mission needs to run the mission again, and the pose of
+// every image so far to check the replay against.
+void write_checkpoint(const MissionOptions& o, const Config& c, const ExplorationResult& x,
+                      bool ended, const std::string& path) {
+  nlohmann::json j;
+  j["gridnbv_checkpoint"] = 1;
+  j["world"] = o.world;
+  j["start"] = o.start ? nlohmann::json{o.start->x, o.start->y, o.start->yaw} : nlohmann::json();
+  j["images"] = o.images;
+  j["checkpoint_every"] = o.checkpoint_every;
+  j["config"] = dump_config(c);
+  j["scans"] = x.scans;
+  j["ended"] = ended;
+  j["poses"] = nlohmann::json::array();
+  for (const auto& p : x.trajectory) j["poses"].push_back({p.x, p.y, p.yaw});
+  write_file_atomic(path, [&](std::ostream& f) { f << j.dump() << '\n'; });
+}
+
+struct Replay {
+  std::string source;  // the checkpoint
+  std::vector<Pose2> poses;
+};
+
+MissionReport run_mission(
+    const MissionOptions& o, const Config& c, const Replay* replay,
     const std::function<void(const StepView&, const CoveragePoint&)>& progress) {
   const World w = load_world(o.world, c.world_load());
   const RayCaster rc(w.mesh);
@@ -145,20 +171,43 @@ MissionReport run_simulated_mission(
   const RosiScanner scanner(c.scanner);
   SimulatedRobot robot(w, rc, scanner, r.start, c.sim);
   check_start(r.start, w, robot, o.start ? "--start" : o.world);
+  const MissionFolder folder(o.out_dir, replay ? FolderUse::kResume : o.folder);
   std::error_code ec;
-  fs::create_directories(o.images ? fs::path(o.out_dir) / "steps" : fs::path(o.out_dir), ec);
+  if (o.images) fs::create_directories(fs::path(o.out_dir) / "steps", ec);
   if (ec) throw Error(o.out_dir, "cannot create folder: " + ec.message());
+  if (replay) r.resumed_at = static_cast<int>(replay->poses.size());
 
   CoverageReference cov(w, rc, r.start, c.coverage());
   StepImages images(o.out_dir, c.doors);
+  LiveLog log(folder);
   Explorer ex(robot, c.exploration());
+  ex.stop_when(o.stop);
+  const std::string checkpoint = folder.file("checkpoint.json");
   r.exploration = ex.run([&](const StepView& v) {
     const CoveragePoint p{v.so_far.scans, robot.clock_s(), v.so_far.path_length_m,
                           cov.floor_coverage(v.grid()), cov.add_model_points(v.new_points)};
     r.coverage_curve.push_back(p);
-    if (progress) progress(v, p);
+    const std::size_t i = static_cast<std::size_t>(v.so_far.scans) - 1;
+    const bool replayed = replay && i < replay->poses.size();
+    if (replayed) {
+      const Pose2& want = replay->poses[i];
+      if (std::abs(want.x - v.pose.x) > 1e-9 || std::abs(want.y - v.pose.y) > 1e-9 ||
+          std::abs(wrap_angle(want.yaw - v.pose.yaw)) > 1e-9)
+        throw Error(replay->source, "the mission took another course at depth image " +
+                                        std::to_string(i + 1) +
+                                        " (another gridnbv build, or changed input files): "
+                                        "cannot resume it");
+    }
+    if (progress && !replayed) progress(v, p);
     if (o.images) images.add(v.so_far.scans, v.grid(), v.decision, v.pose);
+    log.append(v.so_far);
+    if (o.checkpoint_every > 0 && v.so_far.scans % o.checkpoint_every == 0)
+      write_checkpoint(o, c, v.so_far, false, checkpoint);
   });
+  if (replay && r.exploration.scans < r.resumed_at)
+    throw Error(replay->source, "the mission ended at depth image " +
+                                    std::to_string(r.exploration.scans) + ", before the " +
+                                    std::to_string(r.resumed_at) + " the checkpoint holds");
   images.write_animation();
   r.floor_coverage = r.coverage_curve.empty() ? 0.0 : r.coverage_curve.back().floor;
   r.wall_coverage = cov.wall_coverage();
@@ -166,7 +215,50 @@ MissionReport run_simulated_mission(
   r.wall_samples = cov.wall_samples();
   r.trajectory = trajectory_error(r.exploration.final_poses, r.exploration.truth);
   write_outputs(r, ex, cov, w, c, o.out_dir);
+  write_checkpoint(o, c, r.exploration, !r.exploration.interrupted, checkpoint);
   return r;
+}
+
+}  // namespace
+
+MissionReport run_simulated_mission(
+    const MissionOptions& o, const Config& c,
+    const std::function<void(const StepView&, const CoveragePoint&)>& progress) {
+  return run_mission(o, c, nullptr, progress);
+}
+
+MissionReport resume_simulated_mission(
+    const std::string& dir, const std::atomic<bool>* stop,
+    const std::function<void(const StepView&, const CoveragePoint&)>& progress) {
+  Replay replay;
+  replay.source = (fs::path(dir) / "checkpoint.json").string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text_file(replay.source));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(replay.source, std::string("not a checkpoint: ") + e.what());
+  }
+  MissionOptions o;
+  Config c;
+  try {
+    if (j.value("gridnbv_checkpoint", 0) != 1) throw Error(replay.source, "not a checkpoint");
+    if (j.at("ended").get<bool>())
+      throw Error(replay.source, "the mission ended (summary.json): nothing to resume");
+    o.world = j.at("world").get<std::string>();
+    if (!j.at("start").is_null())
+      o.start = Pose2{j["start"][0].get<double>(), j["start"][1].get<double>(),
+                      j["start"][2].get<double>()};
+    o.images = j.at("images").get<bool>();
+    o.checkpoint_every = j.at("checkpoint_every").get<int>();
+    c = parse_config(j.at("config").get<std::string>(), replay.source);
+    for (const auto& p : j.at("poses"))
+      replay.poses.push_back({p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()});
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(replay.source, std::string("malformed checkpoint: ") + e.what());
+  }
+  o.out_dir = dir;
+  o.stop = stop;
+  return run_mission(o, c, &replay, progress);
 }
 
 }  // namespace gridnbv

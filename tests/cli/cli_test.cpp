@@ -101,7 +101,7 @@ TEST(Cli, PlanOnARecordedGrid) {
   ASSERT_EQ(
       run_cli("explore --quiet --config " + tmp.file("short.yaml") + " --out " + tmp.file("d"))
           .code,
-      0);
+      2);  // the step limit: not finished
   CliRun r = run_cli("plan --grid " + tmp.file("d") + " --pose 1.5,4,0 --top 3 --png " +
                      tmp.file("p.png"));
   ASSERT_EQ(r.code, 0) << r.out;
@@ -159,7 +159,7 @@ TEST(Cli, SegmentAPlanAMapAndAGrid) {
   ASSERT_EQ(run_cli("explore --quiet --no-images --config " + tmp.file("short.yaml") + " --out " +
                     tmp.file("e"))
                 .code,
-            0);
+            2);  // the step limit: not finished
   for (const char* f : {"e/regions.png", "e/regions.json", "e/regions_color.png"})
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
   r = run_cli("segment --map " + tmp.file("e/grid.gnbv") + " --gt builtin:lab --out " +
@@ -194,7 +194,7 @@ TEST(Cli, ExploreWritesEveryProduct) {
   test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 3\n");
   const CliRun r = run_cli("explore --world builtin:lab --config " + tmp.file("short.yaml") +
                            " --out " + tmp.file("e"));
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 2) << r.out;                      // the step limit: not finished
   EXPECT_NE(r.out.find("step "), std::string::npos);  // progress lines
   for (const char* f :
        {"e/summary.json", "e/model.ply", "e/map.pgm", "e/map.yaml", "e/trajectory.csv",

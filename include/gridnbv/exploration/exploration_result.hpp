@@ -69,6 +69,7 @@ struct Leftover {
 
 struct ExplorationResult {
   bool finished = false;
+  bool interrupted = false;  // ended on request (Explorer::stop_when), not by itself
   std::string finish_reason;
   std::vector<ModeSpan> modes;
   int scans = 0;

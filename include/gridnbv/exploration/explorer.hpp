@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -67,6 +68,9 @@ class Explorer {
   // The whole mission (once); `on_scan` is called after every depth image.
   ExplorationResult run(const StepCallback& on_scan = {});
   const MapModel& map() const { return map_; }
+  // Once `flag` turns true (a signal handler may set it) the mission ends after the depth image
+  // being taken: the result is then not finished, its reason "interrupted".
+  void stop_when(const std::atomic<bool>* flag) { stop_ = flag; }
 
   const NavGrid& grid() const { return map_.grid(); }
 
@@ -101,6 +105,7 @@ class Explorer {
   void conclude();
 
   Robot& robot_;
+  const std::atomic<bool>* stop_ = nullptr;
   ExplorationSettings s_;
   std::unique_ptr<Planner> planner_;
   PoseTracker pose_;

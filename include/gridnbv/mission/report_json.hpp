@@ -16,5 +16,9 @@ nlohmann::json error_stats_json(const ErrorStats& s);
 // truth; events.jsonl: the mission log, one JSON object a line. Written atomically.
 void write_trajectory_csv(const std::string& path, const ExplorationResult& r);
 void write_events_jsonl(const std::string& path, const ExplorationResult& r);
+// Their header and lines, for the files appended while a mission runs.
+extern const char* const kTrajectoryHeader;
+std::string trajectory_row(const ExplorationResult& r, std::size_t i);
+std::string event_line(const MissionEvent& e);
 
 }  // namespace gridnbv

@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/eval/trajectory_error.hpp"
 #include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/mission/mission_folder.hpp"
 #include "gridnbv/segmentation/segment.hpp"
 
 namespace gridnbv {
@@ -23,6 +25,12 @@ struct MissionOptions {
   bool images = true;  // steps/*.png and explore.gif
   // Called with each of the world loader's warnings (World::warnings) before the mission starts.
   std::function<void(const std::string&)> warn;
+  // out_dir must be empty (kNew) or is cleared (kForce); mission_folder.hpp.
+  FolderUse folder = FolderUse::kNew;
+  // Once it turns true (a signal handler may set it), the mission ends after the current depth
+  // image and writes everything: summary.json says interrupted.
+  const std::atomic<bool>* stop = nullptr;
+  int checkpoint_every = 10;  // images between two writes of checkpoint.json (0: only at the end)
 };
 
 // The coverage after a depth image (simulation only: the world's reachable floor and walls).
@@ -49,6 +57,7 @@ struct MissionRegions {
 
 struct MissionReport {
   std::string world;       // the spec, as given
+  int resumed_at = 0;      // images replayed from a checkpoint (resume_simulated_mission)
   std::string world_name;  // the world's own
   std::vector<std::string> world_warnings;
   PlannerKind planner = PlannerKind::kStrand;
@@ -75,6 +84,17 @@ struct MissionReport {
 // load, a start inside an obstacle or an output folder it cannot write.
 MissionReport run_simulated_mission(
     const MissionOptions& options, const Config& config,
+    const std::function<void(const StepView&, const CoveragePoint&)>& progress = {});
+
+// Continues the mission whose checkpoint.json is in `dir` (written every checkpoint_every images
+// and when a mission is interrupted). The mission is deterministic in its inputs, settings and
+// seed, so it is run again from the checkpoint's world, start and settings; the images up to the
+// checkpoint are replayed (each checked against the pose the checkpoint recorded: a different
+// build or changed input is an error, not a different mission) without `progress` calls, and the
+// mission then goes on. It ends as the uninterrupted mission would have. Throws Error naming the
+// checkpoint when there is none, it is malformed, or the mission had finished.
+MissionReport resume_simulated_mission(
+    const std::string& dir, const std::atomic<bool>* stop = nullptr,
     const std::function<void(const StepView&, const CoveragePoint&)>& progress = {});
 
 }  // namespace gridnbv

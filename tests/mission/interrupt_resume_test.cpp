@@ -1,0 +1,111 @@
+// Issue 24: a mission's folder is its own, its logs grow as it runs, and an interrupted mission
+// resumes to the result it would have had.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/mission/mission_folder.hpp"
+#include "test_util.hpp"
+
+namespace gridnbv {
+namespace {
+
+nlohmann::json summary_of(const std::string& dir) {
+  return nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+}
+
+TEST(MissionFolder, OneMissionAtATimeAndNoMixedRuns) {
+  test::TempDir tmp;
+  const std::string dir = tmp.file("out");
+  {
+    const MissionFolder a(dir, FolderUse::kNew);
+    EXPECT_THROW(MissionFolder(dir, FolderUse::kNew), Error);  // the lock is held
+    test::write_text(a.file("summary.json"), "{}");
+  }
+  try {
+    const MissionFolder b(dir, FolderUse::kNew);
+    ADD_FAILURE() << "a folder with another run's summary.json was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--force"), std::string::npos) << e.what();
+  }
+  const MissionFolder c(dir, FolderUse::kForce);
+  EXPECT_FALSE(std::filesystem::exists(c.file("summary.json")));
+}
+
+TEST(MissionFolder, TempFilesOfKilledWritersAreRemoved) {
+  test::TempDir tmp;
+  const std::string own = tmp.file("a.png.tmp." + std::to_string(::getpid()));
+  const std::string dead = tmp.file("b.png.tmp.999999999");
+  test::write_text(own, "x");
+  test::write_text(dead, "x");
+  test::write_text(tmp.file("notes.tmp.txt"), "x");
+  remove_stale_temp_files(tmp.path().string());
+  EXPECT_TRUE(std::filesystem::exists(own));
+  EXPECT_FALSE(std::filesystem::exists(dead));
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("notes.tmp.txt")));
+}
+
+// The CLI as a user meets it: SIGINT once the tenth image's checkpoint is written, exit status
+// 3 with every output written, then --resume to the uninterrupted mission's summary.
+TEST(InterruptAndResume, ALabMissionResumesToTheUninterruptedResult) {
+  test::TempDir tmp;
+  const std::string cli = GRIDNBV_CLI_PATH, full = tmp.file("full"), part = tmp.file("part");
+  auto run = [&](const std::string& args) {
+    const int s = std::system((cli + " " + args + " > /dev/null 2>&1").c_str());
+    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  };
+  ASSERT_EQ(run("explore --world builtin:lab --no-images --quiet --out " + full), 0);
+
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(cli.c_str(), cli.c_str(), "explore", "--world", "builtin:lab", "--no-images", "--quiet",
+          "--out", part.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const std::string checkpoint = part + "/checkpoint.json";
+  int status = 0;
+  bool exited = false;
+  while (!std::filesystem::exists(checkpoint) && !exited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+  }
+  ASSERT_FALSE(exited) << "the mission ended before its first checkpoint";
+  kill(pid, SIGINT);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);  // interrupted
+  const auto cut = summary_of(part);
+  EXPECT_FALSE(cut["finished"].get<bool>());
+  EXPECT_TRUE(cut["interrupted"].get<bool>());
+  EXPECT_EQ(cut["finish_reason"], "interrupted");
+  const int cut_scans = cut["scans"].get<int>();
+  EXPECT_GE(cut_scans, 10);
+  for (const char* f : {"events.jsonl", "trajectory.csv", "map.yaml", "model.ply"})
+    EXPECT_TRUE(std::filesystem::exists(part + "/" + f)) << f;
+  // A new mission may not mix into the interrupted one's folder.
+  EXPECT_EQ(run("explore --world builtin:lab --no-images --quiet --out " + part), 1);
+
+  ASSERT_EQ(run("explore --resume " + part + " --quiet"), 0);
+  auto a = summary_of(full), b = summary_of(part);
+  for (auto* j : {&a, &b}) {  // wall-clock timings differ between any two runs
+    j->erase("compute_s");
+    j->erase("planning");
+    (*j)["localization"]["registration"].erase("icp_s");
+    (*j)["localization"]["registration"].erase("graph_s");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_GT(b["scans"].get<int>(), cut_scans);
+  // A finished mission has nothing to resume.
+  EXPECT_EQ(run("explore --resume " + part + " --quiet"), 1);
+}
+
+}  // namespace
+}  // namespace gridnbv
