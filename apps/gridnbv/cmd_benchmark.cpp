@@ -98,7 +98,9 @@ void register_benchmark(CLI::App& app) {
       if (!sw.available)
         std::fprintf(stderr, "benchmark: world %s skipped: %s\n", sw.name.c_str(),
                      sw.missing.c_str());
-    const SuiteRunOptions ro{o->out, "/proc/self/exe", o->jobs, o->timeout_s};
+    const StopOnSignals signals;
+    const SuiteRunOptions ro{o->out, "/proc/self/exe", o->jobs, o->timeout_s,
+                             StopOnSignals::flag()};
     const SuiteRun run = run_suite(suite, ro, print_progress);
     std::string plots;
     if (!o->no_plots) {
@@ -109,8 +111,11 @@ void register_benchmark(CLI::App& app) {
     write_suite_report(suite, run, ro, plots);
     std::size_t ok = 0;
     for (const auto& r : run.runs) ok += r.status == RunStatus::kOk;
-    std::printf("benchmark %s: %zu runs, %zu ok -> %s/ (results.csv, report.md)\n",
-                suite.name.c_str(), run.runs.size(), ok, o->out.c_str());
+    std::printf("benchmark %s: %zu runs, %zu ok%s -> %s/ (results.csv, report.md)\n",
+                suite.name.c_str(), run.runs.size(), ok,
+                run.interrupted ? ", interrupted (the runs that ended are kept)" : "",
+                o->out.c_str());
+    if (run.interrupted) exit_status() = kExitInterrupted;
   });
 }
 

@@ -144,6 +144,9 @@ void record_outcome(Job& j, int status, bool timed_out) {
       j.rec.status = RunStatus::kFailed;
       j.rec.reason = summary.string() + ": unreadable (" + e.what() + ")";
     }
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
+    j.rec.status = RunStatus::kFailed;
+    j.rec.reason = "interrupted (the benchmark was stopped)";
   } else {
     j.rec.status = RunStatus::kFailed;
     j.rec.reason = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) +
@@ -242,7 +245,15 @@ SuiteRun run_suite(const Suite& suite, const SuiteRunOptions& o,
     if (progress) progress(p);
   };
   report(nullptr);
+  bool forwarded = false;
   while (next < jobs.size() || !running.empty()) {
+    if (o.stop && o.stop->load()) {
+      run.interrupted = true;
+      next = jobs.size();  // no new run
+      if (!forwarded)
+        for (Job* j : running) kill(j->pid, SIGTERM);
+      forwarded = true;
+    }
     while (running.size() < static_cast<std::size_t>(o.jobs) && next < jobs.size()) {
       Job& j = jobs[next++];
       j.t0 = Clock::now();

@@ -1,5 +1,6 @@
 // Issue 24: a mission's folder is its own, its logs grow as it runs, and an interrupted mission
 // resumes to the result it would have had.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -105,6 +106,49 @@ TEST(InterruptAndResume, ALabMissionResumesToTheUninterruptedResult) {
   EXPECT_GT(b["scans"].get<int>(), cut_scans);
   // A finished mission has nothing to resume.
   EXPECT_EQ(run("explore --resume " + part + " --quiet"), 1);
+}
+
+// SIGTERM to `gridnbv benchmark` reaches its runs: the running one ends interrupted, no new one
+// starts, and results.csv keeps the runs that ended.
+TEST(InterruptAndResume, ABenchmarkForwardsSigtermAndKeepsItsResults) {
+  test::TempDir tmp;
+  test::write_text(tmp.file("suite.yaml"),
+                   "gridnbv_suite: 1\nname: lab3\nplanners: [strand]\nseeds: 3\nworlds:\n"
+                   "  - {name: lab, world: 'builtin:lab'}\n");
+  const std::string cli = GRIDNBV_CLI_PATH, out = tmp.file("b"), suite = tmp.file("suite.yaml");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int fd = open("/dev/null", O_WRONLY);
+    dup2(fd, 1), dup2(fd, 2);
+    execl(cli.c_str(), cli.c_str(), "benchmark", "--suite", suite.c_str(), "--jobs", "1",
+          "--no-plots", "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  auto rows = [&] {
+    std::ifstream csv(out + "/results.csv");
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(csv, l);) lines.push_back(l);
+    return lines;
+  };
+  int status = 0;
+  bool exited = false;
+  while (rows().size() < 2 && !exited) {  // the header and the first run
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+  }
+  ASSERT_FALSE(exited);
+  kill(pid, SIGTERM);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  const auto lines = rows();
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_LT(lines.size(), 4u + 1);  // the third run never started
+  EXPECT_EQ(lines[1].rfind("lab,strand,1,ok,", 0), 0u) << lines[1];
+  EXPECT_NE(lines[2].find("interrupted"), std::string::npos) << lines[2];
+  EXPECT_TRUE(std::filesystem::exists(out + "/runs/lab/strand-s2/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/runs/lab/strand-s3/summary.json"));
 }
 
 }  // namespace

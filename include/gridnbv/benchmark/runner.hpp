@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -13,6 +14,10 @@ struct SuiteRunOptions {
   std::string executable;     // the gridnbv CLI: each mission is its `explore` subcommand
   int jobs = 1;               // runs at once; each gets cores / jobs OpenMP threads
   double timeout_s = 0.0;     // per run; 0: the suite's
+  // Once it turns true (a signal handler may set it): no new run starts, the running ones get
+  // SIGTERM (each ends after its current image and writes its outputs), and run_suite returns
+  // the runs that ended, SuiteRun::interrupted set.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // After every run that ends (and once at the start, with no last run).
@@ -27,6 +32,7 @@ struct SuiteRun {
   std::vector<RunRecord> runs;       // every world x planner x seed, in suite order
   std::vector<std::string> skipped;  // worlds whose data is absent: "NAME: why"
   double wall_s = 0.0;
+  bool interrupted = false;  // stopped by SuiteRunOptions::stop: runs holds the runs that ended
 };
 
 // Start poses for seeds 1..n, each drawn from the floor the robot can reach from the world's
