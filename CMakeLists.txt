@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GRIDNBV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRIDNBV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRIDNBV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(GRIDNBV_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; make fuzz)" OFF)
 set(GRIDNBV_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Public real data (read by tests; overridden at run time by $GRIDNBV_DATA)")
 
@@ -39,6 +40,15 @@ target_compile_options(gridnbv_flags INTERFACE -Wall -Wextra -Wpedantic)
 if(GRIDNBV_SANITIZE)
   target_compile_options(gridnbv_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)
+  target_link_options(gridnbv_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(GRIDNBV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRIDNBV_FUZZ needs clang (make fuzz sets CXX=clang++)")
+  endif()
+  target_compile_options(gridnbv_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                 -fno-omit-frame-pointer)
   target_link_options(gridnbv_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -110,7 +120,8 @@ if(GRIDNBV_BUILD_TESTS)
        ${CMAKE_SOURCE_DIR}/include/*.hpp ${CMAKE_SOURCE_DIR}/apps/*.cpp
        ${CMAKE_SOURCE_DIR}/apps/*.hpp ${CMAKE_SOURCE_DIR}/tests/*.cpp
        ${CMAKE_SOURCE_DIR}/tests/*.hpp ${CMAKE_SOURCE_DIR}/bench/*.cpp
-       ${CMAKE_SOURCE_DIR}/bench/*.hpp ${CMAKE_SOURCE_DIR}/cmake/*.cpp)
+       ${CMAKE_SOURCE_DIR}/bench/*.hpp ${CMAKE_SOURCE_DIR}/cmake/*.cpp
+       ${CMAKE_SOURCE_DIR}/fuzz/*.cpp ${CMAKE_SOURCE_DIR}/fuzz/*.hpp)
   find_program(GRIDNBV_CLANG_FORMAT NAMES clang-format clang-format-14)
   if(GRIDNBV_CLANG_FORMAT)
     add_test(NAME Format.EveryFileIsClangFormatted
@@ -120,6 +131,19 @@ if(GRIDNBV_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -E echo "clang-format not found: make deps installs it")
     set_tests_properties(Format.EveryFileIsClangFormatted PROPERTIES WILL_FAIL TRUE)
   endif()
+endif()
+
+if(GRIDNBV_FUZZ)
+  # One harness per parser (docs/limits.md), linked with the layer that holds it.
+  foreach(pair ply:io pcd:io poses:io world_yaml:world ros_map:world plan_image:world sdf:world
+               mesh:world config:config suite:benchmark)
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 name)
+    list(GET pair 1 layer)
+    add_executable(fuzz_${name} ${CMAKE_SOURCE_DIR}/fuzz/fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE gridnbv_${layer} gridnbv_flags)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 if(GRIDNBV_BUILD_BENCH)

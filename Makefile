@@ -9,9 +9,10 @@ DEB_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libembree-dev libnanoflann-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev \
   libcli11-dev libassimp-dev libtinyxml2-dev libpng-dev libstb-dev \
   liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev libgif-dev \
-  libpcl-dev libopen3d-dev python3-matplotlib clang-format time
+  libpcl-dev libopen3d-dev python3-matplotlib clang-format time \
+  clang libclang-rt-14-dev libomp-dev
 
-.PHONY: deps build test test-asan demo bench clean
+.PHONY: deps build test test-asan demo bench fuzz clean
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do \
@@ -35,6 +36,14 @@ test-asan: deps
 	$(MAKE) build BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRIDNBV_SANITIZE=ON -DGRIDNBV_BUILD_BENCH=OFF"
 	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
 
+# libFuzzer harnesses (fuzz/, docs/limits.md) with ASan and UBSan, FUZZ_SECONDS each (60).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DGRIDNBV_FUZZ=ON -DGRIDNBV_BUILD_TESTS=OFF -DGRIDNBV_BUILD_BENCH=OFF
+	cmake --build build-fuzz -j$(JOBS)
+	FUZZ_SECONDS=$(FUZZ_SECONDS) fuzz/run.sh build-fuzz
+
 demo: deps build
 	$(BUILD)/bin/gridnbv explore --world builtin:lab --out out/demo --force
 
@@ -42,4 +51,4 @@ bench: build
 	@set -e; for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done
 
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-fuzz

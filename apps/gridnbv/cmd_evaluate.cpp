@@ -72,7 +72,11 @@ Evaluation evaluate(const EvaluateOptions& o, const Config& c, bool as_given) {
     for (std::size_t i = 0; i < in.cloud.size(); ++i)
       if (in.cloud.is_return(i)) e.model.points.push_back(in.cloud.points[i]);
   } else {
-    e.model = merge_model({in.cloud}, c.evaluation.merge_resolution_m);
+    try {
+      e.model = merge_model({in.cloud}, c.evaluation.merge_resolution_m);
+    } catch (const Error& err) {
+      throw Error(o.model, err.what());  // the stage's error, with the file it came from
+    }
   }
   const SurfaceDistance surface(w.mesh);
   e.error = evaluate_model(e.model, w, surface, c.evaluation, o.model);
@@ -84,8 +88,13 @@ Evaluation evaluate(const EvaluateOptions& o, const Config& c, bool as_given) {
   if (ec) throw Error(o.out, "cannot create folder: " + ec.message());
   write_png((fs::path(o.out) / "histogram.png").string(),
             render_error_histogram(e.error.distances, e.error.all, c.evaluation));
-  write_png((fs::path(o.out) / "error_top.png").string(),
-            render_error_top_view(e.model, e.error.distances, w, c.evaluation));
+  ImageRgb top;
+  try {
+    top = render_error_top_view(e.model, e.error.distances, w, c.evaluation);
+  } catch (const Error& err) {
+    throw Error(o.model, err.what());
+  }
+  write_png((fs::path(o.out) / "error_top.png").string(), top);
   return e;
 }
 

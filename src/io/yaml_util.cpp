@@ -76,7 +76,22 @@ void count_aliases(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   YAML::Parser parser(in);
   AliasCounter counter(name);
-  while (parser.HandleNextDocument(counter)) {
+  // The first document, the one YAML::Load reads (yaml-cpp 0.7 can loop forever looking for a
+  // next one after some malformed input).
+  parser.HandleNextDocument(counter);
+}
+
+// yaml-cpp reads some malformed text (a leading ',') as an empty document; a file with content
+// that reads as nothing is an error, not an empty file.
+void check_not_lost(const YAML::Node& n, const std::string& text, const std::string& name) {
+  if (!n.IsNull()) return;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    line = line.substr(0, line.find('#'));
+    line.erase(0, line.find_first_not_of(" \t\r"));
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    if (!line.empty() && line != "---" && line != "..." && line != "~" && line != "null")
+      throw Error(name, "not YAML: '" + line.substr(0, 40) + "' reads as an empty document");
   }
 }
 
@@ -97,7 +112,9 @@ YAML::Node load_string(const std::string& text, const std::string& name) {
                           " MiB, too large for a YAML file (docs/limits.md)");
   try {
     count_aliases(text, name);
-    return checked(YAML::Load(text), name);
+    YAML::Node n = YAML::Load(text);
+    check_not_lost(n, text, name);
+    return checked(n, name);
   } catch (const YAML::Exception& e) {
     throw Error(name,
                 "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);

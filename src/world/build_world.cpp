@@ -102,7 +102,9 @@ void add_floor(TriangleMesh& mesh, const Vec2& lo, const Vec2& hi, double z_main
       double y0, y1, ym;
     };
     std::vector<Cut> cuts;
-    for (const auto& [p, q] : edges) {
+    for (const auto& edge : edges) {
+      const auto& p = edge.first;  // named, not a structured binding: clang 14 cannot capture one
+      const auto& q = edge.second;
       const double ex0 = std::min(p.x(), q.x()), ex1 = std::max(p.x(), q.x());
       if (ex1 - ex0 < 1e-12 || ex0 > x0 + 1e-9 || ex1 < x1 - 1e-9) continue;
       auto y_at = [&](double x) { return p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x()); };

@@ -2,19 +2,79 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 
 #include "gridnbv/core/error.hpp"
 
 namespace gridnbv {
 
+namespace {
+
+std::string lower_ext(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// Assimp 5.2's COLLADA reader allocates without bound on a malformed number list (a 15 KB file
+// took 16 GB, found by fuzz/fuzz_mesh): the file must be well-formed XML whose number lists hold
+// numbers only, no more than their count says, and no index beyond any list.
+void check_collada(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, std::string("not well-formed COLLADA (XML): ") + doc.ErrorStr());
+  std::vector<const tinyxml2::XMLElement*> todo = {doc.RootElement()};
+  while (!todo.empty()) {
+    const tinyxml2::XMLElement* e = todo.back();
+    todo.pop_back();
+    if (!e) continue;
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+    const std::string tag = e->Name();
+    const bool ints = tag == "p" || tag == "vcount" || tag == "v" || tag == "int_array";
+    if (!ints && tag != "float_array") continue;
+    const char* text = e->GetText() ? e->GetText() : "";
+    std::uint64_t tokens = 0;
+    bool in_token = false;
+    for (const char* q = text; *q; ++q) {
+      const char c = *q;
+      const bool space = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+      const bool ok = std::isdigit(static_cast<unsigned char>(c)) ||
+                      (!ints && (c == '.' || c == 'e' || c == 'E' || c == '+')) || c == '-';
+      if (!space && !ok)
+        throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag +
+                              "> holds something other than numbers");
+      tokens += !space && !in_token;
+      in_token = !space;
+    }
+    if (const char* n = e->Attribute("count"); n && std::strtoull(n, nullptr, 10) > tokens)
+      throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> count " + n +
+                            " but " + std::to_string(tokens) + " numbers");
+    if (tag == "p" || tag == "v")
+      for (const char* q = text; *q;) {
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(q, &end, 10);
+        if (end == q) break;
+        if (v > 100'000'000ull)
+          throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": index " +
+                                std::to_string(v) + " beyond any source");
+        q = end;
+      }
+  }
+}
+
+}  // namespace
+
 TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) {
   if (!(s.unit_scale > 0) || !std::isfinite(s.unit_scale))
     throw Error(path, "unit_scale must be > 0");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  if (lower_ext(path) == ".dae") check_collada(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -40,6 +100,10 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= am->mNumVertices)
+          throw Error(path, "a face refers to vertex " + std::to_string(face.mIndices[k]) +
+                                " of a mesh of " + std::to_string(am->mNumVertices));
       mesh.triangles.emplace_back(off + static_cast<int>(face.mIndices[0]),
                                   off + static_cast<int>(face.mIndices[1]),
                                   off + static_cast<int>(face.mIndices[2]));

@@ -65,6 +65,14 @@ const Case kCases[] = {
     {"world --world {F}/dup.yaml --info", "dup.yaml"},
     {"config --check {F}/complex.yaml", "complex.yaml"},
     {"explore --world builtin:lab --config {F} --no-images --quiet --out {O}", "hostile"},
+    // Found by make fuzz (fuzz/): yaml-cpp looping on a second document, an empty read of text,
+    // Assimp allocating 16 GB for a 15 KB COLLADA file.
+    {"config --check {F}/fuzz/config-yaml-loop.yaml", "config-yaml-loop.yaml"},
+    {"world --world {F}/fuzz/world_yaml-yaml-loop.yaml --info", "world_yaml-yaml-loop.yaml"},
+    {"world --world {F}/fuzz/ros_map-yaml-loop.yaml --info", "ros_map-yaml-loop.yaml"},
+    {"benchmark --suite {F}/fuzz/suite-yaml-loop.yaml --no-plots --out {O}",
+     "suite-yaml-loop.yaml"},
+    {"world --world {F}/fuzz/mesh-assimp-oom.dae --info", "mesh-assimp-oom.dae"},
 };
 
 TEST(HostileInput, EachIsRefusedWithOneLineNamingTheFile) {

@@ -1,0 +1,13 @@
+// libFuzzer harness: a triangle mesh through Assimp; the first byte picks the format.
+#include "fuzz_util.hpp"
+#include "gridnbv/world/load.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace gridnbv;
+  if (size < 1) return 0;
+  static const char* kExt[] = {".obj", ".stl", ".off", ".dae", ".ply"};
+  const std::string path =
+      fuzz::write(fuzz::scratch(), std::string("mesh") + kExt[data[0] % 5], data + 1, size - 1);
+  fuzz::expect_only_errors([&] { load_world(path); });
+  return 0;
+}
