@@ -134,11 +134,13 @@ namespace {
 
 // checkpoint.json: what resume_simulated_mission needs to run the mission again, and the pose of
 // every image so far to check the replay against.
-void write_checkpoint(const MissionOptions& o, const Config& c, const ExplorationResult& x,
-                      bool ended, const std::string& path) {
+void write_checkpoint(const MissionOptions& o, const std::string& world_as_given, const Config& c,
+                      const ExplorationResult& x, bool ended, const std::string& path) {
   nlohmann::json j;
   j["gridnbv_checkpoint"] = 1;
-  j["world"] = o.world;
+  j["world"] = world_as_given;
+  std::error_code ec;  // and a world file by its absolute path: --resume may run from elsewhere
+  j["world_path"] = fs::is_regular_file(o.world, ec) ? fs::absolute(o.world).string() : o.world;
   j["start"] = o.start ? nlohmann::json{o.start->x, o.start->y, o.start->yaw} : nlohmann::json();
   j["images"] = o.images;
   j["checkpoint_every"] = o.checkpoint_every;
@@ -152,6 +154,7 @@ void write_checkpoint(const MissionOptions& o, const Config& c, const Exploratio
 
 struct Replay {
   std::string source;  // the checkpoint
+  std::string world;   // the world as the interrupted mission was given it
   std::vector<Pose2> poses;
 };
 
@@ -161,7 +164,7 @@ MissionReport run_mission(
   const World w = load_world(o.world, c.world_load());
   const RayCaster rc(w.mesh);
   MissionReport r;
-  r.world = o.world, r.world_name = w.name, r.seed = c.sim.seed;
+  r.world = replay ? replay->world : o.world, r.world_name = w.name, r.seed = c.sim.seed;
   r.world_warnings = w.warnings;
   if (o.warn)
     for (const auto& m : w.warnings) o.warn(m);
@@ -202,7 +205,7 @@ MissionReport run_mission(
     if (o.images) images.add(v.so_far.scans, v.grid(), v.decision, v.pose);
     log.append(v.so_far);
     if (o.checkpoint_every > 0 && v.so_far.scans % o.checkpoint_every == 0)
-      write_checkpoint(o, c, v.so_far, false, checkpoint);
+      write_checkpoint(o, r.world, c, v.so_far, false, checkpoint);
   });
   if (replay && r.exploration.scans < r.resumed_at)
     throw Error(replay->source, "the mission ended at depth image " +
@@ -215,7 +218,7 @@ MissionReport run_mission(
   r.wall_samples = cov.wall_samples();
   r.trajectory = trajectory_error(r.exploration.final_poses, r.exploration.truth);
   write_outputs(r, ex, cov, w, c, o.out_dir);
-  write_checkpoint(o, c, r.exploration, !r.exploration.interrupted, checkpoint);
+  write_checkpoint(o, r.world, c, r.exploration, !r.exploration.interrupted, checkpoint);
   return r;
 }
 
@@ -244,7 +247,8 @@ MissionReport resume_simulated_mission(
     if (j.value("gridnbv_checkpoint", 0) != 1) throw Error(replay.source, "not a checkpoint");
     if (j.at("ended").get<bool>())
       throw Error(replay.source, "the mission ended (summary.json): nothing to resume");
-    o.world = j.at("world").get<std::string>();
+    replay.world = j.at("world").get<std::string>();
+    o.world = j.value("world_path", replay.world);
     if (!j.at("start").is_null())
       o.start = Pose2{j["start"][0].get<double>(), j["start"][1].get<double>(),
                       j["start"][2].get<double>()};

@@ -75,7 +75,7 @@ World load_unchecked(const std::string& spec, const WorldLoadSettings& s) {
                   "their bitmap with --meters-per-pixel instead");
     return load_sdf_world(spec, s.mesh, s.limits);
   }
-  return load_mesh_world(spec, s.mesh);
+  return load_mesh_world(spec, s.mesh, s.limits);
 }
 
 }  // namespace

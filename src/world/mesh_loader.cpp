@@ -113,10 +113,11 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
   return mesh;
 }
 
-World load_mesh_world(const std::string& path, const MeshLoadSettings& s) {
+World load_mesh_world(const std::string& path, const MeshLoadSettings& s, const WorldLimits& l) {
   World w;
   w.name = std::filesystem::path(path).stem().string();
   w.mesh = load_mesh_file(path, s);
+  check_world_extent(w.mesh, path, l);  // before rasters over its extent
   settle_mesh_floor(w, std::nullopt, s.floor, path);
   return w;
 }

@@ -66,6 +66,7 @@ class SdfReader {
     report_missing();
     add_planes();
     if (world_.mesh.empty()) throw Error(path_, "no collision geometry found");
+    check_world_extent(world_.mesh, path_, limits_);  // before rasters over its extent
     settle_mesh_floor(world_, ground_z_, s_.floor, path_);
     world_.name = fs::path(path_).stem().string();
     return std::move(world_);
@@ -94,8 +95,12 @@ class SdfReader {
     if (!e || !e->GetText())
       fail(file, std::string("<") + parent->Name() + "> needs <" + tag + ">");
     std::stringstream ss(e->GetText());
-    double x;
-    while (ss >> x) out.push_back(x);
+    for (std::string tok; ss >> tok;) {  // each token one whole number ("1g300" is none)
+      char* end = nullptr;
+      out.push_back(std::strtod(tok.c_str(), &end));
+      if (end != tok.c_str() + tok.size())
+        fail(file, std::string("<") + tag + ">: '" + tok + "' is not a number");
+    }
     if (out.size() != n ||
         std::any_of(out.begin(), out.end(), [](double d) { return !std::isfinite(d); }))
       fail(file, std::string("<") + tag + "> needs " + std::to_string(n) + " numbers");

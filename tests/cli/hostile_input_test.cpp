@@ -73,6 +73,8 @@ const Case kCases[] = {
     {"benchmark --suite {F}/fuzz/suite-yaml-loop.yaml --no-plots --out {O}",
      "suite-yaml-loop.yaml"},
     {"world --world {F}/fuzz/mesh-assimp-oom.dae --info", "mesh-assimp-oom.dae"},
+    {"world --world {F}/fuzz/sdf-not-numbers.sdf --info", "sdf-not-numbers.sdf"},
+    {"world --world {F}/fuzz/mesh-far.obj --info", "mesh-far.obj"},
 };
 
 TEST(HostileInput, EachIsRefusedWithOneLineNamingTheFile) {

@@ -32,7 +32,8 @@ struct MeshLoadSettings {
 // are applied; Collada's up-axis tag is not (Gazebo ignores it too), `up_axis` decides.
 TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s);
 // A mesh file as a world; without floor under its walls it gets one (settle_mesh_floor).
-World load_mesh_world(const std::string& path, const MeshLoadSettings& s);
+World load_mesh_world(const std::string& path, const MeshLoadSettings& s,
+                      const WorldLimits& limits = {});
 // A Gazebo SDF world or model built of boxes, cylinders, spheres, planes and meshes (their
 // collision geometry). Models from the network (fuel URIs) are skipped with a note; a ground
 // plane (Fuel's, model://ground_plane, a <plane> under everything) floors the building's
