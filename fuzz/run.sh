@@ -67,7 +67,8 @@ for t in $TARGETS; do
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
   corpus=$(ls "$OUT/corpus/$t" | wc -l)
-  n=$(ls "$OUT/findings/$t" | wc -l)
+  # slow-unit-* files are inputs over 10 s, kept to look at; findings are the others
+  n=$(ls "$OUT/findings/$t" | grep -cv '^slow-unit-')
   [ "$n" -gt 0 ] && found=1 && tail -30 "$log"
   printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$t" "$SECONDS_EACH" "${runs:-?}" "${cov:-?}" \
     "${ft:-?}" "$corpus" "$n" >> "$REPORT"

@@ -22,9 +22,9 @@ std::string lower_ext(const std::string& path) {
 }
 World with_floor_area(World w) {
   if (std::isfinite(w.floor_area_m2)) return w;  // the footprint's (world/footprint.hpp)
-  // At most 4 million probes (a 200 m square at 10 cm): a wider world gets a coarser lattice.
+  // At most a million probes (a 100 m square at 10 cm): a wider world gets a coarser lattice.
   const Vec3 size = w.bounds().size();
-  const double cell_m = std::max(0.1, std::sqrt(size.x() * size.y() / 4e6));
+  const double cell_m = std::max(0.1, std::sqrt(size.x() * size.y() / 1e6));
   w.floor_area_m2 = estimate_floor_area_m2(w, RayCaster(w.mesh), cell_m);
   w.notes.push_back("floor area estimated by probing the mesh on a " + fmt_g(100 * cell_m, 3) +
                     " cm lattice");
