@@ -54,14 +54,18 @@ void check_collada(const std::string& path) {
     if (const char* n = e->Attribute("count"); n && std::strtoull(n, nullptr, 10) > tokens)
       throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> count " + n +
                             " but " + std::to_string(tokens) + " numbers");
-    if (tag == "p" || tag == "v")
+    // Indices below 10^8, a polygon's corners (vcount) below 10^5: Assimp sizes its buffers by
+    // them before it checks them (11 GB for one vcount of 50 digits).
+    const unsigned long long most = tag == "vcount" ? 100'000ull : 100'000'000ull;
+    if (ints)
       for (const char* q = text; *q;) {
         char* end = nullptr;
         const unsigned long long v = std::strtoull(q, &end, 10);
         if (end == q) break;
-        if (v > 100'000'000ull)
-          throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": index " +
-                                std::to_string(v) + " beyond any source");
+        if (v > most || end - q > 12)
+          throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> value " +
+                                std::string(q, std::min<std::ptrdiff_t>(end - q, 20)) +
+                                " beyond any mesh");
         q = end;
       }
   }

@@ -75,6 +75,7 @@ const Case kCases[] = {
     {"world --world {F}/fuzz/mesh-assimp-oom.dae --info", "mesh-assimp-oom.dae"},
     {"world --world {F}/fuzz/sdf-not-numbers.sdf --info", "sdf-not-numbers.sdf"},
     {"world --world {F}/fuzz/mesh-far.obj --info", "mesh-far.obj"},
+    {"world --world {F}/fuzz/mesh-vcount.dae --info", "mesh-vcount.dae"},
 };
 
 TEST(HostileInput, EachIsRefusedWithOneLineNamingTheFile) {
