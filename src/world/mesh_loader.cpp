@@ -21,9 +21,10 @@ std::string lower_ext(const std::string& path) {
   return e;
 }
 
-// Assimp 5.2's COLLADA reader allocates without bound on a malformed number list (a 15 KB file
-// took 16 GB, found by fuzz/fuzz_mesh): the file must be well-formed XML whose number lists hold
-// numbers only, no more than their count says, and no index beyond any list.
+// Assimp 5.2's COLLADA reader allocates without bound or crashes on malformed number lists and
+// counts (fuzz/fuzz_mesh: 16 GB for a 15 KB file, a SIGSEGV for count="\xb68"): the file must be
+// well-formed XML whose counts are counts, whose number lists hold numbers only, as many as their
+// count says, and no index beyond any list.
 void check_collada(const std::string& path) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
@@ -35,6 +36,11 @@ void check_collada(const std::string& path) {
     if (!e) continue;
     for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
     const std::string tag = e->Name();
+    for (const char* a : {"count", "stride", "offset", "set"})  // Assimp reads them unchecked
+      if (const char* v = e->Attribute(a);
+          v && (!*v || std::string(v).find_first_not_of("0123456789") != std::string::npos))
+        throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> " + a +
+                              " '" + std::string(v).substr(0, 20) + "' is not a count");
     const bool ints = tag == "p" || tag == "vcount" || tag == "v" || tag == "int_array";
     if (!ints && tag != "float_array") continue;
     const char* text = e->GetText() ? e->GetText() : "";
@@ -51,7 +57,8 @@ void check_collada(const std::string& path) {
       tokens += !space && !in_token;
       in_token = !space;
     }
-    if (const char* n = e->Attribute("count"); n && std::strtoull(n, nullptr, 10) > tokens)
+    if (const char* n = e->Attribute("count");
+        n && std::strtoull(n, nullptr, 10) != tokens && tag != "p")
       throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> count " + n +
                             " but " + std::to_string(tokens) + " numbers");
     // Indices below 10^8, a polygon's corners (vcount) below 10^5: Assimp sizes its buffers by

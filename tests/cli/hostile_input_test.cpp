@@ -76,6 +76,7 @@ const Case kCases[] = {
     {"world --world {F}/fuzz/sdf-not-numbers.sdf --info", "sdf-not-numbers.sdf"},
     {"world --world {F}/fuzz/mesh-far.obj --info", "mesh-far.obj"},
     {"world --world {F}/fuzz/mesh-vcount.dae --info", "mesh-vcount.dae"},
+    {"world --world {F}/fuzz/mesh-bad-count.dae --info", "mesh-bad-count.dae"},
 };
 
 TEST(HostileInput, EachIsRefusedWithOneLineNamingTheFile) {
