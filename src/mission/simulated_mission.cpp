@@ -207,7 +207,8 @@ MissionReport run_mission(
     if (o.checkpoint_every > 0 && v.so_far.scans % o.checkpoint_every == 0)
       write_checkpoint(o, r.world, c, v.so_far, false, checkpoint);
   });
-  if (replay && r.exploration.scans < r.resumed_at)
+  // Interrupted again while replaying: written as any interrupted mission, resumable again.
+  if (replay && !r.exploration.interrupted && r.exploration.scans < r.resumed_at)
     throw Error(replay->source, "the mission ended at depth image " +
                                     std::to_string(r.exploration.scans) + ", before the " +
                                     std::to_string(r.resumed_at) + " the checkpoint holds");
