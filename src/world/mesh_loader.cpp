@@ -57,6 +57,9 @@ void check_collada(const std::string& path) {
       tokens += !space && !in_token;
       in_token = !space;
     }
+    if ((tag == "float_array" || tag == "int_array") && !e->Attribute("count"))
+      throw Error(path,
+                  "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> without its count");
     if (const char* n = e->Attribute("count");
         n && std::strtoull(n, nullptr, 10) != tokens && tag != "p")
       throw Error(path, "line " + std::to_string(e->GetLineNum()) + ": <" + tag + "> count " + n +

@@ -77,6 +77,7 @@ const Case kCases[] = {
     {"world --world {F}/fuzz/mesh-far.obj --info", "mesh-far.obj"},
     {"world --world {F}/fuzz/mesh-vcount.dae --info", "mesh-vcount.dae"},
     {"world --world {F}/fuzz/mesh-bad-count.dae --info", "mesh-bad-count.dae"},
+    {"world --world {F}/fuzz/mesh-no-count.dae --info", "mesh-no-count.dae"},
 };
 
 TEST(HostileInput, EachIsRefusedWithOneLineNamingTheFile) {
