@@ -66,7 +66,11 @@ void fields(WorldLimits& s, V& v) {
   v("max_sdf_models", s.max_sdf_models,
     "SDF worlds with more models (includes expanded) are refused");
   v("max_mesh_triangles", s.max_mesh_triangles,
-    "SDF worlds whose meshes add up to more are refused");
+    "mesh files and SDF worlds whose meshes add up to more are refused");
+  v("mesh_reader_memory_mb", s.mesh_reader_memory_mb,
+    "memory of the child process that reads a mesh file (Assimp); beyond it the file is refused");
+  v("mesh_reader_timeout_s", s.mesh_reader_timeout_s,
+    "time the child process that reads a mesh file may take; beyond it the file is refused");
 }
 
 template <class V>

@@ -17,6 +17,12 @@ void WorldLimits::validate() const {
   if (max_image_pixels == 0) throw Error("config", "limits.max_image_pixels: must be > 0");
   if (max_sdf_models == 0) throw Error("config", "limits.max_sdf_models: must be > 0");
   if (max_mesh_triangles == 0) throw Error("config", "limits.max_mesh_triangles: must be > 0");
+  if (max_mesh_triangles > 1'000'000'000)
+    throw Error("config", "limits.max_mesh_triangles: at most 10^9");
+  if (mesh_reader_memory_mb == 0 || mesh_reader_memory_mb > (1ull << 30))
+    throw Error("config", "limits.mesh_reader_memory_mb: must lie in [1, 2^30]");
+  if (!(mesh_reader_timeout_s > 0) || !(mesh_reader_timeout_s <= 86400))
+    throw Error("config", "limits.mesh_reader_timeout_s: must lie in (0, 86400] s");
 }
 
 void check_world_extent(const TriangleMesh& mesh, const std::string& source, const WorldLimits& l) {

@@ -7,9 +7,11 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/isolated_call.hpp"
 
 namespace gridnbv {
 
@@ -81,14 +83,9 @@ void check_collada(const std::string& path) {
   }
 }
 
-}  // namespace
-
-TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) {
-  if (!(s.unit_scale > 0) || !std::isfinite(s.unit_scale))
-    throw Error(path, "unit_scale must be > 0");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
-  if (lower_ext(path) == ".dae") check_collada(path);
+// Assimp itself, in the child process of load_mesh_file.
+TriangleMesh read_with_assimp(const std::string& path, const MeshLoadSettings& s,
+                              const WorldLimits& l) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -104,6 +101,10 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
   const float k = static_cast<float>(s.unit_scale);
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
+    if (mesh.num_triangles() + am->mNumFaces > l.max_mesh_triangles ||
+        mesh.vertices.size() + am->mNumVertices > 3 * l.max_mesh_triangles)
+      throw Error(path, "more than limits.max_mesh_triangles (" +
+                            std::to_string(l.max_mesh_triangles) + ") triangles");
     const int off = static_cast<int>(mesh.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
@@ -123,6 +124,57 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
                                   off + static_cast<int>(face.mIndices[2]));
     }
   }
+  return mesh;
+}
+
+// The child's answer: vertex and triangle counts, then their floats and indices.
+std::string to_bytes(const TriangleMesh& m) {
+  const std::uint64_t n[2] = {m.vertices.size(), m.triangles.size()};
+  std::string b(sizeof n + n[0] * 3 * sizeof(float) + n[1] * 3 * sizeof(int), '\0');
+  char* q = b.data();
+  std::memcpy(q, n, sizeof n), q += sizeof n;
+  for (const Vec3f& v : m.vertices) std::memcpy(q, v.data(), 3 * sizeof(float)), q += 12;
+  for (const Eigen::Vector3i& t : m.triangles) std::memcpy(q, t.data(), 3 * sizeof(int)), q += 12;
+  return b;
+}
+
+TriangleMesh from_bytes(const std::string& b, const std::string& path) {
+  std::uint64_t n[2];
+  if (b.size() < sizeof n) throw Error(path, "the mesh reader answered garbage");
+  std::memcpy(n, b.data(), sizeof n);
+  if (n[0] > b.size() / 12 || n[1] > b.size() / 12 || b.size() != sizeof n + 12 * (n[0] + n[1]))
+    throw Error(path, "the mesh reader answered garbage");
+  TriangleMesh m;
+  m.vertices.resize(n[0]);
+  m.triangles.resize(n[1]);
+  const char* q = b.data() + sizeof n;
+  for (Vec3f& v : m.vertices) std::memcpy(v.data(), q, 12), q += 12;
+  for (Eigen::Vector3i& t : m.triangles) {
+    std::memcpy(t.data(), q, 12), q += 12;
+    if (t.minCoeff() < 0 || static_cast<std::uint64_t>(t.maxCoeff()) >= n[0])
+      throw Error(path, "the mesh reader answered garbage");
+  }
+  return m;
+}
+
+}  // namespace
+
+TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s,
+                            const WorldLimits& l) {
+  if (!(s.unit_scale > 0) || !std::isfinite(s.unit_scale))
+    throw Error(path, "unit_scale must be > 0");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
+  if (lower_ext(path) == ".dae") check_collada(path);
+  // Assimp 5.2 crashes, hangs or allocates without bound on some malformed files that no check
+  // here catches (fuzz/fuzz_mesh): it reads in a child process under limits.mesh_reader_*.
+  const IsolationLimits iso{l.mesh_reader_memory_mb, l.mesh_reader_timeout_s,
+                            "limits.mesh_reader_memory_mb", "limits.mesh_reader_timeout_s"};
+  const std::uint64_t max_bytes = 16 + 48 * l.max_mesh_triangles;
+  TriangleMesh mesh =
+      from_bytes(call_isolated(
+                     path, [&] { return to_bytes(read_with_assimp(path, s, l)); }, iso, max_bytes),
+                 path);
   if (mesh.empty()) throw Error(path, "the file holds no triangles");
   return mesh;
 }
@@ -130,7 +182,7 @@ TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s) 
 World load_mesh_world(const std::string& path, const MeshLoadSettings& s, const WorldLimits& l) {
   World w;
   w.name = std::filesystem::path(path).stem().string();
-  w.mesh = load_mesh_file(path, s);
+  w.mesh = load_mesh_file(path, s, l);
   check_world_extent(w.mesh, path, l);  // before rasters over its extent
   settle_mesh_floor(w, std::nullopt, s.floor, path);
   return w;

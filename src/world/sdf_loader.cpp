@@ -303,7 +303,7 @@ class SdfReader {
       }
       const std::string mpath = found->string();
       auto it = cache_.find(mpath);
-      if (it == cache_.end()) it = cache_.emplace(mpath, load_mesh_file(mpath, ms)).first;
+      if (it == cache_.end()) it = cache_.emplace(mpath, load_mesh_file(mpath, ms, limits_)).first;
       if (world_.mesh.num_triangles() + it->second.num_triangles() > limits_.max_mesh_triangles)
         fail(file, "more than limits.max_mesh_triangles (" +
                        std::to_string(limits_.max_mesh_triangles) + ") triangles");

@@ -19,6 +19,10 @@ struct WorldLimits {
   std::uint64_t max_sdf_models = 10'000;
   // Triangles an SDF world's meshes add up to (a building's model has 10^5 to 10^6).
   std::uint64_t max_mesh_triangles = 20'000'000;
+  // Assimp reads each mesh file in a child process (core/isolated_call.hpp), killed beyond this
+  // resident memory or time: a crash or a runaway allocation in the reader becomes an Error.
+  std::uint64_t mesh_reader_memory_mb = 8192;
+  double mesh_reader_timeout_s = 600.0;
 
   void validate() const;  // throws Error("config", "limits....")
 };

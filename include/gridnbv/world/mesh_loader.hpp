@@ -29,8 +29,10 @@ struct MeshLoadSettings {
 };
 
 // Any format Assimp reads (OBJ, PLY, STL, DAE, ...); throws Error naming the file. Collada units
-// are applied; Collada's up-axis tag is not (Gazebo ignores it too), `up_axis` decides.
-TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s);
+// are applied; Collada's up-axis tag is not (Gazebo ignores it too), `up_axis` decides. Assimp
+// reads in a child process within limits.mesh_reader_memory_mb and mesh_reader_timeout_s.
+TriangleMesh load_mesh_file(const std::string& path, const MeshLoadSettings& s,
+                            const WorldLimits& limits = {});
 // A mesh file as a world; without floor under its walls it gets one (settle_mesh_floor).
 World load_mesh_world(const std::string& path, const MeshLoadSettings& s,
                       const WorldLimits& limits = {});
