@@ -32,10 +32,13 @@ find_package(Ceres REQUIRED)
 find_package(GIF REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(octomap REQUIRED)  # the volumetric baseline planner (issue 8)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(STB REQUIRED stb)  # plain -I and -lstb: no imported target to export
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 # Warning and sanitizer flags go on our targets only, never globally.
 add_library(gridnbv_flags INTERFACE)
+set_target_properties(gridnbv_flags PROPERTIES EXPORT_NAME flags)
 target_compile_options(gridnbv_flags INTERFACE -Wall -Wextra -Wpedantic)
 if(GRIDNBV_SANITIZE)
   target_compile_options(gridnbv_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -55,20 +58,25 @@ endif()
 # The layers, bottom to top (docs/architecture.md). A layer names the layers it includes.
 include(cmake/GridnbvLayers.cmake)
 gridnbv_layer(core PUBLIC Eigen3::Eigen)
+# gridnbv/version.hpp (GRIDNBV_VERSION, from project()) beside core's headers.
+configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/include/gridnbv/version.hpp @ONLY)
+target_include_directories(gridnbv_core PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated/include>)
 gridnbv_layer(io DEPS core PRIVATE PNG::PNG GIF::GIF yaml-cpp)
 gridnbv_layer(segmentation DEPS core)
 gridnbv_layer(world DEPS core io
-              PRIVATE embree assimp::assimp tinyxml2::tinyxml2 yaml-cpp PkgConfig::STB)
+              PRIVATE embree assimp::assimp tinyxml2::tinyxml2 yaml-cpp ${STB_LIBRARIES})
+target_include_directories(gridnbv_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 gridnbv_layer(sensor DEPS core world)
 gridnbv_layer(registration DEPS core PRIVATE nanoflann::nanoflann Ceres::ceres)
 gridnbv_layer(grid DEPS core io)
-gridnbv_layer(mapping DEPS core grid PRIVATE ${OCTOMAP_LIBRARIES})
+gridnbv_layer(mapping DEPS core grid PRIVATE octomap octomath)
 target_include_directories(gridnbv_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 gridnbv_layer(planning DEPS core grid mapping PRIVATE OpenMP::OpenMP_CXX)
 gridnbv_layer(exploration DEPS core grid mapping planning registration segmentation)
 gridnbv_layer(eval DEPS core grid world PRIVATE embree OpenMP::OpenMP_CXX)
 gridnbv_layer(sim DEPS core exploration sensor world)
-gridnbv_layer(render DEPS core eval grid io planning segmentation world PRIVATE PkgConfig::STB)
+gridnbv_layer(render DEPS core eval grid io planning segmentation world PRIVATE ${STB_LIBRARIES})
+target_include_directories(gridnbv_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 gridnbv_layer(config DEPS core eval exploration io segmentation sensor sim world PRIVATE yaml-cpp)
 gridnbv_layer(mission DEPS config core eval exploration grid io render segmentation sim world
               PUBLIC nlohmann_json::nlohmann_json)
@@ -85,6 +93,30 @@ file(GLOB GRIDNBV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/gridnbv
 target_sources(gridnbv_cli PRIVATE ${GRIDNBV_CLI_SOURCES})
 set_target_properties(gridnbv_cli PROPERTIES OUTPUT_NAME gridnbv)
 target_link_libraries(gridnbv_cli PRIVATE gridnbv gridnbv_flags CLI11::CLI11)
+
+# cmake --install: headers, the layers' static libraries, the CLI, gridnbvConfig.cmake exporting
+# gridnbv::gridnbv (docs/install.md), and gridnbv.pc for pkg-config.
+install(TARGETS gridnbv gridnbv_flags ${GRIDNBV_LAYER_TARGETS} EXPORT gridnbvTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gridnbv_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/gridnbv ${CMAKE_BINARY_DIR}/generated/include/gridnbv
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT gridnbvTargets NAMESPACE gridnbv:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnbv)
+configure_package_config_file(cmake/gridnbvConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/generated/gridnbvConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnbv)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/gridnbvConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/generated/gridnbvConfig.cmake
+              ${CMAKE_BINARY_DIR}/generated/gridnbvConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnbv)
+# Static libraries list the layers top-down, then what they link.
+set(GRIDNBV_PC_LAYERS "")
+foreach(l IN LISTS GRIDNBV_LAYERS)
+  string(PREPEND GRIDNBV_PC_LAYERS "-lgridnbv_${l} ")
+endforeach()
+configure_file(cmake/gridnbv.pc.in ${CMAKE_BINARY_DIR}/generated/gridnbv.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/generated/gridnbv.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(GRIDNBV_BUILD_TESTS)
   enable_testing()
@@ -114,6 +146,18 @@ if(GRIDNBV_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/architecture.md
                    "-DTABLE=${GRIDNBV_LAYER_TABLE}" -P ${CMAKE_SOURCE_DIR}/cmake/check_layer_docs.cmake)
 
+  # What cmake --install puts in a prefix builds and runs examples/consumer (docs/install.md).
+  if(GRIDNBV_SANITIZE)
+    set(GRIDNBV_PC_CHECK OFF)  # pkg-config's flags carry no sanitizer
+  else()
+    set(GRIDNBV_PC_CHECK ON)
+  endif()
+  add_test(NAME Install.AnExampleBuildsAgainstTheInstalledPackage
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_SOURCE_DIR}
+                   -DCXX=${CMAKE_CXX_COMPILER} -DPKGCONFIG=${GRIDNBV_PC_CHECK}
+                   -P ${CMAKE_SOURCE_DIR}/cmake/check_install.cmake)
+  set_tests_properties(Install.AnExampleBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 600)
+
   # Every C++ file as .clang-format has it (make deps installs clang-format).
   file(GLOB_RECURSE GRIDNBV_FORMATTED CONFIGURE_DEPENDS
        ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/src/*.hpp
@@ -121,7 +165,8 @@ if(GRIDNBV_BUILD_TESTS)
        ${CMAKE_SOURCE_DIR}/apps/*.hpp ${CMAKE_SOURCE_DIR}/tests/*.cpp
        ${CMAKE_SOURCE_DIR}/tests/*.hpp ${CMAKE_SOURCE_DIR}/bench/*.cpp
        ${CMAKE_SOURCE_DIR}/bench/*.hpp ${CMAKE_SOURCE_DIR}/cmake/*.cpp
-       ${CMAKE_SOURCE_DIR}/fuzz/*.cpp ${CMAKE_SOURCE_DIR}/fuzz/*.hpp)
+       ${CMAKE_SOURCE_DIR}/fuzz/*.cpp ${CMAKE_SOURCE_DIR}/fuzz/*.hpp
+       ${CMAKE_SOURCE_DIR}/examples/*.cpp)
   find_program(GRIDNBV_CLANG_FORMAT NAMES clang-format clang-format-14)
   if(GRIDNBV_CLANG_FORMAT)
     add_test(NAME Format.EveryFileIsClangFormatted

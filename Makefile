@@ -4,26 +4,41 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-# Every Debian package the build, tests and benchmarks need.
-DEB_PACKAGES := build-essential cmake pkg-config git \
+# Debian packages: the core set builds the library, the CLI, the tests and the benchmarks;
+# deps-bench adds the peers bench_icp compares with (PCL, Open3D and their VTK and Qt), deps-fuzz
+# clang for `make fuzz`. The build works without the extras (their cases are skipped, with a
+# message from cmake).
+DEB_CORE := build-essential cmake pkg-config git \
   libeigen3-dev libembree-dev libnanoflann-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev \
   libcli11-dev libassimp-dev libtinyxml2-dev libpng-dev libstb-dev \
   liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev libgif-dev \
-  libpcl-dev libopen3d-dev python3-matplotlib clang-format time \
-  clang libclang-rt-14-dev libomp-dev
+  python3-matplotlib clang-format time
+DEB_BENCH := libpcl-dev libopen3d-dev
+DEB_FUZZ := clang libclang-rt-14-dev libomp-dev
 
-.PHONY: deps build test test-asan demo bench fuzz clean
+.PHONY: deps deps-bench deps-fuzz build test test-asan demo bench fuzz clean
 
-deps:
-	@missing=$$(for p in $(DEB_PACKAGES); do \
+# apt-get only for the packages that are missing (idempotent, no root needed when none is).
+define install_missing
+	@missing=$$(for p in $(1); do \
 	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; \
 	done); \
 	if [ -n "$$missing" ]; then \
-	  echo "make deps: installing $$missing"; \
+	  echo "make $@: installing $$missing"; \
 	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
 	  $$SUDO apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
-	else echo "make deps: all packages present"; fi
+	else echo "make $@: all packages present"; fi
+endef
+
+deps:
+	$(call install_missing,$(DEB_CORE))
+
+deps-bench: deps
+	$(call install_missing,$(DEB_BENCH))
+
+deps-fuzz: deps
+	$(call install_missing,$(DEB_FUZZ))
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -38,7 +53,7 @@ test-asan: deps
 
 # libFuzzer harnesses (fuzz/, docs/limits.md) with ASan and UBSan, FUZZ_SECONDS each (60).
 FUZZ_SECONDS ?= 60
-fuzz: deps
+fuzz: deps-fuzz
 	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DGRIDNBV_FUZZ=ON -DGRIDNBV_BUILD_TESTS=OFF -DGRIDNBV_BUILD_BENCH=OFF
 	cmake --build build-fuzz -j$(JOBS)
@@ -47,7 +62,7 @@ fuzz: deps
 demo: deps build
 	$(BUILD)/bin/gridnbv explore --world builtin:lab --out out/demo --force
 
-bench: build
+bench: deps-bench build
 	@set -e; for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done
 
 clean:

@@ -28,7 +28,9 @@ function(gridnbv_layer name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(gridnbv_${name} STATIC ${sources})
   target_include_directories(gridnbv_${name} PUBLIC $<BUILD_INTERFACE:${view}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                              PRIVATE ${view}/internal)
+  set_target_properties(gridnbv_${name} PROPERTIES EXPORT_NAME ${name})  # gridnbv::<layer>
   list(TRANSFORM L_DEPS PREPEND gridnbv_ OUTPUT_VARIABLE dep_targets)
   target_link_libraries(gridnbv_${name} PUBLIC ${dep_targets} ${L_PUBLIC}
                                         PRIVATE gridnbv_flags ${L_PRIVATE})

@@ -8,6 +8,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const char* kExt[] = {".obj", ".stl", ".off", ".dae", ".ply"};
   const std::string path =
       fuzz::write(fuzz::scratch(), std::string("mesh") + kExt[data[0] % 5], data + 1, size - 1);
-  fuzz::expect_only_errors([&] { load_world(path); });
+  // The mesh reader's child stops well before libFuzzer's own -timeout and -rss_limit_mb.
+  WorldLoadSettings s;
+  s.limits.mesh_reader_timeout_s = 10;
+  s.limits.mesh_reader_memory_mb = 2048;
+  fuzz::expect_only_errors([&] { load_world(path, s); });
   return 0;
 }

@@ -5,6 +5,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gridnbv;
   const std::string path = fuzz::write(fuzz::scratch(), "world.sdf", data, size);
-  fuzz::expect_only_errors([&] { load_world(path); });
+  // The mesh reader's child stops well before libFuzzer's own -timeout and -rss_limit_mb.
+  WorldLoadSettings s;
+  s.limits.mesh_reader_timeout_s = 10;
+  s.limits.mesh_reader_memory_mb = 2048;
+  fuzz::expect_only_errors([&] { load_world(path, s); });
   return 0;
 }

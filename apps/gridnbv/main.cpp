@@ -2,9 +2,11 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "gridnbv/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gridnbv: grid-based next-best-view exploration with a rotating 3D laser scanner"};
+  app.set_version_flag("--version", std::string("gridnbv ") + GRIDNBV_VERSION);
   app.require_subcommand(1);
   gridnbv::cli::register_explore(app);
   gridnbv::cli::register_evaluate(app);

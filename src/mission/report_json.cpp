@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/version.hpp"
 
 namespace gridnbv {
 
@@ -107,6 +108,7 @@ nlohmann::json map_regions_json(const MissionRegions& m) {
 
 nlohmann::json summary_json(const MissionReport& r) {
   nlohmann::json s = exploration_json(r.exploration);
+  s["gridnbv_version"] = GRIDNBV_VERSION;
   s["world"] = r.world;
   s["world_warnings"] = r.world_warnings;
   s["planner"] = to_string(r.planner);
@@ -128,6 +130,7 @@ nlohmann::json summary_json(const MissionReport& r) {
                                    {"path_m", p.path_m},
                                    {"floor", p.floor},
                                    {"walls", p.walls}});
+  s["config"] = r.config_yaml;  // `--config` takes it back as it is
   return s;
 }
 

@@ -170,6 +170,7 @@ MissionReport run_mission(
     for (const auto& m : w.warnings) o.warn(m);
   r.planner = c.explorer.planner, r.pose_source = c.explorer.pose_source;
   r.evaluation = c.evaluation;
+  r.config_yaml = dump_config(c);
   r.start = start_pose(o, w, rc);
   const RosiScanner scanner(c.scanner);
   SimulatedRobot robot(w, rc, scanner, r.start, c.sim);

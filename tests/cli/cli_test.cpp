@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/version.hpp"
 #include "test_util.hpp"
 
 namespace gridnbv {
@@ -31,6 +32,12 @@ CliRun run_cli(const std::string& args) {
 // One simulated depth image of the lab from `pose` (x,y,yaw_deg), in the sensor frame.
 int scan_lab(const std::string& pose, const std::string& file) {
   return run_cli("scan --world builtin:lab --pose " + pose + " --frame sensor --out " + file).code;
+}
+
+TEST(Cli, PrintsItsVersion) {
+  const CliRun r = run_cli("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, std::string("gridnbv ") + GRIDNBV_VERSION + "\n");
 }
 
 TEST(Cli, WorldInfoAsJson) {
@@ -201,10 +208,16 @@ TEST(Cli, ExploreWritesEveryProduct) {
         "e/events.jsonl", "e/explore.gif", "e/grid.gnbv", "e/coverage.png", "e/steps/001.png"})
     EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
   const auto s = nlohmann::json::parse(std::ifstream(tmp.file("e/summary.json")));
-  for (const char* k : {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans",
-                        "path_length_m", "mission_time_s", "compute_s", "coverage", "regions",
-                        "doors_found", "collisions", "coverage_curve", "model_error"})
+  for (const char* k :
+       {"world", "planner", "seed", "finished", "finish_reason", "modes", "scans", "path_length_m",
+        "mission_time_s", "compute_s", "coverage", "regions", "doors_found", "collisions",
+        "coverage_curve", "model_error", "gridnbv_version", "config"})
     EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["gridnbv_version"], GRIDNBV_VERSION);
+  // The recorded config is the whole tree, and --config takes it back.
+  test::write_text(tmp.file("again.yaml"), s["config"].get<std::string>());
+  EXPECT_NE(s["config"].get<std::string>().find("max_steps: 3"), std::string::npos);
+  EXPECT_EQ(run_cli("config --check " + tmp.file("again.yaml")).code, 0);
   for (const char* k : {"mean_m", "std_m", "p95_m"}) EXPECT_TRUE(s["model_error"].contains(k)) << k;
   EXPECT_LT(s["model_error"]["std_m"].get<double>(),
             0.05);  // ground-truth poses: the scanner's noise

@@ -74,6 +74,7 @@ struct MissionReport {
   TrajectoryError trajectory;                   // final poses against the truth
   std::size_t doors_found = 0;                  // on the final grid
   MissionRegions map_regions;                   // regions.png/.json
+  std::string config_yaml;                      // every setting (dump_config), for summary.json
 };
 
 // Runs a mission end to end with the settings of `config` (sim.seed the noise's seed) and writes
