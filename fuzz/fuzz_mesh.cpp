@@ -8,8 +8,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const char* kExt[] = {".obj", ".stl", ".off", ".dae", ".ply"};
   const std::string path =
       fuzz::write(fuzz::scratch(), std::string("mesh") + kExt[data[0] % 5], data + 1, size - 1);
-  // The mesh reader's child stops well before libFuzzer's own -timeout and -rss_limit_mb.
+  // The mesh reader's child stops well before libFuzzer's own -timeout and -rss_limit_mb; worlds
+  // up to 200 m (a 566 m one rasterised for 20 s under the sanitizers: time bounded by the
+  // extent, not a parser's bug; HostileInput checks the default limit).
   WorldLoadSettings s;
+  s.limits.max_extent_m = 200;
   s.limits.mesh_reader_timeout_s = 10;
   s.limits.mesh_reader_memory_mb = 2048;
   fuzz::expect_only_errors([&] { load_world(path, s); });

@@ -1,5 +1,7 @@
 #include "gridnbv/mission/report_json.hpp"
 
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "gridnbv/io/atomic_file.hpp"
@@ -167,6 +169,19 @@ void write_trajectory_csv(const std::string& path, const ExplorationResult& r) {
   write_file_atomic(path, [&](std::ostream& f) {
     f << kTrajectoryHeader;
     for (std::size_t i = 0; i < r.trajectory.size(); ++i) f << trajectory_row(r, i);
+  });
+}
+
+void write_trajectory_tum(const std::string& path, std::span<const double> t_s,
+                          std::span<const Pose2> poses) {
+  write_file_atomic(path, [&](std::ostream& f) {
+    f << "# timestamp tx ty tz qx qy qz qw (gridnbv: base_link in map, docs/exploration.md)\n";
+    f << std::fixed << std::setprecision(9);
+    for (std::size_t i = 0; i < std::min(t_s.size(), poses.size()); ++i) {
+      const Pose2& p = poses[i];
+      f << t_s[i] << ' ' << p.x << ' ' << p.y << " 0 0 0 " << std::sin(p.yaw / 2) << ' '
+        << std::cos(p.yaw / 2) << '\n';
+    }
   });
 }
 

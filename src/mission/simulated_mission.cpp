@@ -120,6 +120,11 @@ void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference
   ex.grid().save(file("grid.gnbv"));  // for gridnbv plan
   write_png(file("coverage.png"), render_coverage(cov, ex.grid()));
   write_trajectory_csv(file("trajectory.csv"), r.exploration);
+  write_trajectory_tum(file("trajectory.tum"), r.exploration.trajectory_t,
+                       r.exploration.final_poses);
+  if (!r.exploration.truth.empty())
+    write_trajectory_tum(file("trajectory_truth.tum"), r.exploration.trajectory_t,
+                         r.exploration.truth);
   write_events_jsonl(file("events.jsonl"), r.exploration);
   evaluate(r, model, w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();

@@ -6,9 +6,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "gridnbv/core/error.hpp"
@@ -20,6 +24,31 @@ namespace {
 
 nlohmann::json summary_of(const std::string& dir) {
   return nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+}
+
+// A TUM trajectory (t x y z qx qy qz qw) by timestamp, as evo reads it.
+std::map<double, Eigen::Vector3d> read_tum(const std::string& path) {
+  std::map<double, Eigen::Vector3d> poses;
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    double t, x, y, z, qx, qy, qz, qw;
+    if (!(in >> t >> x >> y >> z >> qx >> qy >> qz >> qw)) ADD_FAILURE() << path << ": " << line;
+    EXPECT_NEAR(qx * qx + qy * qy + qz * qz + qw * qw, 1.0, 1e-6);
+    poses[t] = {x, y, z};
+  }
+  return poses;
+}
+
+// evo_ape without alignment: RMS of the position errors over the timestamps both files hold.
+double ate_from_tum(const std::string& dir) {
+  const auto est = read_tum(dir + "/trajectory.tum"), gt = read_tum(dir + "/trajectory_truth.tum");
+  EXPECT_EQ(est.size(), gt.size());
+  double sum = 0.0;
+  for (const auto& [t, p] : est) sum += (gt.at(t) - p).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(est.size()));
 }
 
 TEST(MissionFolder, OneMissionAtATimeAndNoMixedRuns) {
@@ -63,6 +92,10 @@ TEST(InterruptAndResume, ALabMissionResumesToTheUninterruptedResult) {
     return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
   };
   ASSERT_EQ(run("explore --world builtin:lab --no-images --quiet --out " + full), 0);
+  // Issue 22: its TUM files give the ATE summary.json states.
+  const double ate_m = summary_of(full)["localization"]["ate_m"].get<double>();
+  EXPECT_GT(ate_m, 0.0);  // registration: not the truth itself
+  EXPECT_NEAR(ate_from_tum(full), ate_m, 1e-6);
 
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);

@@ -1,5 +1,6 @@
 #pragma once
 #include <nlohmann/json.hpp>
+#include <span>
 
 #include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/mission/simulated_mission.hpp"
@@ -15,6 +16,10 @@ nlohmann::json error_stats_json(const ErrorStats& s);
 // trajectory.csv: per image the estimate when it was taken, after the last graph update, and the
 // truth; events.jsonl: the mission log, one JSON object a line. Written atomically.
 void write_trajectory_csv(const std::string& path, const ExplorationResult& r);
+// The same poses in the TUM format (`t x y z qx qy qz qw`, one image a line; evo, rpg tools):
+// base_link in the map frame at the mission clock of each image, z = 0 (planar poses).
+void write_trajectory_tum(const std::string& path, std::span<const double> t_s,
+                          std::span<const Pose2> poses);
 void write_events_jsonl(const std::string& path, const ExplorationResult& r);
 // Their header and lines, for the files appended while a mission runs.
 extern const char* const kTrajectoryHeader;
