@@ -69,7 +69,7 @@ target_include_directories(gridnbv_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 gridnbv_layer(sensor DEPS core world)
 gridnbv_layer(registration DEPS core PRIVATE nanoflann::nanoflann Ceres::ceres)
 gridnbv_layer(grid DEPS core io)
-gridnbv_layer(mapping DEPS core grid PRIVATE octomap octomath)
+gridnbv_layer(mapping DEPS core grid io PRIVATE octomap octomath)
 target_include_directories(gridnbv_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 gridnbv_layer(planning DEPS core grid mapping PRIVATE OpenMP::OpenMP_CXX)
 gridnbv_layer(exploration DEPS core grid mapping planning registration segmentation)
@@ -180,7 +180,7 @@ endif()
 
 if(GRIDNBV_FUZZ)
   # One harness per parser (docs/limits.md), linked with the layer that holds it.
-  foreach(pair ply:io pcd:io poses:io world_yaml:world ros_map:world plan_image:world sdf:world
+  foreach(pair ply:io pcd:io text_cloud:io poses:io world_yaml:world ros_map:world plan_image:world sdf:world
                mesh:world config:config suite:benchmark)
     string(REPLACE ":" ";" pair ${pair})
     list(GET pair 0 name)

@@ -9,7 +9,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build-fuzz}" && pwd)
 SECONDS_EACH=${FUZZ_SECONDS:-60}
 DATA=${GRIDNBV_DATA:-$ROOT/../shared/data}
-TARGETS=${FUZZ_TARGETS:-"ply pcd poses world_yaml ros_map plan_image sdf mesh config suite"}
+TARGETS=${FUZZ_TARGETS:-"ply pcd text_cloud poses world_yaml ros_map plan_image sdf mesh config suite"}
 OUT=$BUILD/fuzz
 mkdir -p "$OUT"
 HOSTILE=$ROOT/tests/fixtures/hostile
@@ -28,8 +28,21 @@ REPORT=$OUT/${FUZZ_REPORT:-report.md}
 trap 'rm -rf "$SEEDS"' EXIT
 for f in "$HOSTILE"/*.ply; do seed ply "$f"; done
 for f in "$HOSTILE"/*.pcd "$DATA"/scans/pcl-bunny/*.pcd; do seed pcd "$f"; done
+# The first lines of the real text clouds (the whole files are megabytes), the 3DTK pose after a NUL.
+for f in "$DATA"/scans/libpointmatcher-car/car_cloud40{0,1}.csv; do
+  [ -f "$f" ] && head -40 "$f" > "$OUT/$(basename "$f")" && seed text_cloud "$OUT/$(basename "$f")" 0
+done
+if [ -f "$DATA/scans/3dtk-dat/scan001.3d" ]; then
+  { head -40 "$DATA/scans/3dtk-dat/scan001.3d"; printf '\0'; cat "$DATA/scans/3dtk-dat/scan001.frames"; } > "$OUT/scan001.3d"
+  seed text_cloud "$OUT/scan001.3d" 1
+  { head -40 "$DATA/scans/3dtk-dat/scan001.3d"; printf '\0'; cat "$DATA/scans/3dtk-dat/scan001.pose"; } > "$OUT/scan001p.3d"
+  seed text_cloud "$OUT/scan001p.3d" 2
+fi
 printf 'x,y,z,roll_deg,pitch_deg,yaw_deg\n0,0,0.8,0,0,0\n1.5,2,0.8,0,0,90\n' > "$OUT/poses.csv"
+printf '0 0 0 0.8 0 0 0 1\n1.5 1.5 2 0.8 0 0 0.7071068 0.7071068\n' > "$OUT/poses.tum"
 seed poses "$OUT/poses.csv"
+seed poses "$OUT/poses.tum"
+seed poses "$DATA/scans/libpointmatcher-car/carCloudList.csv"
 for f in "$ROOT"/worlds/*.yaml "$HOSTILE"/{alias,km3,yaw,dup}.yaml; do seed world_yaml "$f"; done
 for f in "$DATA"/floorplans/mit-racecar/*.yaml "$HOSTILE"/res_*.yaml "$HOSTILE"/black.yaml; do
   seed ros_map "$f" 0

@@ -47,6 +47,9 @@ void register_explore(CLI::App& app) {
       ->check(CLI::IsMember(planner_names()));
   cmd->add_flag("--no-images", *no_images,
                 "no steps/*.png and explore.gif (faster; the benchmark uses it)");
+  cmd->add_flag("--octomap", m->octomap,
+                "also write octomap.bt: every image's rays by its final pose, at "
+                "volumetric.map.resolution_m (octovis, octomap_server)");
   auto force = std::make_shared<bool>(false);
   auto resume = std::make_shared<std::string>();
   cmd->add_flag("--force", *force, "clear a non-empty --out folder first");

@@ -7,6 +7,7 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/poses_file.hpp"
+#include "gridnbv/mapping/volumetric_map.hpp"
 
 namespace gridnbv::cli {
 
@@ -18,28 +19,60 @@ void register_grid(CLI::App& app) {
   auto poses = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto config = std::make_shared<std::string>();
+  auto octomap = std::make_shared<std::string>();
   cmd->add_option("--cloud", *clouds,
-                  "point clouds (.ply, .pcd), in the world frame unless --poses")
+                  "point clouds (.ply, .pcd, 3DTK .3d, libpointmatcher .csv), in the world frame "
+                  "unless --poses or a 3DTK .frames/.pose beside them")
       ->required();
-  cmd->add_option("--poses", *poses, "CSV, one row per cloud: x,y,z,roll_deg,pitch_deg,yaw_deg");
+  cmd->add_option("--poses", *poses,
+                  "one pose T_world_cloud per cloud: CSV x,y,z,roll_deg,pitch_deg,yaw_deg, TUM, or "
+                  "a libpointmatcher list (docs/point-cloud-io.md)");
   cmd->add_option("--out", *out, "output folder")->required();
   cmd->add_option("--config", *config, "YAML config file");
+  cmd->add_option("--octomap", *octomap,
+                  "also write an OctoMap .bt of the clouds' rays at volumetric.map.resolution_m, "
+                  "up to volumetric.map.max_range_m (each cloud needs its sensor's origin: "
+                  "--poses, a VIEWPOINT or a 3DTK pose)");
   cmd->callback([=] {
     const Config c = config->empty() ? Config{} : load_config(*config);
     std::vector<Iso3> T;
     if (!poses->empty()) {
-      T = read_poses_csv(*poses);
+      T = read_poses_file(*poses);
       if (T.size() != clouds->size())
         throw Error(*poses, std::to_string(T.size()) + " poses for " +
                                 std::to_string(clouds->size()) + " clouds");
     }
+    std::optional<VolumetricMap> volume;
+    if (!octomap->empty()) volume.emplace(c.volumetric.map, c.grid.floor_z_m, 0.0);
     std::vector<PointCloud> world;
     for (std::size_t i = 0; i < clouds->size(); ++i) {
-      PointCloud pc = read_cloud((*clouds)[i]).cloud;
-      if (!T.empty()) pc.transform(T[i]);
-      world.push_back(std::move(pc));
+      const std::string& file = (*clouds)[i];
+      CloudReadResult r = read_cloud(file);
+      if (r.nan_points > 0)
+        std::printf("%s: %zu NaN points (no-returns) left out\n", file.c_str(), r.nan_points);
+      if (T.empty() && r.pose)
+        std::printf("%s: pose from %s\n", file.c_str(), r.pose_source.c_str());
+      const std::optional<Iso3> T_world_cloud = !T.empty() ? std::optional<Iso3>(T[i]) : r.pose;
+      if (volume) {
+        if (!T_world_cloud && !r.viewpoint)
+          throw Error(file,
+                      "--octomap needs the sensor's origin: give --poses, or a cloud with a "
+                      "VIEWPOINT (PCD) or viewpoint comment (PLY)");
+        // Rays from the sensor: its pose in the cloud's frame (the viewpoint), then the cloud's.
+        const Iso3 V = r.viewpoint.value_or(Iso3::Identity());
+        PointCloud sensor = r.cloud;
+        sensor.transform(V.inverse());
+        volume->insert(sensor, T_world_cloud.value_or(Iso3::Identity()) * V);
+      }
+      if (T_world_cloud) r.cloud.transform(*T_world_cloud);
+      world.push_back(std::move(r.cloud));
     }
     write_grid_products(world, c, *out);
+    if (volume) {
+      volume->write_bt(*octomap);
+      std::printf("octomap: %s, %zu leaves at %.2f m\n", octomap->c_str(), volume->leaf_count(),
+                  volume->resolution_m());
+    }
   });
 }
 

@@ -6,6 +6,7 @@
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/registration/icp.hpp"
 
 namespace gridnbv::cli {
@@ -31,6 +32,7 @@ void register_register(CLI::App& app) {
   auto init = std::make_shared<std::string>();
   auto config = std::make_shared<std::string>();
   auto method = std::make_shared<std::string>();
+  auto poses_out = std::make_shared<std::string>();
   cmd->add_option("--source", *source, "the cloud to move (PLY or PCD, compressed PCD included)")
       ->required();
   cmd->add_option("--target", *target, "the reference cloud")->required();
@@ -40,6 +42,9 @@ void register_register(CLI::App& app) {
   cmd->add_option("--method", *method,
                   "point_to_plane or point_to_point (default: registration.method)");
   cmd->add_option("--config", *config, "YAML config file (its registration section is used)");
+  cmd->add_option("--poses-out", *poses_out,
+                  "write a poses file (x,y,z,roll_deg,pitch_deg,yaw_deg) for `grid --cloud TARGET "
+                  "SOURCE --poses`: the target at the origin, then T_target_source");
   cmd->callback([=] {
     Config c = config->empty() ? Config{} : load_config(*config);
     if (!method->empty()) {
@@ -67,9 +72,9 @@ void register_register(CLI::App& app) {
       j["T_target_source"].push_back({r.T_target_source(row, 0), r.T_target_source(row, 1),
                                       r.T_target_source(row, 2), r.T_target_source(row, 3)});
     const Vec3 t = r.T_target_source.translation();
-    const Vec3 rpy = r.T_target_source.linear().eulerAngles(2, 1, 0);
+    const Vec3 rpy = rpy_of(r.T_target_source.linear());  // the poses file's order and convention
     j["translation_m"] = {t.x(), t.y(), t.z()};
-    j["yaw_pitch_roll_deg"] = {rad2deg(rpy[0]), rad2deg(rpy[1]), rad2deg(rpy[2])};
+    j["roll_pitch_yaw_deg"] = {rad2deg(rpy[0]), rad2deg(rpy[1]), rad2deg(rpy[2])};
     j["converged"] = r.converged;
     j["accepted"] = r.accepted;
     j["failure"] = r.failure;
@@ -89,6 +94,10 @@ void register_register(CLI::App& app) {
       nlohmann::json rr = nlohmann::json::array();
       for (int col = 0; col < 6; ++col) rr.push_back(r.information(row, col));
       j["information"].push_back(rr);
+    }
+    if (!poses_out->empty()) {
+      write_poses_csv(*poses_out, {Iso3::Identity(), r.T_target_source});
+      j["poses_out"] = *poses_out;
     }
     std::printf("%s\n", j.dump(2).c_str());
   });

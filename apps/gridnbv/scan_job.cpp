@@ -24,8 +24,13 @@ DepthImage run_scan_job(const ScanJob& job, const Config& c) {
   DepthImage img = scanner.scan(caster, scanner.sensor_pose(pose, w.floor_z_m), job.seed);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (!job.out.empty())
-    write_cloud(job.out, job.world_frame ? img.world_cloud() : img.cloud, job.encoding);
+  if (!job.out.empty()) {
+    // VIEWPOINT: where the sensor was in the frame of the written points.
+    const CloudWriteOptions o{
+        job.encoding, job.no_returns,
+        job.world_frame ? std::optional<Iso3>(img.T_world_sensor) : std::nullopt};
+    write_cloud(job.out, job.world_frame ? img.world_cloud() : img.cloud, o);
+  }
   if (!job.top_view.empty()) {
     TopView tv(w.bounds(), 0.03);
     tv.draw_world(w);

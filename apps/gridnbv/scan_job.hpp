@@ -15,8 +15,9 @@ struct ScanJob {
   std::uint64_t seed = 1;
   std::string out;                        // .ply or .pcd; empty: none
   std::optional<CloudEncoding> encoding;  // none: the format's default (see write_cloud)
-  bool world_frame = true;                // the points in the world frame, else the sensor's
-  std::string top_view;                   // .png; empty: none
+  NoReturns no_returns = NoReturns::kFlag;
+  bool world_frame = true;  // the points in the world frame, else the sensor's
+  std::string top_view;     // .png; empty: none
 };
 
 // Runs the job and prints one summary line; throws Error on bad input.

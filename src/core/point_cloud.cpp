@@ -50,7 +50,7 @@ void PointCloud::transform(const Iso3& T) {
   for (auto& p : points) p = Tf * p;
 }
 
-void PointCloud::validate(const std::string& name) const {
+void PointCloud::validate(const std::string& name, bool allow_nan_points) const {
   const std::size_t n = points.size();
   auto check = [&](std::size_t s, const char* field) {
     if (s != 0 && s != n)
@@ -63,7 +63,7 @@ void PointCloud::validate(const std::string& name) const {
   check(returned.size(), "returned");
   check(intensity.size(), "intensity");
   for (std::size_t i = 0; i < n; ++i)
-    if (!points[i].allFinite())
+    if (!points[i].allFinite() && !(allow_nan_points && points[i].array().isNaN().all()))
       throw Error(name, "point " + std::to_string(i) + " has a non-finite coordinate");
 }
 

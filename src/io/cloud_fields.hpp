@@ -2,6 +2,8 @@
 // Internal: maps file fields (PLY properties, PCD fields) onto PointCloud members.
 #include <cmath>
 #include <cstring>
+#include <istream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -54,52 +56,52 @@ class CloudAssembler {
     if (has_intensity_) c_.intensity.reserve(n);
   }
 
-  // One value per field, in the order the names were given.
+  // One value per field, in the order the names were given. A point with x, y and z all NaN is
+  // left out (counted in nan_points); one with only some of them NaN or infinite is an error.
   void add(const double* v) {
     Vec3f p;
-    for (std::size_t k = 0; k < targets_.size(); ++k) {
-      const double x = v[k];
-      switch (targets_[k]) {
-        case kX:
-          p.x() = static_cast<float>(x);
-          break;
-        case kY:
-          p.y() = static_cast<float>(x);
-          break;
-        case kZ:
-          p.z() = static_cast<float>(x);
-          break;
-        case kLine:
-          c_.line.push_back(to_u16(x, "line"));
-          break;
-        case kBeam:
-          c_.beam.push_back(to_u16(x, "beam"));
-          break;
-        case kRange:
-          if (!(x >= 0 && std::isfinite(x))) bad_value("range", x, "a finite range >= 0");
-          c_.range_m.push_back(static_cast<float>(x));
-          break;
-        case kReturned:
-          c_.returned.push_back(x != 0 ? 1 : 0);
-          break;
-        case kIntensity:
-          if (!std::isfinite(x)) bad_value("intensity", x, "a finite number");
-          c_.intensity.push_back(static_cast<float>(x));
-          break;
-        case kIgnore:
-          break;
+    for (std::size_t k = 0; k < targets_.size(); ++k)
+      if (targets_[k] <= kZ) p[targets_[k]] = static_cast<float>(v[k]);
+    if (!p.allFinite()) {
+      if (p.array().isNaN().all()) {
+        ++nan_points_;
+        return;
       }
+      throw Error(file_, "point " + std::to_string(c_.points.size() + nan_points_) +
+                             " has a non-finite coordinate");
     }
-    if (!p.allFinite())
-      throw Error(file_,
-                  "point " + std::to_string(c_.points.size()) + " has a non-finite coordinate");
+    for (std::size_t k = 0; k < targets_.size(); ++k) add_field(targets_[k], v[k]);
     c_.points.push_back(p);
   }
 
+  std::size_t nan_points() const { return nan_points_; }
   std::size_t size() const { return c_.points.size(); }
   PointCloud finish() { return std::move(c_); }
 
  private:
+  void add_field(Target t, double x) {
+    switch (t) {
+      case kLine:
+        c_.line.push_back(to_u16(x, "line"));
+        break;
+      case kBeam:
+        c_.beam.push_back(to_u16(x, "beam"));
+        break;
+      case kRange:
+        if (!(x >= 0 && std::isfinite(x))) bad_value("range", x, "a finite range >= 0");
+        c_.range_m.push_back(static_cast<float>(x));
+        break;
+      case kReturned:
+        c_.returned.push_back(x != 0 ? 1 : 0);
+        break;
+      case kIntensity:
+        if (!std::isfinite(x)) bad_value("intensity", x, "a finite number");
+        c_.intensity.push_back(static_cast<float>(x));
+        break;
+      default:
+        break;
+    }
+  }
   [[noreturn]] void bad_value(const char* name, double x, const char* wanted) const {
     throw Error(file_, std::string("field '") + name + "' of point " +
                            std::to_string(c_.points.size()) + " is " + std::to_string(x) +
@@ -114,9 +116,38 @@ class CloudAssembler {
   std::string file_;
   std::vector<Target> targets_;
   PointCloud c_;
+  std::size_t nan_points_ = 0;
   bool has_line_ = false, has_beam_ = false, has_range_ = false, has_returned_ = false,
        has_intensity_ = false;
 };
+
+// The seven numbers "tx ty tz qw qx qy qz" of a PCD VIEWPOINT (and gridnbv's PLY comment) read
+// from `in`: the sensor's pose in the cloud's frame. Error naming the file for anything else.
+inline Iso3 parse_viewpoint(const std::string& file, std::istream& in) {
+  double v[7];
+  for (double& x : v)
+    if (!(in >> x) || !std::isfinite(x))
+      throw Error(file, "VIEWPOINT must be seven finite numbers: tx ty tz qw qx qy qz");
+  std::string extra;
+  if (in >> extra) throw Error(file, "VIEWPOINT has more than seven numbers");
+  Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+  if (std::abs(q.norm() - 1.0) > 1e-3)
+    throw Error(file, "VIEWPOINT quaternion (qw qx qy qz) has norm " + std::to_string(q.norm()) +
+                          ", not 1");
+  Iso3 T = Iso3::Identity();
+  T.linear() = q.normalized().toRotationMatrix();
+  T.translation() = Vec3(v[0], v[1], v[2]);
+  return T;
+}
+
+inline std::string format_viewpoint(const Iso3& T) {
+  const Eigen::Quaterniond q(T.linear());
+  std::ostringstream o;
+  o.precision(9);
+  o << T.translation().x() << ' ' << T.translation().y() << ' ' << T.translation().z() << ' '
+    << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+  return o.str();
+}
 
 // Fields a cloud writes, in file order.
 struct WriteField {

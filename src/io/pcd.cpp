@@ -1,9 +1,12 @@
 // PCD v0.7 (PCL): DATA ascii, binary and binary_compressed (LZF, fields stored one after another).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "gridnbv/io/atomic_file.hpp"
@@ -130,6 +133,7 @@ struct PcdHeader {
   bool have_points = false;
   std::string data;  // ascii, binary or binary_compressed
   std::size_t stride = 0;
+  std::optional<Iso3> viewpoint;
 };
 
 // A header line's count; Error naming the keyword otherwise.
@@ -153,8 +157,10 @@ void read_header_lines(std::ifstream& in, const std::string& path, PcdHeader& h,
     std::istringstream ls(line);
     std::string kw, tok;
     ls >> kw;
-    if (kw == "VERSION" || kw == "VIEWPOINT") continue;
-    if (kw == "FIELDS" || kw == "COLUMNS") {
+    if (kw == "VERSION") continue;
+    if (kw == "VIEWPOINT") {
+      h.viewpoint = detail::parse_viewpoint(path, ls);
+    } else if (kw == "FIELDS" || kw == "COLUMNS") {
       while (ls >> tok) h.fields.push_back({tok});
     } else if (kw == "SIZE") {
       while (ls >> tok) sizes.push_back(static_cast<int>(count_of(path, kw, tok)));
@@ -332,12 +338,15 @@ CloudReadResult read_pcd(const std::string& path) {
     add_rows(h.data == "binary" ? read_binary(in, path, h, remaining)
                                 : read_compressed(in, path, h, remaining),
              h, cloud);
+  res.nan_points = cloud.nan_points();
+  res.viewpoint = h.viewpoint;
   res.cloud = cloud.finish();
   return res;
 }
 
-void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format) {
-  c.validate(path);
+void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format,
+               const Iso3& viewpoint) {
+  c.validate(path, true);
   const auto fields = detail::write_fields(c);
   write_file_atomic(path, [&](std::ostream& out) {
     out << "# .PCD v0.7 - Point Cloud Data file format (written by gridnbv)\nVERSION 0.7\nFIELDS";
@@ -348,8 +357,8 @@ void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format) {
     for (const auto& f : fields) out << ' ' << f.pcd_type;
     out << "\nCOUNT";
     for (std::size_t k = 0; k < fields.size(); ++k) out << " 1";
-    out << "\nWIDTH " << c.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << c.size()
-        << "\nDATA "
+    out << "\nWIDTH " << c.size() << "\nHEIGHT 1\nVIEWPOINT " << detail::format_viewpoint(viewpoint)
+        << "\nPOINTS " << c.size() << "\nDATA "
         << (format == PcdFormat::kAscii    ? "ascii"
             : format == PcdFormat::kBinary ? "binary"
                                            : "binary_compressed")
@@ -393,30 +402,67 @@ void write_pcd(const std::string& path, const PointCloud& c, PcdFormat format) {
   });
 }
 
-CloudReadResult read_cloud(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".ply" || ext == ".PLY") return read_ply(path);
-  if (ext == ".pcd" || ext == ".PCD") return read_pcd(path);
-  throw Error(path, "unknown point cloud format (use .ply or .pcd)");
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
 }
 
-void write_cloud(const std::string& path, const PointCloud& c,
-                 std::optional<CloudEncoding> encoding) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+// The cloud as written: no-returns kept, set to NaN or left out.
+PointCloud with_no_returns(const PointCloud& c, NoReturns mode) {
+  PointCloud out;
+  if (mode == NoReturns::kNan) {
+    out = c;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (!c.is_return(i)) out.points[i] = Vec3f(nan, nan, nan);
+    return out;
+  }
+  out.reserve(c.count_returns());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.is_return(i)) continue;
+    out.points.push_back(c.points[i]);
+    if (c.has_line()) out.line.push_back(c.line[i]);
+    if (c.has_beam()) out.beam.push_back(c.beam[i]);
+    if (c.has_range()) out.range_m.push_back(c.range_m[i]);
+    if (c.has_returned()) out.returned.push_back(1);
+    if (c.has_intensity()) out.intensity.push_back(c.intensity[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+CloudReadResult read_cloud(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".ply") return read_ply(path);
+  if (ext == ".pcd") return read_pcd(path);
+  if (ext == ".3d") return read_3dtk(path);
+  if (ext == ".csv") return read_pointmatcher_csv(path);
+  throw Error(path, "unknown point cloud format (gridnbv reads .ply, .pcd, .3d and .csv)");
+}
+
+void write_cloud(const std::string& path, const PointCloud& c, const CloudWriteOptions& o) {
+  const std::string ext = lower_extension(path);
   using E = CloudEncoding;
-  if (ext == ".ply" || ext == ".PLY") {
-    if (encoding == E::kBinaryCompressed)
-      throw Error(path, "PLY format must be ascii or binary, got 'binary_compressed'");
-    return write_ply(path, c,
-                     encoding == E::kAscii ? PlyFormat::kAscii : PlyFormat::kBinaryLittleEndian);
-  }
-  if (ext == ".pcd" || ext == ".PCD") {
-    const PcdFormat f = encoding == E::kAscii    ? PcdFormat::kAscii
-                        : encoding == E::kBinary ? PcdFormat::kBinary
+  if (ext != ".ply" && ext != ".pcd")
+    throw Error(path, "unknown point cloud format to write (use .ply or .pcd)");
+  if (ext == ".ply" && o.encoding == E::kBinaryCompressed)
+    throw Error(path, "PLY format must be ascii or binary, got 'binary_compressed'");
+  c.validate(path);
+  const bool keep = o.no_returns == NoReturns::kFlag || c.count_returns() == c.size();
+  const PointCloud converted = keep ? PointCloud{} : with_no_returns(c, o.no_returns);
+  const PointCloud& w = keep ? c : converted;
+  if (ext == ".ply")
+    return write_ply(path, w,
+                     o.encoding == E::kAscii ? PlyFormat::kAscii : PlyFormat::kBinaryLittleEndian,
+                     o.viewpoint.value_or(Iso3::Identity()));
+  const PcdFormat f = o.encoding == E::kAscii    ? PcdFormat::kAscii
+                      : o.encoding == E::kBinary ? PcdFormat::kBinary
                                                  : PcdFormat::kBinaryCompressed;
-    return write_pcd(path, c, f);
-  }
-  throw Error(path, "unknown point cloud format (use .ply or .pcd)");
+  write_pcd(path, w, f, o.viewpoint.value_or(Iso3::Identity()));
 }
 
 }  // namespace gridnbv

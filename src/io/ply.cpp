@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "gridnbv/io/atomic_file.hpp"
@@ -99,6 +100,7 @@ struct PlyInput {
 struct PlyHeader {
   std::string format;
   std::vector<PlyElement> elements;
+  std::optional<Iso3> viewpoint;
 };
 
 PlyElement element_line(const PlyInput& f, std::istringstream& ls) {
@@ -144,7 +146,12 @@ PlyHeader read_header(PlyInput& f) {
     std::istringstream ls(f.line);
     std::string kw;
     ls >> kw;
-    if (kw.empty() || kw == "comment" || kw == "obj_info") continue;
+    if (kw == "comment") {
+      std::string what;
+      if (ls >> what && what == "viewpoint") h.viewpoint = detail::parse_viewpoint(f.path, ls);
+      continue;
+    }
+    if (kw.empty() || kw == "obj_info") continue;
     if (kw == "end_header") {
       ended = true;
     } else if (kw == "format") {
@@ -278,17 +285,21 @@ CloudReadResult read_ply(const std::string& path) {
     read_ascii_vertices(f, *vit, remaining, cloud);
   else
     read_binary_vertices(f, *vit, remaining, swap, cloud);
+  res.nan_points = cloud.nan_points();
+  res.viewpoint = h.viewpoint;
   res.cloud = cloud.finish();
   return res;
 }
 
-void write_ply(const std::string& path, const PointCloud& c, PlyFormat format) {
-  c.validate(path);
+void write_ply(const std::string& path, const PointCloud& c, PlyFormat format,
+               const Iso3& viewpoint) {
+  c.validate(path, true);
   const auto fields = detail::write_fields(c);
   write_file_atomic(path, [&](std::ostream& out) {
     const bool ascii = format == PlyFormat::kAscii;
     out << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian") << " 1.0\n"
-        << "comment written by gridnbv\nelement vertex " << c.size() << "\n";
+        << "comment written by gridnbv\ncomment viewpoint " << detail::format_viewpoint(viewpoint)
+        << "\nelement vertex " << c.size() << "\n";
     for (const auto& f : fields) {
       const char* type = f.pcd_type == 'F' ? "float" : f.size == 2 ? "ushort" : "uchar";
       out << "property " << type << " " << f.name << "\n";

@@ -21,12 +21,13 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
                         std::optional<PoseUpdate> update) {
   ++revision_;
   const Iso3 T = T_world_sensor(pose);
-  if (volume_) {
-    volume_->insert(cloud, T);
+  if (volume_) volume_->insert(cloud, T);
+  if (volume_ || keep_misses_) {
     PointCloud misses;  // kept for rebuilds
     for (std::size_t i = 0; i < cloud.size(); ++i)
       if (!cloud.is_return(i)) misses.points.push_back(cloud.points[i]);
     misses.returned.assign(misses.points.size(), 0);
+    sensor_misses_.resize(poses_.size());  // images before keep_no_returns: none kept
     sensor_misses_.push_back(std::move(misses));
   }
   // The returns are the model (as stored, so that a rebuild inserts the very same points); the
@@ -100,6 +101,16 @@ CloudVisitor MapModel::world_model() const {
     for (std::size_t i = 0; i < sensor_returns_.size(); ++i)
       fn(sensor_returns_[i].decode_points(T_world_sensor(poses_[i])));
   };
+}
+
+VolumetricMap MapModel::volume_of_images(const VolumetricMapSettings& s) const {
+  VolumetricMap v(s, grid_.settings().floor_z_m, T_base_sensor_.translation().z());
+  for (std::size_t i = 0; i < sensor_returns_.size(); ++i) {
+    const Iso3 T = T_world_sensor(poses_[i]);
+    v.insert(sensor_returns_[i].decode_points(Iso3::Identity()), T);
+    if (i < sensor_misses_.size()) v.insert(sensor_misses_[i], T);
+  }
+  return v;
 }
 
 // After a loop closure moved earlier images: the map again from every image at its new pose, so

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/io/atomic_file.hpp"
 
 namespace gridnbv {
 
@@ -112,6 +113,20 @@ double VolumetricMap::gain(const Vec3& o, double* best_heading) const {
     *best_heading = -std::numbers::pi + (best + 0.5) * 2 * std::numbers::pi / kBins;
   }
   return static_cast<double>(counted.size());
+}
+
+void VolumetricMap::write_bt(const std::string& path) {
+  impl_->tree.toMaxLikelihood();
+  impl_->tree.prune();
+  write_file_atomic(path, [&](std::ostream& out) {
+    if (!impl_->tree.writeBinaryConst(out)) throw Error(path, "OctoMap could not write the tree");
+  });
+}
+
+VolumetricMap::Cell VolumetricMap::cell_at(const Vec3& p) const {
+  const octomap::OcTreeNode* n = impl_->tree.search(p.x(), p.y(), p.z());
+  if (!n) return Cell::kUnknown;
+  return impl_->tree.isNodeOccupied(n) ? Cell::kOccupied : Cell::kFree;
 }
 
 std::size_t VolumetricMap::leaf_count() const { return impl_->tree.getNumLeafNodes(); }

@@ -21,12 +21,24 @@ constexpr const char* kLock = ".lock";
 
 // What a mission writes (docs/exploration.md); a folder holding one of them holds another run.
 // Other files (a runner's log.txt) are no run's and stay.
-constexpr const char* kOutputs[] = {
-    "checkpoint.json",     "summary.json",    "events.jsonl", "trajectory.csv",
-    "model.ply",           "map.yaml",        "map.pgm",      "grid.gnbv",
-    "coverage.png",        "model_error.png", "regions.json", "regions.png",
-    "regions_color.png",   "steps",           "explore.gif",  "trajectory.tum",
-    "trajectory_truth.tum"};
+constexpr const char* kOutputs[] = {"checkpoint.json",
+                                    "summary.json",
+                                    "events.jsonl",
+                                    "trajectory.csv",
+                                    "model.ply",
+                                    "map.yaml",
+                                    "map.pgm",
+                                    "grid.gnbv",
+                                    "coverage.png",
+                                    "model_error.png",
+                                    "regions.json",
+                                    "regions.png",
+                                    "regions_color.png",
+                                    "steps",
+                                    "explore.gif",
+                                    "trajectory.tum",
+                                    "trajectory_truth.tum",
+                                    "octomap.bt"};
 
 std::string other_run(const fs::path& dir) {
   std::error_code ec;

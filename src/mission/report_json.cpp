@@ -137,19 +137,30 @@ nlohmann::json summary_json(const MissionReport& r) {
 }
 
 const char* const kTrajectoryHeader =
-    "scan,time_s,x,y,yaw_deg,final_x,final_y,final_yaw_deg,true_x,true_y,true_yaw_deg\n";
+    "scan,time_s,x,y,z,yaw_deg,qx,qy,qz,qw,final_x,final_y,final_z,final_yaw_deg,final_qx,final_qy,"
+    "final_qz,final_qw,true_x,true_y,true_z,true_yaw_deg,true_qx,true_qy,true_qz,true_qw\n";
+
+namespace {
+
+// x, y, z, yaw_deg, qx, qy, qz, qw of base_link in map (z = 0: the robot stands on the floor).
+void put_pose(std::ostream& f, const Pose2& p) {
+  f << ',' << p.x << ',' << p.y << ",0," << rad2deg(p.yaw) << ",0,0," << std::sin(p.yaw / 2) << ','
+    << std::cos(p.yaw / 2);
+}
+
+}  // namespace
 
 // x, y, yaw: the estimate when the image was taken; final_*: after the last graph update (empty
 // while the mission runs); true_*: the simulator's ground truth.
 std::string trajectory_row(const ExplorationResult& r, std::size_t i) {
   std::ostringstream f;
-  f << i + 1 << ',' << r.trajectory_t[i] << ',' << r.trajectory[i].x << ',' << r.trajectory[i].y
-    << ',' << rad2deg(r.trajectory[i].yaw);
+  f << i + 1 << ',' << r.trajectory_t[i];
+  put_pose(f, r.trajectory[i]);
   for (const auto* v : {&r.final_poses, &r.truth}) {
     if (i < v->size())
-      f << ',' << (*v)[i].x << ',' << (*v)[i].y << ',' << rad2deg((*v)[i].yaw);
+      put_pose(f, (*v)[i]);
     else
-      f << ",,,";
+      f << ",,,,,,,,";
   }
   f << '\n';
   return f.str();

@@ -111,7 +111,7 @@ MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config
 
 // The map, the trajectory, the events, the model and its error, the summary.
 void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
-                   const World& w, const Config& c, const std::string& dir) {
+                   const World& w, const Config& c, const std::string& dir, bool octomap) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
   // World frame, by the final poses; one image at a time.
   const CloudVisitor model = ex.map().world_model();
@@ -126,6 +126,7 @@ void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference
     write_trajectory_tum(file("trajectory_truth.tum"), r.exploration.trajectory_t,
                          r.exploration.truth);
   write_events_jsonl(file("events.jsonl"), r.exploration);
+  if (octomap) ex.map().volume_of_images(c.volumetric.map).write_bt(file("octomap.bt"));
   evaluate(r, model, w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
   r.map_regions = segment_final_grid(ex.grid(), w, c, dir);
@@ -148,6 +149,7 @@ void write_checkpoint(const MissionOptions& o, const std::string& world_as_given
   j["world_path"] = fs::is_regular_file(o.world, ec) ? fs::absolute(o.world).string() : o.world;
   j["start"] = o.start ? nlohmann::json{o.start->x, o.start->y, o.start->yaw} : nlohmann::json();
   j["images"] = o.images;
+  j["octomap"] = o.octomap;
   j["checkpoint_every"] = o.checkpoint_every;
   j["config"] = dump_config(c);
   j["scans"] = x.scans;
@@ -191,6 +193,7 @@ MissionReport run_mission(
   LiveLog log(folder);
   Explorer ex(robot, c.exploration());
   ex.stop_when(o.stop);
+  if (o.octomap) ex.keep_no_returns();
   const std::string checkpoint = folder.file("checkpoint.json");
   r.exploration = ex.run([&](const StepView& v) {
     const CoveragePoint p{v.so_far.scans, robot.clock_s(), v.so_far.path_length_m,
@@ -224,7 +227,7 @@ MissionReport run_mission(
   r.reachable_floor_m2 = cov.reachable_floor_m2();
   r.wall_samples = cov.wall_samples();
   r.trajectory = trajectory_error(r.exploration.final_poses, r.exploration.truth);
-  write_outputs(r, ex, cov, w, c, o.out_dir);
+  write_outputs(r, ex, cov, w, c, o.out_dir, o.octomap);
   write_checkpoint(o, r.world, c, r.exploration, !r.exploration.interrupted, checkpoint);
   return r;
 }
@@ -260,6 +263,7 @@ MissionReport resume_simulated_mission(
       o.start = Pose2{j["start"][0].get<double>(), j["start"][1].get<double>(),
                       j["start"][2].get<double>()};
     o.images = j.at("images").get<bool>();
+    o.octomap = j.value("octomap", false);
     o.checkpoint_every = j.at("checkpoint_every").get<int>();
     c = parse_config(j.at("config").get<std::string>(), replay.source);
     for (const auto& p : j.at("poses"))

@@ -1,13 +1,16 @@
 // The CLI as a user meets it: real processes, exit codes, one-line errors.
 #include <gtest/gtest.h>
+#include <octomap/octomap.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "gridnbv/io/cloud_io.hpp"
+#include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/version.hpp"
 #include "test_util.hpp"
 
@@ -200,7 +203,7 @@ TEST(Cli, ExploreWritesEveryProduct) {
   test::TempDir tmp;
   test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 3\n");
   const CliRun r = run_cli("explore --world builtin:lab --config " + tmp.file("short.yaml") +
-                           " --out " + tmp.file("e"));
+                           " --octomap --out " + tmp.file("e"));
   ASSERT_EQ(r.code, 2) << r.out;                      // the step limit: not finished
   EXPECT_NE(r.out.find("step "), std::string::npos);  // progress lines
   for (const char* f :
@@ -222,6 +225,34 @@ TEST(Cli, ExploreWritesEveryProduct) {
   EXPECT_LT(s["model_error"]["std_m"].get<double>(),
             0.05);  // ground-truth poses: the scanner's noise
   EXPECT_TRUE(std::filesystem::exists(tmp.file("e/model_error.png")));
+  // trajectory.csv: base_link in map with z and quaternion, for the estimate, final and truth.
+  std::ifstream traj(tmp.file("e/trajectory.csv"));
+  std::string header, row;
+  std::getline(traj, header);
+  std::getline(traj, row);
+  EXPECT_EQ(header.rfind("scan,time_s,x,y,z,yaw_deg,qx,qy,qz,qw,final_x,", 0), 0u) << header;
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+  // octomap.bt loads with liboctomap: occupied where the model's points are, free around the
+  // robot's first view.
+  octomap::OcTree tree(tmp.file("e/octomap.bt"));
+  ASSERT_GT(tree.getNumLeafNodes(), 1000u);
+  const PointCloud model = read_cloud(tmp.file("e/model.ply")).cloud;
+  std::size_t occupied = 0, n = 0;
+  for (std::size_t i = 0; i < model.size(); i += 97, ++n) {
+    const auto* node = tree.search(model.points[i].x(), model.points[i].y(), model.points[i].z());
+    occupied += node && tree.isNodeOccupied(node);
+  }
+  EXPECT_GT(static_cast<double>(occupied), 0.9 * static_cast<double>(n)) << occupied << " of " << n;
+  std::vector<double> first;
+  std::stringstream cells(row);
+  for (std::string cell; std::getline(cells, cell, ',');) first.push_back(std::atof(cell.c_str()));
+  const double x0 = first.at(2), y0 = first.at(3);
+  std::size_t free = 0;
+  for (double dx : {-0.5, 0.0, 0.5})
+    for (double dy : {-0.5, 0.0, 0.5})
+      if (const auto* node = tree.search(x0 + dx, y0 + dy, 1.0); node && !tree.isNodeOccupied(node))
+        ++free;
+  EXPECT_EQ(free, 9u);
 
   // gridnbv evaluate on that model: Table I's experiment, sigma growing with the offset.
   const CliRun ev = run_cli("evaluate --model " + tmp.file("e/model.ply") +
@@ -266,14 +297,23 @@ TEST(Cli, RegisterTwoScans) {
   test::TempDir tmp;
   ASSERT_EQ(scan_lab("1.5,4,0", tmp.file("a.pcd")), 0);
   ASSERT_EQ(scan_lab("1.7,4.1,8", tmp.file("b.ply")), 0);
-  const CliRun r = run_cli("register --source " + tmp.file("b.ply") + " --target " +
-                           tmp.file("a.pcd") + " --init 0.1,0,0,5");
+  const CliRun r =
+      run_cli("register --source " + tmp.file("b.ply") + " --target " + tmp.file("a.pcd") +
+              " --init 0.1,0,0,5 --poses-out " + tmp.file("poses.csv"));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["accepted"].get<bool>()) << j["failure"];
   EXPECT_NEAR(j["translation_m"][0].get<double>(), 0.2, 0.01);
   EXPECT_NEAR(j["translation_m"][1].get<double>(), 0.1, 0.01);
-  EXPECT_NEAR(j["yaw_pitch_roll_deg"][0].get<double>(), 8.0, 0.1);
+  EXPECT_NEAR(j["roll_pitch_yaw_deg"][2].get<double>(), 8.0, 0.1);
+  // The poses file holds the target at the origin and then the printed transform.
+  const std::vector<Iso3> poses = read_poses_file(tmp.file("poses.csv"));
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_TRUE(poses[0].isApprox(Iso3::Identity()));
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(poses[1].translation()[k], j["translation_m"][k].get<double>(), 1e-6);
+  EXPECT_NEAR(rad2deg(rpy_of(poses[1].linear())[2]), j["roll_pitch_yaw_deg"][2].get<double>(),
+              1e-6);
   EXPECT_EQ(j["information"].size(), 6u);
   for (const std::string& args :
        {"register --source " + tmp.file("none.ply") + " --target " + tmp.file("a.pcd"),

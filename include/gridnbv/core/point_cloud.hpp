@@ -37,8 +37,9 @@ struct PointCloud {
   // Maps every point by T (e.g. T_world_scan to take a scan into the world frame).
   void transform(const Iso3& T);
   // Throws Error(name, ...) if a field's size differs from the point count or a coordinate is not
-  // finite.
-  void validate(const std::string& name) const;
+  // finite (with allow_nan_points, a point whose x, y and z are all NaN passes: PCL's invalid
+  // point, as a file may hold it).
+  void validate(const std::string& name, bool allow_nan_points = false) const;
 };
 
 // A sequence of clouds visited one at a time (a model too large to hold as one set of floats):

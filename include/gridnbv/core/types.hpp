@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -42,6 +43,15 @@ inline Iso3 iso3_from_xyzrpy(double x, double y, double z, double roll, double p
                 Eigen::AngleAxisd(roll, Vec3::UnitX()))
                    .toRotationMatrix();
   return T;
+}
+
+// The inverse of iso3_from_xyzrpy's rotation: (roll, pitch, yaw) in radians, pitch in
+// [-pi/2, pi/2] (the tf / ROS convention).
+inline Vec3 rpy_of(const Eigen::Matrix3d& R) {
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  if (std::abs(R(2, 0)) > 1.0 - 1e-12)  // gimbal lock: yaw and roll share one axis
+    return Vec3(0.0, pitch, std::atan2(-R(0, 1), R(1, 1)));
+  return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
 }
 
 // Axis-aligned bounds; empty until extended.

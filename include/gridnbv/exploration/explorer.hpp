@@ -71,6 +71,9 @@ class Explorer {
   // Once `flag` turns true (a signal handler may set it) the mission ends after the depth image
   // being taken: the result is then not finished, its reason "interrupted".
   void stop_when(const std::atomic<bool>* flag) { stop_ = flag; }
+  // Every image's no-returns are kept for an OctoMap of the mission
+  // (MapModel::volume_of_images); call before run.
+  void keep_no_returns() { map_.keep_no_returns(); }
 
   const NavGrid& grid() const { return map_.grid(); }
 

@@ -7,14 +7,23 @@
 
 namespace gridnbv {
 
-// A poses file (docs/grid.md): one pose per cloud, in order, as comma-separated
-// x,y,z,roll_deg,pitch_deg,yaw_deg (T_world_cloud, R = Rz(yaw) Ry(pitch) Rx(roll)). A first
-// line whose fields start with letters is a header; '#' starts a comment. Error naming the
-// file and line for anything else (a space-separated row, a NaN, a coordinate beyond 10 km).
+// A poses file (docs/point-cloud-io.md, "Poses"): one pose T_world_cloud per cloud, in order.
+// Three layouts are read, told apart by the first line that is not a comment ('#'):
+// - gridnbv CSV: `x,y,z,roll_deg,pitch_deg,yaw_deg` rows, R = Rz(yaw) Ry(pitch) Rx(roll); a
+//   header naming these six columns (in any order) is what write_poses_csv writes, and rows
+//   without one are taken in this order;
+// - TUM (evo, the TUM RGB-D tools): `t x y z qx qy qz qw`, whitespace-separated;
+// - libpointmatcher's cloud list: a header `reading, gT00, ..., gT33` and rows of a file name and
+//   a row-major 4x4.
+// Error naming the file and line for anything else: a space-separated six-number row, a NaN, a
+// coordinate beyond 10 km, a rotation that is not one.
 // The comma-separated numbers of a line, or nullopt if a field is not one finite number.
 std::optional<std::vector<double>> parse_csv_numbers(const std::string& line);
 
-std::vector<Iso3> parse_poses_csv(const std::string& text, const std::string& name);
-std::vector<Iso3> read_poses_csv(const std::string& path);
+std::vector<Iso3> parse_poses_text(const std::string& text, const std::string& name);
+std::vector<Iso3> read_poses_file(const std::string& path);
+
+// The gridnbv CSV layout with its header, atomically.
+void write_poses_csv(const std::string& path, const std::vector<Iso3>& poses);
 
 }  // namespace gridnbv

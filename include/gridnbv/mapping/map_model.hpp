@@ -58,6 +58,12 @@ class MapModel {
   // it had them (for registration references, ScanLocalizer::set_image_source).
   DepthImage sensor_image(std::size_t i) const;
   int rebuilds() const { return rebuilds_; }
+  // Keep every image's no-returns from now on (a volumetric map keeps them anyway), for
+  // volume_of_images.
+  void keep_no_returns() { keep_misses_ = true; }
+  // An OctoMap of every image at the current poses: free along each ray, occupied at returns,
+  // no-returns clearing to max range (only for images whose no-returns were kept).
+  VolumetricMap volume_of_images(const VolumetricMapSettings& s) const;
   // Changes with every image and mark: a plan made at one revision is stale at another.
   std::uint64_t revision() const { return revision_; }
 
@@ -76,6 +82,7 @@ class MapModel {
   std::vector<Vec2> unseen_;
   PointCloud last_world_;
   int rebuilds_ = 0;
+  bool keep_misses_ = false;
   std::uint64_t revision_ = 0;
 };
 

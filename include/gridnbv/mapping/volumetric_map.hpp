@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "gridnbv/core/point_cloud.hpp"
@@ -35,6 +36,11 @@ class VolumetricMap {
   // The height of the sensor above the world's origin, where views are rated from.
   double sensor_z_m() const { return floor_z_ + sensor_h_; }
 
+  // The map as an OctoMap binary tree (.bt: octovis, octomap_server, OctoMap's tools), at
+  // maximum likelihood and pruned; written atomically.
+  void write_bt(const std::string& path);
+  enum class Cell { kUnknown, kFree, kOccupied };
+  Cell cell_at(const Vec3& p) const;
   std::size_t leaf_count() const;
   std::size_t memory_bytes() const;
   double resolution_m() const { return s_.resolution_m; }

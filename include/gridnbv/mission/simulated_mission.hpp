@@ -23,6 +23,8 @@ struct MissionOptions {
                                       // any surface (interior_start)
   std::string out_dir = "out/explore";
   bool images = true;  // steps/*.png and explore.gif
+  // octomap.bt: an OctoMap of every image by its final pose, at volumetric.map.resolution_m.
+  bool octomap = false;
   // Called with each of the world loader's warnings (World::warnings) before the mission starts.
   std::function<void(const std::string&)> warn;
   // out_dir must be empty (kNew) or is cleared (kForce); mission_folder.hpp.
