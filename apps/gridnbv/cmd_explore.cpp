@@ -47,6 +47,13 @@ void register_explore(CLI::App& app) {
       ->check(CLI::IsMember(planner_names()));
   cmd->add_flag("--no-images", *no_images,
                 "no steps/*.png and explore.gif (faster; the benchmark uses it)");
+  auto no_returns = std::make_shared<std::string>("flag");
+  cmd->add_flag("--save-images", m->save_images,
+                "also write images/NNN.pcd: each depth image in the world frame by its final pose, "
+                "VIEWPOINT the sensor's pose (and images/sensor_poses.tum)");
+  cmd->add_option("--no-returns", *no_returns,
+                  "in --save-images: flag (max range, returned = 0), nan or drop")
+      ->capture_default_str();
   cmd->add_flag("--octomap", m->octomap,
                 "also write octomap.bt: every image's rays by its final pose, at "
                 "volumetric.map.resolution_m (octovis, octomap_server)");
@@ -83,6 +90,11 @@ void register_explore(CLI::App& app) {
       MissionOptions options = *m;
       if (!start->empty()) options.start = parse_pose(*start, "--start");
       options.images = !*no_images;
+      const auto nr = parse_enum<NoReturns>(*no_returns);
+      if (!nr)
+        throw Error("--no-returns",
+                    "must be " + enum_choices<NoReturns>() + ", got '" + *no_returns + "'");
+      options.no_returns = *nr;
       options.warn = [&](const std::string& m) {
         std::fprintf(stderr, "warning: %s: %s\n", options.world.c_str(), m.c_str());
       };

@@ -1,10 +1,12 @@
 // gridnbv grid: the attributed navigation grid (Sec. II) from recorded clouds, e.g. a real robot's.
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "common.hpp"
 #include "grid_job.hpp"
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/grid/floor_level.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/mapping/volumetric_map.hpp"
@@ -67,6 +69,13 @@ void register_grid(CLI::App& app) {
       if (T_world_cloud) r.cloud.transform(*T_world_cloud);
       world.push_back(std::move(r.cloud));
     }
+    if (const auto floor = estimate_floor_z(world);
+        floor && std::abs(*floor - c.grid.floor_z_m) > 0.25)
+      std::fprintf(stderr,
+                   "warning: the clouds' floor appears at z = %.2f m, the grid's is at "
+                   "grid.floor_z_m = %.2f m: give the sensor's height above the floor as the "
+                   "poses' z, or set grid.floor_z_m (docs/point-cloud-io.md)\n",
+                   *floor, c.grid.floor_z_m);
     write_grid_products(world, c, *out);
     if (volume) {
       volume->write_bt(*octomap);

@@ -1,5 +1,6 @@
 #include "gridnbv/io/poses_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -204,6 +205,20 @@ void write_poses_csv(const std::string& path, const std::vector<Iso3>& poses) {
       const Vec3 rpy = rpy_of(T.linear());
       f << t.x() << ',' << t.y() << ',' << t.z() << ',' << rad2deg(rpy[0]) << ',' << rad2deg(rpy[1])
         << ',' << rad2deg(rpy[2]) << '\n';
+    }
+  });
+}
+
+void write_poses_tum(const std::string& path, std::span<const double> t_s,
+                     std::span<const Iso3> poses, const std::string& comment) {
+  write_file_atomic(path, [&](std::ostream& f) {
+    f << "# timestamp tx ty tz qx qy qz qw (" << comment << ")\n"
+      << std::fixed << std::setprecision(9);
+    for (std::size_t i = 0; i < std::min(t_s.size(), poses.size()); ++i) {
+      const Vec3 t = poses[i].translation();
+      const Eigen::Quaterniond q(poses[i].linear());
+      f << t_s[i] << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' ' << q.y()
+        << ' ' << q.z() << ' ' << q.w() << '\n';
     }
   });
 }

@@ -23,9 +23,15 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
   const Iso3 T = T_world_sensor(pose);
   if (volume_) volume_->insert(cloud, T);
   if (volume_ || keep_misses_) {
-    PointCloud misses;  // kept for rebuilds
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-      if (!cloud.is_return(i)) misses.points.push_back(cloud.points[i]);
+    PointCloud misses;  // kept for rebuilds, with the beams' fields
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (cloud.is_return(i)) continue;
+      misses.points.push_back(cloud.points[i]);
+      if (cloud.has_line()) misses.line.push_back(cloud.line[i]);
+      if (cloud.has_beam()) misses.beam.push_back(cloud.beam[i]);
+      if (cloud.has_range()) misses.range_m.push_back(cloud.range_m[i]);
+      if (cloud.has_intensity()) misses.intensity.push_back(cloud.intensity[i]);
+    }
     misses.returned.assign(misses.points.size(), 0);
     sensor_misses_.resize(poses_.size());  // images before keep_no_returns: none kept
     sensor_misses_.push_back(std::move(misses));
@@ -94,6 +100,11 @@ DepthImage MapModel::sensor_image(std::size_t i) const {
   img.beams = c.image_beams();
   img.cloud = c.decode();
   return img;
+}
+
+const PointCloud& MapModel::no_returns(std::size_t i) const {
+  static const PointCloud kNone;
+  return i < sensor_misses_.size() ? sensor_misses_[i] : kNone;
 }
 
 CloudVisitor MapModel::world_model() const {

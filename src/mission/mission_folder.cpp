@@ -38,7 +38,8 @@ constexpr const char* kOutputs[] = {"checkpoint.json",
                                     "explore.gif",
                                     "trajectory.tum",
                                     "trajectory_truth.tum",
-                                    "octomap.bt"};
+                                    "octomap.bt",
+                                    "images"};
 
 std::string other_run(const fs::path& dir) {
   std::error_code ec;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/version.hpp"
 
 namespace gridnbv {
@@ -185,15 +186,9 @@ void write_trajectory_csv(const std::string& path, const ExplorationResult& r) {
 
 void write_trajectory_tum(const std::string& path, std::span<const double> t_s,
                           std::span<const Pose2> poses) {
-  write_file_atomic(path, [&](std::ostream& f) {
-    f << "# timestamp tx ty tz qx qy qz qw (gridnbv: base_link in map, docs/exploration.md)\n";
-    f << std::fixed << std::setprecision(9);
-    for (std::size_t i = 0; i < std::min(t_s.size(), poses.size()); ++i) {
-      const Pose2& p = poses[i];
-      f << t_s[i] << ' ' << p.x << ' ' << p.y << " 0 0 0 " << std::sin(p.yaw / 2) << ' '
-        << std::cos(p.yaw / 2) << '\n';
-    }
-  });
+  std::vector<Iso3> T;
+  for (const Pose2& p : poses) T.push_back(to_iso3(p));
+  write_poses_tum(path, t_s, T, "gridnbv: base_link in map, docs/exploration.md");
 }
 
 void write_events_jsonl(const std::string& path, const ExplorationResult& r) {

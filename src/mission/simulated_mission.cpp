@@ -9,6 +9,7 @@
 #include "gridnbv/io/atomic_file.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/png.hpp"
+#include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/io/text_file.hpp"
 #include "gridnbv/mission/report_json.hpp"
 #include "gridnbv/mission/segment_files.hpp"
@@ -109,9 +110,33 @@ MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config
   return out;
 }
 
+// images/: each depth image in the world frame by its final pose (returns and, kept for this,
+// no-returns), and the sensor poses as TUM.
+void write_image_clouds(const MapModel& map, const std::string& dir, NoReturns mode,
+                        std::span<const double> t_s) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir, "cannot create folder: " + ec.message());
+  std::vector<Iso3> poses;
+  for (std::size_t i = 0; i < map.images(); ++i) {
+    PointCloud c = map.sensor_image(i).cloud;
+    c.returned.assign(c.size(), 1);
+    c.append(map.no_returns(i));
+    const Iso3 T = map.sensor_pose(i);
+    c.transform(T);
+    char name[32];
+    std::snprintf(name, sizeof name, "%03zu.pcd", i + 1);
+    write_cloud((fs::path(dir) / name).string(), c, CloudWriteOptions{std::nullopt, mode, T});
+    poses.push_back(T);
+  }
+  write_poses_tum((fs::path(dir) / "sensor_poses.tum").string(), t_s, poses,
+                  "gridnbv: the sensor in map, the final estimate");
+}
+
 // The map, the trajectory, the events, the model and its error, the summary.
 void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
-                   const World& w, const Config& c, const std::string& dir, bool octomap) {
+                   const World& w, const Config& c, const std::string& dir,
+                   const MissionOptions& o) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
   // World frame, by the final poses; one image at a time.
   const CloudVisitor model = ex.map().world_model();
@@ -126,7 +151,9 @@ void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference
     write_trajectory_tum(file("trajectory_truth.tum"), r.exploration.trajectory_t,
                          r.exploration.truth);
   write_events_jsonl(file("events.jsonl"), r.exploration);
-  if (octomap) ex.map().volume_of_images(c.volumetric.map).write_bt(file("octomap.bt"));
+  if (o.octomap) ex.map().volume_of_images(c.volumetric.map).write_bt(file("octomap.bt"));
+  if (o.save_images)
+    write_image_clouds(ex.map(), file("images"), o.no_returns, r.exploration.trajectory_t);
   evaluate(r, model, w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
   r.map_regions = segment_final_grid(ex.grid(), w, c, dir);
@@ -150,6 +177,8 @@ void write_checkpoint(const MissionOptions& o, const std::string& world_as_given
   j["start"] = o.start ? nlohmann::json{o.start->x, o.start->y, o.start->yaw} : nlohmann::json();
   j["images"] = o.images;
   j["octomap"] = o.octomap;
+  j["save_images"] = o.save_images;
+  j["no_returns"] = enum_name(o.no_returns);
   j["checkpoint_every"] = o.checkpoint_every;
   j["config"] = dump_config(c);
   j["scans"] = x.scans;
@@ -193,7 +222,7 @@ MissionReport run_mission(
   LiveLog log(folder);
   Explorer ex(robot, c.exploration());
   ex.stop_when(o.stop);
-  if (o.octomap) ex.keep_no_returns();
+  if (o.octomap || o.save_images) ex.keep_no_returns();
   const std::string checkpoint = folder.file("checkpoint.json");
   r.exploration = ex.run([&](const StepView& v) {
     const CoveragePoint p{v.so_far.scans, robot.clock_s(), v.so_far.path_length_m,
@@ -227,7 +256,7 @@ MissionReport run_mission(
   r.reachable_floor_m2 = cov.reachable_floor_m2();
   r.wall_samples = cov.wall_samples();
   r.trajectory = trajectory_error(r.exploration.final_poses, r.exploration.truth);
-  write_outputs(r, ex, cov, w, c, o.out_dir, o.octomap);
+  write_outputs(r, ex, cov, w, c, o.out_dir, o);
   write_checkpoint(o, r.world, c, r.exploration, !r.exploration.interrupted, checkpoint);
   return r;
 }
@@ -264,6 +293,8 @@ MissionReport resume_simulated_mission(
                       j["start"][2].get<double>()};
     o.images = j.at("images").get<bool>();
     o.octomap = j.value("octomap", false);
+    o.save_images = j.value("save_images", false);
+    o.no_returns = parse_enum<NoReturns>(j.value("no_returns", "flag")).value_or(NoReturns::kFlag);
     o.checkpoint_every = j.at("checkpoint_every").get<int>();
     c = parse_config(j.at("config").get<std::string>(), replay.source);
     for (const auto& p : j.at("poses"))

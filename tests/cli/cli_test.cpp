@@ -203,7 +203,7 @@ TEST(Cli, ExploreWritesEveryProduct) {
   test::TempDir tmp;
   test::write_text(tmp.file("short.yaml"), "explorer:\n  max_steps: 3\n");
   const CliRun r = run_cli("explore --world builtin:lab --config " + tmp.file("short.yaml") +
-                           " --octomap --out " + tmp.file("e"));
+                           " --octomap --save-images --no-returns nan --out " + tmp.file("e"));
   ASSERT_EQ(r.code, 2) << r.out;                      // the step limit: not finished
   EXPECT_NE(r.out.find("step "), std::string::npos);  // progress lines
   for (const char* f :
@@ -232,6 +232,16 @@ TEST(Cli, ExploreWritesEveryProduct) {
   std::getline(traj, row);
   EXPECT_EQ(header.rfind("scan,time_s,x,y,z,yaw_deg,qx,qy,qz,qw,final_x,", 0), 0u) << header;
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+  // images/: one PCD per depth image in the world frame, VIEWPOINT the sensor pose of
+  // sensor_poses.tum, no-returns as NaN.
+  const std::vector<Iso3> sensor_poses = read_poses_file(tmp.file("e/images/sensor_poses.tum"));
+  ASSERT_EQ(sensor_poses.size(), s["scans"].get<std::size_t>());
+  const CloudReadResult img = read_cloud(tmp.file("e/images/001.pcd"));
+  ASSERT_TRUE(img.viewpoint);
+  EXPECT_TRUE(img.viewpoint->isApprox(sensor_poses[0], 1e-6));
+  EXPECT_GT(img.nan_points, 0u);
+  EXPECT_EQ(img.cloud.size() + img.nan_points, 64800u);
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("e/images/003.pcd")));
   // octomap.bt loads with liboctomap: occupied where the model's points are, free around the
   // robot's first view.
   octomap::OcTree tree(tmp.file("e/octomap.bt"));

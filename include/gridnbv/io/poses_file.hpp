@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,9 @@ std::vector<Iso3> read_poses_file(const std::string& path);
 
 // The gridnbv CSV layout with its header, atomically.
 void write_poses_csv(const std::string& path, const std::vector<Iso3>& poses);
+// TUM: `t x y z qx qy qz qw` per pose (as many as both spans hold), after a '#' line saying
+// what the poses are; atomically.
+void write_poses_tum(const std::string& path, std::span<const double> t_s,
+                     std::span<const Iso3> poses, const std::string& comment);
 
 }  // namespace gridnbv

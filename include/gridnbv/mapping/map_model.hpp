@@ -57,6 +57,10 @@ class MapModel {
   // Image i's returns in its sensor frame, with line, beam and range and the image's size where
   // it had them (for registration references, ScanLocalizer::set_image_source).
   DepthImage sensor_image(std::size_t i) const;
+  // Image i's sensor pose in the world by the current estimate.
+  Iso3 sensor_pose(std::size_t i) const { return T_world_sensor(poses_.at(i)); }
+  // Image i's no-returns in its sensor frame, with its fields (empty unless kept).
+  const PointCloud& no_returns(std::size_t i) const;
   int rebuilds() const { return rebuilds_; }
   // Keep every image's no-returns from now on (a volumetric map keeps them anyway), for
   // volume_of_images.

@@ -10,6 +10,7 @@
 #include "gridnbv/eval/model_error.hpp"
 #include "gridnbv/eval/trajectory_error.hpp"
 #include "gridnbv/exploration/explorer.hpp"
+#include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/mission/mission_folder.hpp"
 #include "gridnbv/segmentation/segment.hpp"
 
@@ -25,6 +26,10 @@ struct MissionOptions {
   bool images = true;  // steps/*.png and explore.gif
   // octomap.bt: an OctoMap of every image by its final pose, at volumetric.map.resolution_m.
   bool octomap = false;
+  // images/NNN.pcd: every depth image in the world frame by its final pose, VIEWPOINT the
+  // sensor's pose, no-returns as `no_returns` says; images/sensor_poses.tum beside them.
+  bool save_images = false;
+  NoReturns no_returns = NoReturns::kFlag;
   // Called with each of the world loader's warnings (World::warnings) before the mission starts.
   std::function<void(const std::string&)> warn;
   // out_dir must be empty (kNew) or is cleared (kForce); mission_folder.hpp.
