@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -147,8 +148,14 @@ PlyHeader read_header(PlyInput& f) {
     std::string kw;
     ls >> kw;
     if (kw == "comment") {
-      std::string what;
-      if (ls >> what && what == "viewpoint") h.viewpoint = detail::parse_viewpoint(f.path, ls);
+      // gridnbv's "comment viewpoint tx ty tz qw qx qy qz"; other comments are comments.
+      std::istringstream words(f.line);
+      const std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+      if (w.size() == 9 && w[1] == "viewpoint") {
+        std::string skip;
+        ls >> skip;
+        h.viewpoint = detail::parse_viewpoint(f.path, ls);
+      }
       continue;
     }
     if (kw.empty() || kw == "obj_info") continue;

@@ -186,7 +186,8 @@ CloudReadResult read_pointmatcher_csv(const std::string& path) {
       } else {
         std::stringstream ss(line);
         std::string name;
-        while (std::getline(ss, name, commas ? ',' : ' '))
+        while (commas ? static_cast<bool>(std::getline(ss, name, ','))
+                      : static_cast<bool>(ss >> name))
           if (!trim(name).empty()) names.push_back(trim(name));
         if (!names.empty() && names[0] == "reading")
           throw Error(path,

@@ -67,6 +67,11 @@ TEST(CloudFormats, ViewpointIsWrittenAndRead) {
     ASSERT_TRUE(r.viewpoint) << f;
     EXPECT_TRUE(r.viewpoint->isApprox(T, 1e-6)) << f;
   }
+  // Another tool's comment that starts with the word is a comment.
+  write_text(tmp.file("other.ply"),
+             "ply\nformat ascii 1.0\ncomment viewpoint of the left camera\nelement vertex 1\n"
+             "property float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n");
+  EXPECT_FALSE(read_cloud(tmp.file("other.ply")).viewpoint);
   write_text(tmp.file("bad.pcd"),
              "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
              "VIEWPOINT 0 0 0 2 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n");
