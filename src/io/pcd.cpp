@@ -452,6 +452,8 @@ void write_cloud(const std::string& path, const PointCloud& c, const CloudWriteO
   if (ext == ".ply" && o.encoding == E::kBinaryCompressed)
     throw Error(path, "PLY format must be ascii or binary, got 'binary_compressed'");
   c.validate(path);
+  if (o.viewpoint && !o.viewpoint->matrix().allFinite())
+    throw Error(path, "the viewpoint to write is not finite");
   const bool keep = o.no_returns == NoReturns::kFlag || c.count_returns() == c.size();
   const PointCloud converted = keep ? PointCloud{} : with_no_returns(c, o.no_returns);
   const PointCloud& w = keep ? c : converted;

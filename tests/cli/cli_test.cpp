@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -103,6 +104,36 @@ TEST(Cli, GridFromRecordedCloudsWithPoses) {
                              tmp.file("bad.csv") + " --out " + tmp.file("h"));
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.out.find("bad.csv"), std::string::npos) << bad.out;
+}
+
+TEST(Cli, GridWritesAnOctomapFromTheSensorsOrigins) {
+  test::TempDir tmp;
+  // World-frame scans: the sensor's origin is the PCD's VIEWPOINT.
+  ASSERT_EQ(run_cli("scan --world builtin:lab --pose 1.5,4,0 --out " + tmp.file("a.pcd")).code, 0);
+  const CliRun r = run_cli("grid --cloud " + tmp.file("a.pcd") + " --octomap " + tmp.file("a.bt") +
+                           " --out " + tmp.file("g"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  octomap::OcTree tree(tmp.file("a.bt"));
+  ASSERT_GT(tree.getNumLeafNodes(), 1000u);
+  const auto* at_sensor = tree.search(1.5, 4.0, 0.8);
+  ASSERT_NE(at_sensor, nullptr);
+  EXPECT_FALSE(tree.isNodeOccupied(at_sensor));  // the rays start here: free
+  // A PLY without a viewpoint and without poses has no origin to cast from: refused.
+  PointCloud c = read_cloud(tmp.file("a.pcd")).cloud;
+  write_ply(tmp.file("b.ply"), c);
+  const std::string text = [&] {
+    std::ifstream in(tmp.file("b.ply"), std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  const auto k = text.find("comment viewpoint");
+  ASSERT_NE(k, std::string::npos);
+  std::string no_vp = text;
+  no_vp.replace(k, text.find('\n', k) - k, "comment none");
+  std::ofstream(tmp.file("c.ply"), std::ios::binary) << no_vp;
+  const CliRun bad = run_cli("grid --cloud " + tmp.file("c.ply") + " --octomap " +
+                             tmp.file("c.bt") + " --out " + tmp.file("h"));
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("sensor's origin"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, PlanOnARecordedGrid) {
