@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GRIDNBV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRIDNBV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRIDNBV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(GRIDNBV_ROS "Build gridnbv_node and rosbag input when Debian's ROS 1 is installed" ON)
 option(GRIDNBV_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; make fuzz)" OFF)
 set(GRIDNBV_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Public real data (read by tests; overridden at run time by $GRIDNBV_DATA)")
@@ -166,7 +167,8 @@ if(GRIDNBV_BUILD_TESTS)
        ${CMAKE_SOURCE_DIR}/tests/*.hpp ${CMAKE_SOURCE_DIR}/bench/*.cpp
        ${CMAKE_SOURCE_DIR}/bench/*.hpp ${CMAKE_SOURCE_DIR}/cmake/*.cpp
        ${CMAKE_SOURCE_DIR}/fuzz/*.cpp ${CMAKE_SOURCE_DIR}/fuzz/*.hpp
-       ${CMAKE_SOURCE_DIR}/examples/*.cpp)
+       ${CMAKE_SOURCE_DIR}/examples/*.cpp ${CMAKE_SOURCE_DIR}/ros/*.cpp
+       ${CMAKE_SOURCE_DIR}/ros/*.hpp)
   find_program(GRIDNBV_CLANG_FORMAT NAMES clang-format clang-format-14)
   if(GRIDNBV_CLANG_FORMAT)
     add_test(NAME Format.EveryFileIsClangFormatted
@@ -176,6 +178,16 @@ if(GRIDNBV_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -E echo "clang-format not found: make deps installs it")
     set_tests_properties(Format.EveryFileIsClangFormatted PROPERTIES WILL_FAIL TRUE)
   endif()
+endif()
+
+# ROS 1 (ros/, docs/ros.md): the node, and `grid --bag` in the CLI.
+set(GRIDNBV_HAVE_ROS OFF)
+if(GRIDNBV_ROS AND NOT GRIDNBV_FUZZ)
+  add_subdirectory(ros)
+endif()
+if(GRIDNBV_HAVE_ROS)
+  target_link_libraries(gridnbv_cli PRIVATE gridnbv_ros)
+  target_compile_definitions(gridnbv_cli PRIVATE GRIDNBV_HAVE_ROS=1)
 endif()
 
 if(GRIDNBV_FUZZ)

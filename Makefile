@@ -4,7 +4,8 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-# Debian packages: the core set builds the library, the CLI, the tests and the benchmarks;
+# Debian packages: the core set builds the library, the CLI, the tests, the benchmarks and the ROS
+# node;
 # deps-bench adds the peers bench_icp compares with (PCL, Open3D and their VTK and Qt), deps-fuzz
 # clang for `make fuzz`. The build works without the extras (their cases are skipped, with a
 # message from cmake).
@@ -13,10 +14,14 @@ DEB_CORE := build-essential cmake pkg-config git \
   libcli11-dev libassimp-dev libtinyxml2-dev libpng-dev libstb-dev \
   liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev libgif-dev \
   python3-matplotlib clang-format time
+# ROS 1 (Debian's own packages): gridnbv_node, the simulator node, make test-ros, grid --bag.
+DEB_ROS := libroscpp-dev librosbag-dev libtf2-ros-dev libactionlib-dev libsensor-msgs-dev \
+  libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev \
+  libmove-base-msgs-dev libtopic-tools-dev python3-rosmaster python3
 DEB_BENCH := libpcl-dev libopen3d-dev
 DEB_FUZZ := clang libclang-rt-14-dev libomp-dev
 
-.PHONY: deps deps-bench deps-fuzz build test test-asan demo bench fuzz clean
+.PHONY: deps deps-bench deps-fuzz build test test-asan test-ros demo bench fuzz clean
 
 # apt-get only for the packages that are missing (idempotent, no root needed when none is).
 define install_missing
@@ -32,7 +37,7 @@ define install_missing
 endef
 
 deps:
-	$(call install_missing,$(DEB_CORE))
+	$(call install_missing,$(DEB_CORE) $(DEB_ROS))
 
 deps-bench: deps
 	$(call install_missing,$(DEB_BENCH))
@@ -48,8 +53,14 @@ test: deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 test-asan: deps
-	$(MAKE) build BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRIDNBV_SANITIZE=ON -DGRIDNBV_BUILD_BENCH=OFF"
+	$(MAKE) build BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRIDNBV_SANITIZE=ON -DGRIDNBV_BUILD_BENCH=OFF -DGRIDNBV_ROS=OFF"
 	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
+
+# The lab explored through ROS 1 alone (docs/ros.md): its own rosmaster on a free loopback port,
+# gridnbv_sim_node, gridnbv_node; then `grid --bag` on the bag it recorded.
+test-ros: deps build
+	@test -x $(BUILD)/bin/gridnbv_ros_check || { echo "make test-ros: no gridnbv_ros_check (cmake found no ROS 1)"; exit 1; }
+	$(BUILD)/bin/gridnbv_ros_check --out $(BUILD)/ros-check
 
 # libFuzzer harnesses (fuzz/, docs/limits.md) with ASan and UBSan, FUZZ_SECONDS each (60).
 FUZZ_SECONDS ?= 60

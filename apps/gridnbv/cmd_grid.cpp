@@ -10,8 +10,39 @@
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/mapping/volumetric_map.hpp"
+#ifdef GRIDNBV_HAVE_ROS
+#include "gridnbv_ros/bag_clouds.hpp"
+#endif
 
 namespace gridnbv::cli {
+
+namespace {
+
+struct BagOptions {
+  std::string path, topic, fixed_frame = "map";
+  bool tf = false;
+};
+
+// Clouds (the fixed frame) and their sensors' poses from a rosbag (docs/ros.md).
+std::vector<PointCloud> bag_clouds(const BagOptions& b, const Config& c,
+                                   std::vector<Iso3>& T_world_sensor) {
+#ifdef GRIDNBV_HAVE_ROS
+  ros1::BagClouds r =
+      ros1::read_bag_clouds(b.path, {b.topic, b.tf, b.fixed_frame, 100000}, c.scanner);
+  std::printf("%s: %zu clouds on %s%s", b.path.c_str(), r.clouds.size(), b.topic.c_str(),
+              b.tf ? (" taken into " + b.fixed_frame).c_str() : "");
+  if (r.messages_without_tf > 0)
+    std::printf(", %zu left out (no transform at their stamp)", r.messages_without_tf);
+  std::printf("\n");
+  T_world_sensor = std::move(r.T_fixed_sensor);
+  return std::move(r.clouds);
+#else
+  (void)c, (void)T_world_sensor;
+  throw Error(b.path, "this gridnbv was built without ROS 1: make deps installs it (docs/ros.md)");
+#endif
+}
+
+}  // namespace
 
 void register_grid(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -24,8 +55,15 @@ void register_grid(CLI::App& app) {
   auto octomap = std::make_shared<std::string>();
   cmd->add_option("--cloud", *clouds,
                   "point clouds (.ply, .pcd, 3DTK .3d, libpointmatcher .csv), in the world frame "
-                  "unless --poses or a 3DTK .frames/.pose beside them")
-      ->required();
+                  "unless --poses or a 3DTK .frames/.pose beside them");
+  auto bag = std::make_shared<BagOptions>();
+  cmd->add_option("--bag", bag->path, "a rosbag whose --cloud-topic holds the clouds")
+      ->excludes("--cloud");
+  cmd->add_option("--cloud-topic", bag->topic, "with --bag: the sensor_msgs/PointCloud2 topic");
+  cmd->add_flag("--tf", bag->tf,
+                "with --bag: take each cloud into --fixed-frame by the bag's /tf and /tf_static");
+  cmd->add_option("--fixed-frame", bag->fixed_frame, "with --bag --tf: the clouds' frame")
+      ->capture_default_str();
   cmd->add_option("--poses", *poses,
                   "one pose T_world_cloud per cloud: CSV x,y,z,roll_deg,pitch_deg,yaw_deg, TUM, or "
                   "a libpointmatcher list (docs/point-cloud-io.md)");
@@ -37,6 +75,11 @@ void register_grid(CLI::App& app) {
                   "--poses, a VIEWPOINT or a 3DTK pose)");
   cmd->callback([=] {
     const Config c = config->empty() ? Config{} : load_config(*config);
+    if (clouds->empty() && bag->path.empty()) throw Error("grid", "give --cloud FILE... or --bag");
+    if (!bag->path.empty() && !poses->empty())
+      throw Error("--poses", "not with --bag: the bag's TF places the clouds (--tf)");
+    if (!bag->path.empty() && bag->topic.empty())
+      throw Error("--bag", "needs --cloud-topic, the sensor_msgs/PointCloud2 topic");
     std::vector<Iso3> T;
     if (!poses->empty()) {
       T = read_poses_file(*poses);
@@ -47,6 +90,15 @@ void register_grid(CLI::App& app) {
     std::optional<VolumetricMap> volume;
     if (!octomap->empty()) volume.emplace(c.volumetric.map, c.grid.floor_z_m, 0.0);
     std::vector<PointCloud> world;
+    if (!bag->path.empty()) {
+      std::vector<Iso3> sensor;
+      world = bag_clouds(*bag, c, sensor);
+      for (std::size_t i = 0; volume && i < world.size(); ++i) {
+        PointCloud local = world[i];
+        local.transform(sensor[i].inverse());
+        volume->insert(local, sensor[i]);
+      }
+    }
     for (std::size_t i = 0; i < clouds->size(); ++i) {
       const std::string& file = (*clouds)[i];
       CloudReadResult r = read_cloud(file);
