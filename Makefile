@@ -17,7 +17,7 @@ DEB_CORE := build-essential cmake pkg-config git \
 # ROS 1 (Debian's own packages): gridnbv_node, the simulator node, make test-ros, grid --bag.
 DEB_ROS := libroscpp-dev librosbag-dev libtf2-ros-dev libactionlib-dev libsensor-msgs-dev \
   libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev \
-  libmove-base-msgs-dev libtopic-tools-dev python3-rosmaster python3
+  libmove-base-msgs-dev libtopic-tools-dev python3-rosmaster python3-roslaunch python3
 DEB_BENCH := libpcl-dev libopen3d-dev
 DEB_FUZZ := clang libclang-rt-14-dev libomp-dev
 

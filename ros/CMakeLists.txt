@@ -66,8 +66,19 @@ target_compile_definitions(gridnbv_ros_check PRIVATE
   GRIDNBV_NODE_PATH="$<TARGET_FILE:gridnbv_node>"
   GRIDNBV_SIM_NODE_PATH="$<TARGET_FILE:gridnbv_sim_node>"
   GRIDNBV_CLI_PATH="$<TARGET_FILE:gridnbv_cli>")
+# cmake --install: the nodes in bin/, and a package `gridnbv` in share/gridnbv (package.xml, the
+# launch file, links to the nodes) that roslaunch finds with ROS_PACKAGE_PATH=PREFIX/share.
 install(TARGETS gridnbv_node gridnbv_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/launch/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gridnbv/launch)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/package.xml.in ${CMAKE_CURRENT_BINARY_DIR}/package.xml @ONLY)
+set(GRIDNBV_ROS_SHARE ${CMAKE_INSTALL_DATADIR}/gridnbv)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/package.xml DESTINATION ${GRIDNBV_ROS_SHARE})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/launch/ DESTINATION ${GRIDNBV_ROS_SHARE}/launch)
+install(CODE "
+  file(MAKE_DIRECTORY \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${GRIDNBV_ROS_SHARE}/nodes)
+  foreach(n gridnbv_node gridnbv_sim_node)
+    file(CREATE_LINK \${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/\${n}
+         \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${GRIDNBV_ROS_SHARE}/nodes/\${n} SYMBOLIC)
+  endforeach()")
 
 if(GRIDNBV_BUILD_TESTS)
   add_executable(gridnbv_ros_tests ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_unit_test.cpp)
