@@ -13,6 +13,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <signal.h>
 #include <std_msgs/String.h>
+#include <std_srvs/Trigger.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <topic_tools/shape_shifter.h>
@@ -149,6 +150,56 @@ double floor_coverage(const nav_msgs::OccupancyGrid& layer, const gridnbv::Cover
   return reach ? static_cast<double>(seen) / static_cast<double>(reach) : 0.0;
 }
 
+bool trigger(const std::string& service) {
+  std_srvs::Trigger t;
+  return ros::service::call(service, t) && t.response.success;
+}
+
+// After ~pause the simulated robot takes no image and drives nowhere for 3 s (the command under
+// way may end first); after ~start it goes on.
+bool pause_holds(Heard& h) {
+  const auto moves = [&] {
+    std::lock_guard<std::mutex> lock(h.m);
+    return std::pair<int, double>(h.sim_status.value("images", 0),
+                                  h.sim_status.value("distance_m", 0.0));
+  };
+  if (!trigger("/gridnbv/pause")) return false;
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const auto held = moves();
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  if (moves() != held) return false;
+  if (!trigger("/gridnbv/start")) return false;
+  for (int i = 0; i < 100 && moves() == held; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  return moves() != held;
+}
+
+// A second mission, stopped by ~stop after five images: it ends "stopped", and the node exits 3.
+void stop_run(Heard& h, const std::string& out, const std::string& world) {
+  {
+    std::lock_guard<std::mutex> lock(h.m);
+    h.status = nlohmann::json::object(), h.sim_status = nlohmann::json::object();
+  }
+  Child sim("gridnbv_sim_node", {GRIDNBV_SIM_NODE_PATH, "__name:=gridnbv_sim", "_world:=" + world},
+            out + "/stop_sim_node.log");
+  Child node("gridnbv_node", {GRIDNBV_NODE_PATH, "__name:=gridnbv"}, out + "/stop_node.log");
+  const auto field = [&](const char* k) {
+    std::lock_guard<std::mutex> lock(h.m);
+    return std::string(k) == "state" ? h.status.value("state", "")
+                                     : std::to_string(h.sim_status.value("images", 0));
+  };
+  for (int i = 0; i < 600 && std::stoi(field("images")) < 5 && node.running(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  check(trigger("/gridnbv/stop"), "~stop answers");
+  for (int i = 0; i < 600 && field("state") != "stopped" && node.running(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const std::string images = field("images");
+  check(field("state") == "stopped",
+        "~stop ends the mission as stopped, after " + images + " images");
+  const int st = node.stop();
+  check(WIFEXITED(st) && WEXITSTATUS(st) == 3, "gridnbv_node exits 3 when stopped");
+}
+
 int run(int argc, char** argv) {
   std::string out = "ros-check", world = "builtin:lab";
   double min_floor = 0.90, timeout_s = 1200.0;
@@ -230,10 +281,17 @@ int run(int argc, char** argv) {
              out + "/gridnbv_node.log");
   const auto t0 = std::chrono::steady_clock::now();
   std::string state;
+  bool paused = false;
   while (true) {
+    int scans = 0;
     {
       std::lock_guard<std::mutex> lock(h.m);
       state = h.status.value("state", "");
+      scans = h.sim_status.value("images", 0);
+    }
+    if (!paused && scans >= 10) {  // ~pause holds the robot; ~start lets it go on
+      paused = true;
+      check(pause_holds(h), "~pause holds the robot, ~start resumes");
     }
     if (state == "finished" || state == "ended" || state == "stopped" || state == "failed") break;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -254,7 +312,7 @@ int run(int argc, char** argv) {
   const double mission_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::lock_guard<std::mutex> lock(h.m);
+  std::unique_lock<std::mutex> lock(h.m);
   std::printf("status: %s\nsim: %s\n%.0f s through ROS\n", h.status.dump().c_str(),
               h.sim_status.dump().c_str(), mission_s);
   check(state == "finished", "the mission finished (state '" + state + "', reason '" +
@@ -292,8 +350,12 @@ int run(int argc, char** argv) {
     check(fs::exists(out + "/node/" + f), std::string("node output ") + f);
   h.recording = false;
   h.bag.close();
-  node.stop();
+  const double node_m2 = h.status.value("explored_m2", 0.0);
+  lock.unlock();
+  const int node_exit = node.stop();
   sim.stop();
+  check(WIFEXITED(node_exit) && WEXITSTATUS(node_exit) == 0,
+        "gridnbv_node exits 0 after a finished mission");
 
   // The bag as a real robot's log: the grid from its clouds and TF.
   const std::string cmd = std::string(GRIDNBV_CLI_PATH) + " grid --bag " + out +
@@ -302,10 +364,10 @@ int run(int argc, char** argv) {
   check(std::system(cmd.c_str()) == 0, "gridnbv grid --bag (" + out + "/bag_grid.log)");
   std::ifstream gj(out + "/bag_grid/grid.json");
   const double bag_m2 = gj ? nlohmann::json::parse(gj).value("explored_m2", 0.0) : 0.0;
-  const double node_m2 = h.status.value("explored_m2", 0.0);
   std::snprintf(line, sizeof line, "grid --bag explored %.1f m2, the node %.1f m2", bag_m2,
                 node_m2);
   check(bag_m2 > 0.9 * node_m2 && bag_m2 < 1.1 * node_m2, line);
+  stop_run(h, out, world);
   ros::shutdown();
   return g_failures == 0 ? 0 : 1;
 }
