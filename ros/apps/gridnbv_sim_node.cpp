@@ -6,6 +6,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
@@ -49,6 +50,7 @@ class SimNode {
            param<std::string>(pnh, "sensor_frame", "sensor")} {
     cloud_ = nh.advertise<sensor_msgs::PointCloud2>(
         param<std::string>(pnh, "cloud_topic", "rosi/points"), 2);
+    odom_ = nh.advertise<nav_msgs::Odometry>(param<std::string>(pnh, "odom_topic", "odom"), 10);
     truth_ = pnh.advertise<geometry_msgs::PoseStamped>("truth", 10, true);
     status_ = pnh.advertise<std_msgs::String>("status", 10, true);
     scan_ = nh.advertiseService(param<std::string>(pnh, "scan_service", "rosi/scan"),
@@ -62,6 +64,14 @@ class SimNode {
       std::lock_guard<std::mutex> lock(m_);
       publish_pose(ros::Time::now());
     });
+    // A scanner that runs on its own (a RoSi rotating all the time): an image every period.
+    const double period = param(pnh, "scan_period_s", 0.0);
+    if (period > 0)
+      scan_timer_ =
+          nh.createWallTimer(ros::WallDuration(period), [this](const ros::WallTimerEvent&) {
+            std::lock_guard<std::mutex> lock(m_);
+            publish_image();
+          });
     server_ = std::make_unique<MoveBaseServer>(
         nh, param<std::string>(pnh, "move_base_action", "move_base"),
         [this](const move_base_msgs::MoveBaseGoalConstPtr& g) { on_goal(*g); }, false);
@@ -79,6 +89,10 @@ class SimNode {
     tf.header.frame_id = f_.odom, tf.child_frame_id = f_.base;
     tf.transform = to_transform_msg(to_iso3(robot_.odometry()));
     tf_out_.sendTransform(tf);
+    nav_msgs::Odometry o;
+    o.header = tf.header, o.child_frame_id = f_.base;
+    o.pose.pose = to_pose_msg(robot_.odometry());
+    odom_.publish(o);
   }
 
   void publish_status() {
@@ -99,6 +113,13 @@ class SimNode {
 
   bool on_scan(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(m_);
+    publish_image();
+    res.success = true;
+    res.message = "depth image " + std::to_string(images_);
+    return true;
+  }
+
+  void publish_image() {
     const DepthImage img = robot_.take_depth_image();
     std_msgs::Header h;
     h.stamp = ros::Time::now(), h.frame_id = f_.sensor;
@@ -106,9 +127,6 @@ class SimNode {
     cloud_.publish(to_cloud_msg(img.cloud, h, img.lines));
     ++images_;
     publish_status();
-    res.success = true;
-    res.message = "depth image " + std::to_string(images_);
-    return true;
   }
 
   // The goal in the odometry frame (through gridnbv's map -> odom), driven at once.
@@ -149,9 +167,9 @@ class SimNode {
   tf2_ros::TransformBroadcaster tf_out_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   Frames f_;
-  ros::Publisher cloud_, truth_, status_;
+  ros::Publisher cloud_, odom_, truth_, status_;
   ros::ServiceServer scan_;
-  ros::WallTimer timer_;
+  ros::WallTimer timer_, scan_timer_;
   std::unique_ptr<MoveBaseServer> server_;
   int images_ = 0, collisions_ = 0;
   double distance_m_ = 0.0;

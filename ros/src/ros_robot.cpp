@@ -28,7 +28,8 @@ Pose2 inverse(const Pose2& p) {
 
 void positive(double v, const char* key) {
   if (!(v > 0) || !std::isfinite(v))
-    throw Error("ros", std::string("~") + key + " must be a positive number of seconds or metres");
+    throw Error("ros",
+                std::string("~") + key + " must be a positive number, got " + std::to_string(v));
 }
 
 }  // namespace

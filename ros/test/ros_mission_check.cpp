@@ -175,29 +175,41 @@ bool pause_holds(Heard& h) {
 }
 
 // A second mission, stopped by ~stop after five images: it ends "stopped", and the node exits 3.
-void stop_run(Heard& h, const std::string& out, const std::string& world) {
+// `free_running`: the scanner sends an image every 0.3 s unasked and odometry comes as
+// nav_msgs/Odometry (~scan_service "", ~odom_topic).
+void stop_run(Heard& h, const std::string& out, const std::string& world, bool free_running) {
   {
     std::lock_guard<std::mutex> lock(h.m);
     h.status = nlohmann::json::object(), h.sim_status = nlohmann::json::object();
   }
-  Child sim("gridnbv_sim_node", {GRIDNBV_SIM_NODE_PATH, "__name:=gridnbv_sim", "_world:=" + world},
-            out + "/stop_sim_node.log");
-  Child node("gridnbv_node", {GRIDNBV_NODE_PATH, "__name:=gridnbv"}, out + "/stop_node.log");
-  const auto field = [&](const char* k) {
+  const std::string tag = free_running ? "free_" : "stop_";
+  std::vector<std::string> sim_args = {GRIDNBV_SIM_NODE_PATH, "__name:=gridnbv_sim",
+                                       "_world:=" + world},
+                           node_args = {GRIDNBV_NODE_PATH, "__name:=gridnbv"};
+  if (free_running) {
+    sim_args.push_back("_scan_period_s:=0.3");
+    node_args.insert(node_args.end(), {"_scan_service:=", "_odom_topic:=odom"});
+  }
+  Child sim("gridnbv_sim_node", sim_args, out + "/" + tag + "sim_node.log");
+  Child node("gridnbv_node", node_args, out + "/" + tag + "node.log");
+  const auto field = [&](const char* k) {  // the node's status
     std::lock_guard<std::mutex> lock(h.m);
     return std::string(k) == "state" ? h.status.value("state", "")
-                                     : std::to_string(h.sim_status.value("images", 0));
+                                     : std::to_string(h.status.value("scans", 0));
   };
-  for (int i = 0; i < 600 && std::stoi(field("images")) < 5 && node.running(); ++i)
+  for (int i = 0; i < 600 && std::stoi(field("scans")) < 5 && node.running(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   check(trigger("/gridnbv/stop"), "~stop answers");
   for (int i = 0; i < 600 && field("state") != "stopped" && node.running(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const std::string images = field("images");
+  const std::string images = field("scans");
+  const std::string how = free_running ? " (free-running scanner, nav_msgs/Odometry)" : "";
   check(field("state") == "stopped",
-        "~stop ends the mission as stopped, after " + images + " images");
+        "~stop ends the mission as stopped, after " + images + " images" + how);
   const int st = node.stop();
-  check(WIFEXITED(st) && WEXITSTATUS(st) == 3, "gridnbv_node exits 3 when stopped");
+  check(WIFEXITED(st) && WEXITSTATUS(st) == 3, "gridnbv_node exits 3 when stopped" + how);
+  std::lock_guard<std::mutex> lock(h.m);
+  check(h.sim_status.value("collisions", -1) == 0, "no collision" + how);
 }
 
 int run(int argc, char** argv) {
@@ -367,7 +379,8 @@ int run(int argc, char** argv) {
   std::snprintf(line, sizeof line, "grid --bag explored %.1f m2, the node %.1f m2", bag_m2,
                 node_m2);
   check(bag_m2 > 0.9 * node_m2 && bag_m2 < 1.1 * node_m2, line);
-  stop_run(h, out, world);
+  stop_run(h, out, world, false);
+  stop_run(h, out, world, true);
   ros::shutdown();
   return g_failures == 0 ? 0 : 1;
 }
