@@ -194,8 +194,11 @@ DepthImage RosRobot::take_depth_image() {
                                       " s (~scan_timeout_s)");
     cloud = cloud_;
   }
-  const std::string frame =
-      cloud->header.frame_id.empty() ? s_.sensor_frame : cloud->header.frame_id;
+  // The map's sensor mounting (T_base_sensor) is ~sensor_frame's: the clouds must be in it.
+  const std::string& frame = s_.sensor_frame;
+  if (!cloud->header.frame_id.empty() && cloud->header.frame_id != frame)
+    throw Error(s_.cloud_topic, "the cloud is in frame '" + cloud->header.frame_id +
+                                    "', ~sensor_frame is '" + frame + "': set ~sensor_frame");
   Iso3 T_odom_sensor;
   if (s_.odom_topic.empty())
     T_odom_sensor = lookup(s_.odom_frame, frame, cloud->header.stamp);
