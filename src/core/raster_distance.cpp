@@ -86,7 +86,22 @@ std::vector<int> geodesic_distance(const std::vector<std::uint8_t>& seed,
   using Item = std::pair<int, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
   for (std::size_t i = 0; i < seed.size(); ++i)
-    if (seed[i]) d[i] = 0, q.push({0, i});
+    if (seed[i]) d[i] = 0;
+  // Only seeds beside a non-seed can lower a distance: a wide seeded area (a plan's outside)
+  // stays out of the queue.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      if (!seed[i]) continue;
+      bool edge = false;
+      for (int dy = -1; dy <= 1 && !edge; ++dy)
+        for (int dx = -1; dx <= 1 && !edge; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          edge = nx >= 0 && ny >= 0 && nx < w && ny < h &&
+                 !seed[static_cast<std::size_t>(ny) * w + nx];
+        }
+      if (edge) q.push({0, i});
+    }
   while (!q.empty()) {
     const auto [di, i] = q.top();
     q.pop();

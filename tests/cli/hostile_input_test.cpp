@@ -96,7 +96,8 @@ TEST(HostileInput, EachIsRefusedWithOneLineNamingTheFile) {
 }
 
 // What parsed slowly or crashed but is valid: a PLY element of 10^17 property-less items before
-// the vertices takes no bytes; a thread count beyond the machine is clamped.
+// the vertices takes no bytes; a thread count beyond the machine is clamped; a mesh world that is
+// almost all outside.
 TEST(HostileInput, ValidButOddInputIsRead) {
   const std::string fixtures = std::string(GRIDNBV_SOURCE_DIR) + "/tests/fixtures/hostile";
   test::TempDir tmp;
@@ -105,6 +106,10 @@ TEST(HostileInput, ValidButOddInputIsRead) {
   EXPECT_EQ(r.code, 0) << r.out;
   r = run("config --check " + fixtures + "/threads.yaml", tmp.file("r"));
   EXPECT_EQ(r.code, 0) << r.out;
+  // Found by fuzz_mesh: a world that is nearly all outside queued every outside cell.
+  r = run("world --world " + fixtures + "/fuzz/mesh-wide-outside.obj --info", tmp.file("r"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_LT(r.max_rss_kb, 1'500'000) << r.out;
 }
 
 TEST(HostileInput, ThreadCountsAreClampedToTheMachine) {
