@@ -161,13 +161,13 @@ int run(int argc, char** argv) {
     node = std::make_unique<Node>(nh, pnh);
     status = node->run();
   } catch (const std::exception& e) {
-    ROS_ERROR("gridnbv: %s", e.what());
-    std::fprintf(stderr, "gridnbv_node: %s\n", e.what());
+    ROS_ERROR("gridnbv: %s", e.what());  // one line on stderr, and in /rosout
     if (node) node->failed(e.what());
     status = 1;
   }
-  // The latched topics stay up for RViz and the caller until Ctrl-C, unless ~exit_when_done.
-  while (!exit_when_done && !g_signal && ros::ok()) ros::WallDuration(0.1).sleep();
+  // The latched topics stay up for RViz and the caller until Ctrl-C, unless ~exit_when_done; an
+  // error ends the node at once (roslaunch's required="true" sees it).
+  while (!exit_when_done && status != 1 && !g_signal && ros::ok()) ros::WallDuration(0.1).sleep();
   ros::shutdown();
   return status;
 }
