@@ -66,6 +66,10 @@ def main():
         fixed = re.sub(r'#include\s+"([^"/]+)"', lambda m: '#include "%s/%s"' % (folder, m.group(1)),
                        rebind(text))
         dest = os.path.join(out_root, rel)
+        if os.path.isfile(dest):
+            with open(dest, encoding="utf-8") as f:
+                if f.read() == fixed:
+                    continue  # unchanged: a reconfigure rebuilds nothing
         os.makedirs(os.path.dirname(dest), exist_ok=True)
         tmp = dest + ".tmp"
         with open(tmp, "w", encoding="utf-8") as f:
