@@ -4,7 +4,6 @@
 
 pkg_check_modules(GRIDNBV_ROS_PC QUIET IMPORTED_TARGET roscpp tf2_ros actionlib)
 find_library(GRIDNBV_ROSBAG_STORAGE rosbag_storage)
-find_library(GRIDNBV_ROSBAG rosbag)
 find_library(GRIDNBV_ROSLZ4 roslz4)
 find_library(GRIDNBV_TOPIC_TOOLS topic_tools)
 set(GRIDNBV_ROS_HEADERS sensor_msgs/PointCloud2.h nav_msgs/OccupancyGrid.h nav_msgs/Path.h
