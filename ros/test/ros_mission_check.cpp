@@ -289,6 +289,9 @@ int run(int argc, char** argv) {
   Child sim("gridnbv_sim_node",
             {GRIDNBV_SIM_NODE_PATH, "__name:=gridnbv_sim", "_world:=" + world, "_seed:=1"},
             out + "/gridnbv_sim_node.log");
+  // The recorder hears the sim before the first image is asked for (subs[0]: the clouds).
+  for (int i = 0; i < 300 && subs[0].getNumPublishers() == 0 && sim.running(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   Child node("gridnbv_node", {GRIDNBV_NODE_PATH, "__name:=gridnbv", "_out:=" + out + "/node"},
              out + "/gridnbv_node.log");
   const auto t0 = std::chrono::steady_clock::now();
