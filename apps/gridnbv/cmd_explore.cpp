@@ -1,10 +1,15 @@
 // gridnbv explore: the main job. A simulated robot explores a world with the strategy of Sec. IV
 // and writes how (steps, events, trajectory, an animation) and how well (summary.json).
+#include <algorithm>
 #include <cstdio>
 
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/mission/replay_mission.hpp"
 #include "gridnbv/mission/simulated_mission.hpp"
+#ifdef GRIDNBV_HAVE_ROS
+#include "gridnbv_ros/bag_clouds.hpp"
+#endif
 
 namespace gridnbv::cli {
 
@@ -20,6 +25,63 @@ void print_summary(const MissionReport& r, const std::string& out) {
       r.world_name.c_str(), to_string(r.planner), x.finished ? "finished" : "NOT finished",
       x.finish_reason.c_str(), x.scans, x.path_length_m, x.mission_time_s, 100 * r.floor_coverage,
       100 * r.wall_coverage, 100 * mean, 100 * std, r.trajectory.ate_m, x.collisions, out.c_str());
+}
+
+struct ReplayCli {
+  std::string bag, cloud_topic, odom_frame = "odom", base_frame = "base_link", odom_topic;
+};
+
+// explore --replay: the explorer on a rosbag's depth images and odometry (docs/ros.md, "Replay").
+// Returns the exit status: 0 once the recording (or the explorer) is done, 2 for a mission that
+// ended otherwise, 3 interrupted.
+int replay(const ReplayCli& b, ReplayOptions o, const Config& c, bool quiet) {
+#ifdef GRIDNBV_HAVE_ROS
+  if (b.cloud_topic.empty())
+    throw Error("--replay", "needs --cloud-topic, the sensor_msgs/PointCloud2 topic");
+  ros1::BagImages bag(b.bag, {b.cloud_topic, b.odom_frame, b.base_frame, b.odom_topic, 100000},
+                      c.scanner);
+  bool mount_from_bag = false;
+  const Iso3 mount = bag.T_base_sensor(c.scanner.T_base_sensor(), &mount_from_bag);
+  if (!mount_from_bag)
+    std::fprintf(stderr,
+                 "warning: %s: no transform from %s to the clouds' frame: the scanner mounting "
+                 "of the config (scanner.mount_*) is taken\n",
+                 b.bag.c_str(), b.base_frame.c_str());
+  LogRobot robot([&bag] { return bag.next(); }, mount, b.bag);
+  o.source = b.bag;
+  o.recorded = bag.messages();
+  const ReplayReport r = run_replay_mission(robot, o, c, [&](const StepView& v) {
+    if (!quiet)
+      std::printf(
+          "step %3d  %-13s  scans %3d  explored %7.1f m2  path %6.1f m\n", v.step, v.mode_name,
+          v.so_far.scans,
+          static_cast<double>(v.grid().count_explored()) * v.grid().cell_m() * v.grid().cell_m(),
+          v.so_far.path_length_m);
+  });
+  const ExplorationResult& x = r.exploration;
+  if (bag.skipped() > 0)
+    std::printf("%s: %zu clouds left out (no odometry at their stamp)\n", b.bag.c_str(),
+                bag.skipped());
+  double median = 0.0;
+  if (!r.view_offsets.empty()) {
+    std::vector<double> d;
+    for (const auto& v : r.view_offsets) d.push_back(v.distance_m);
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    median = d[d.size() / 2];
+  }
+  std::printf(
+      "replay of %s, %s: %s (%s); %d of %zu images, %.1f m, %.0f s, %.1f m2 explored, %zu views "
+      "decided (median %.2f m from where the recording went) -> %s/\n",
+      b.bag.c_str(), to_string(r.planner), x.finished ? "finished" : "NOT finished",
+      x.finish_reason.c_str(), x.scans, r.recorded, x.path_length_m, x.mission_time_s,
+      r.explored_m2, r.view_offsets.size(), median, o.out_dir.c_str());
+  return x.interrupted                       ? kExitInterrupted
+         : (x.finished || x.recording_ended) ? 0
+                                             : kExitNotFinished;
+#else
+  (void)o, (void)c, (void)quiet;
+  throw Error(b.bag, "this gridnbv was built without ROS 1: make deps installs it (docs/ros.md)");
+#endif
 }
 
 }  // namespace
@@ -68,6 +130,19 @@ void register_explore(CLI::App& app) {
                   "images between two checkpoints (0: only at the end)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000));
+  auto rep = std::make_shared<ReplayCli>();
+  cmd->add_option("--replay", rep->bag,
+                  "run the explorer on a recorded mission: a rosbag's depth images (--cloud-topic) "
+                  "and odometry (TF, or --odom-topic); the recording decides where the robot goes")
+      ->excludes("--world", "--start", "--seed", "--resume", "--checkpoint-every");
+  cmd->add_option("--cloud-topic", rep->cloud_topic,
+                  "with --replay: the sensor_msgs/PointCloud2 topic of the depth images");
+  cmd->add_option("--odom-frame", rep->odom_frame, "with --replay: the odometry frame of the TF")
+      ->capture_default_str();
+  cmd->add_option("--base-frame", rep->base_frame, "with --replay: the robot's base frame")
+      ->capture_default_str();
+  cmd->add_option("--odom-topic", rep->odom_topic,
+                  "with --replay: a nav_msgs/Odometry topic instead of TF odom -> base");
   add_world_options(*cmd, *o);
   cmd->callback([=] {
     const StopOnSignals signals;
@@ -76,6 +151,26 @@ void register_explore(CLI::App& app) {
         std::printf("step %3d  %-13s  scans %3d  floor %5.1f%%  walls %5.1f%%  path %6.1f m\n",
                     v.step, v.mode_name, p.scan, 100 * p.floor, 100 * p.walls, p.path_m);
     };
+    const auto no_returns_mode = [&] {
+      const auto nr = parse_enum<NoReturns>(*no_returns);
+      if (!nr)
+        throw Error("--no-returns",
+                    "must be " + enum_choices<NoReturns>() + ", got '" + *no_returns + "'");
+      return *nr;
+    };
+    if (!rep->bag.empty()) {
+      Config c = make_config(*o);
+      if (!planner->empty()) c.explorer.planner = *parse_enum<PlannerKind>(*planner);
+      ReplayOptions ro;
+      ro.out_dir = m->out_dir, ro.images = !*no_images, ro.octomap = m->octomap;
+      ro.save_images = m->save_images, ro.no_returns = no_returns_mode();
+      ro.folder = *force ? FolderUse::kForce : FolderUse::kNew;
+      ro.stop = StopOnSignals::flag();
+      exit_status() = replay(*rep, ro, c, *quiet);
+      return;
+    }
+    for (const char* opt : {"--cloud-topic", "--odom-frame", "--base-frame", "--odom-topic"})
+      if (cmd->count(opt) > 0) throw Error(opt, "only with --replay");
     MissionReport r;
     std::string out = m->out_dir;
     if (!resume->empty()) {
@@ -90,11 +185,7 @@ void register_explore(CLI::App& app) {
       MissionOptions options = *m;
       if (!start->empty()) options.start = parse_pose(*start, "--start");
       options.images = !*no_images;
-      const auto nr = parse_enum<NoReturns>(*no_returns);
-      if (!nr)
-        throw Error("--no-returns",
-                    "must be " + enum_choices<NoReturns>() + ", got '" + *no_returns + "'");
-      options.no_returns = *nr;
+      options.no_returns = no_returns_mode();
       options.warn = [&](const std::string& m) {
         std::fprintf(stderr, "warning: %s: %s\n", options.world.c_str(), m.c_str());
       };

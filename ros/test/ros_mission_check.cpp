@@ -20,7 +20,9 @@
 #include <unistd.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -111,6 +113,8 @@ struct Heard {
   std::size_t doors = 0, regions = 0, frontier_points = 0, clouds = 0;
   rosbag::Bag bag;
   bool recording = true;
+  std::vector<double> cloud_s, goal_s;  // receipt times (wall clock) in the recorded mission
+  double pause_from_s = 0.0, pause_to_s = 0.0;  // ~pause to ~start
 };
 
 // The last message of a topic, into `into`.
@@ -128,7 +132,68 @@ void record(Heard& h, const std::string& topic,
   std::lock_guard<std::mutex> lock(h.m);
   if (!h.recording) return;
   h.bag.write(topic, e.getReceiptTime(), e.getMessage(), e.getConnectionHeaderPtr());
-  if (topic == "/rosi/points") ++h.clouds;
+  if (topic == "/rosi/points") ++h.clouds, h.cloud_s.push_back(e.getReceiptTime().toSec());
+}
+
+// From each depth image heard to the next goal the node sent before the next image (the
+// explorer's registration, mapping and decision; images after which no goal came are left out).
+// The images heard from 1 s before ~pause to ~start are left out too (their goal waits for it).
+std::vector<double> image_to_goal_s(const Heard& h) {
+  const std::vector<double>&clouds = h.cloud_s, &goals = h.goal_s;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < clouds.size(); ++i) {
+    if (clouds[i] > h.pause_from_s - 1.0 && clouds[i] < h.pause_to_s) continue;
+    const auto g = std::upper_bound(goals.begin(), goals.end(), clouds[i]);
+    if (g == goals.end() || (i + 1 < clouds.size() && *g > clouds[i + 1])) continue;
+    out.push_back(*g - clouds[i]);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The positions of a TUM file, one per line.
+std::vector<std::pair<double, double>> tum_xy(const std::string& path) {
+  std::vector<std::pair<double, double>> out;
+  std::ifstream f(path);
+  for (std::string l; std::getline(f, l);) {
+    if (l.empty() || l[0] == '#') continue;
+    double t = 0, x = 0, y = 0;
+    if (std::sscanf(l.c_str(), "%lf %lf %lf", &t, &x, &y) == 3) out.emplace_back(x, y);
+  }
+  return out;
+}
+
+// The same mission from the bag: `gridnbv explore --replay`, against what the node did.
+void replay_check(const std::string& out, int scans, double node_m2) {
+  const std::string cmd = std::string(GRIDNBV_CLI_PATH) + " explore --replay " + out +
+                          "/mission.bag --cloud-topic /rosi/points --no-images --quiet --out " +
+                          out + "/replay > " + out + "/replay.log 2>&1";
+  check(std::system(cmd.c_str()) == 0, "gridnbv explore --replay (" + out + "/replay.log)");
+  std::ifstream f(out + "/replay/summary.json");
+  const nlohmann::json s = f ? nlohmann::json::parse(f) : nlohmann::json::object();
+  const nlohmann::json off = s.contains("replay") ? s["replay"]["view_offsets"] : nlohmann::json();
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "replay: %d of %d images, %s, %.1f m2 explored (the node %.1f m2), %d views "
+                "median %.3f m from where the robot went",
+                s.value("scans", 0), scans,
+                s.value("finished", false) ? "finished" : "NOT finished",
+                s.value("explored_m2", 0.0), node_m2, off.is_null() ? 0 : off.value("views", 0),
+                off.is_null() ? -1.0 : off.value("median_m", -1.0));
+  check(s.value("scans", 0) == scans && s.value("finished", false) &&
+            std::abs(s.value("explored_m2", 0.0) - node_m2) < 0.02 * node_m2 && !off.is_null() &&
+            off.value("views", 0) > 0 && off.value("median_m", 1.0) < 0.1,
+        line);
+  // The final poses: the node's trajectory.tum and the replay's.
+  const auto node = tum_xy(out + "/node/trajectory.tum"),
+             again = tum_xy(out + "/replay/trajectory.tum");
+  double worst = node.size() == again.size() && !node.empty() ? 0.0 : 1e9;
+  for (std::size_t i = 0; i < std::min(node.size(), again.size()); ++i)
+    worst = std::max(worst,
+                     std::hypot(node[i].first - again[i].first, node[i].second - again[i].second));
+  std::snprintf(line, sizeof line, "replay: final poses at most %.4f m from the node's (%zu, %zu)",
+                worst, node.size(), again.size());
+  check(worst < 0.01, line);
 }
 
 // The share of the world's reachable floor (CoverageReference) in explored cells of the layer.
@@ -163,12 +228,18 @@ bool pause_holds(Heard& h) {
     return std::pair<int, double>(h.sim_status.value("images", 0),
                                   h.sim_status.value("distance_m", 0.0));
   };
+  const auto now = [&h](double& into) {
+    std::lock_guard<std::mutex> lock(h.m);
+    into = ros::Time::now().toSec();
+  };
+  now(h.pause_from_s);
   if (!trigger("/gridnbv/pause")) return false;
   std::this_thread::sleep_for(std::chrono::seconds(1));
   const auto held = moves();
   std::this_thread::sleep_for(std::chrono::seconds(3));
   if (moves() != held) return false;
   if (!trigger("/gridnbv/start")) return false;
+  now(h.pause_to_s);
   for (int i = 0; i < 100 && moves() == held; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   return moves() != held;
@@ -185,7 +256,8 @@ void stop_run(Heard& h, const std::string& out, const std::string& world, bool f
   const std::string tag = free_running ? "free_" : "stop_";
   std::vector<std::string> sim_args = {GRIDNBV_SIM_NODE_PATH, "__name:=gridnbv_sim",
                                        "_world:=" + world},
-                           node_args = {GRIDNBV_NODE_PATH, "__name:=gridnbv"};
+                           node_args = {GRIDNBV_NODE_PATH, "__name:=gridnbv",
+                                        "_out:=" + out + "/" + tag + "out"};
   if (free_running) {
     sim_args.push_back("_scan_period_s:=0.3");
     node_args.insert(node_args.end(), {"_scan_service:=", "_odom_topic:=odom"});
@@ -208,6 +280,8 @@ void stop_run(Heard& h, const std::string& out, const std::string& world, bool f
         "~stop ends the mission as stopped, after " + images + " images" + how);
   const int st = node.stop();
   check(WIFEXITED(st) && WEXITSTATUS(st) == 3, "gridnbv_node exits 3 when stopped" + how);
+  check(fs::exists(out + "/" + tag + "out/trajectory.tum"),
+        "a stopped mission writes its files" + how);
   std::lock_guard<std::mutex> lock(h.m);
   check(h.sim_status.value("collisions", -1) == 0, "no collision" + how);
 }
@@ -258,6 +332,11 @@ int run(int argc, char** argv) {
     subs.push_back(nh.subscribe<topic_tools::ShapeShifter>(
         t, 100,
         [&h, t](const ros::MessageEvent<topic_tools::ShapeShifter const>& e) { record(h, t, e); }));
+  subs.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+      "/gridnbv/goal", 100, [&h](const ros::MessageEvent<topic_tools::ShapeShifter const>& e) {
+        std::lock_guard<std::mutex> lock(h.m);
+        if (h.recording) h.goal_s.push_back(e.getReceiptTime().toSec());
+      }));
   const auto json_of = [&](const std::string& topic, nlohmann::json& into) {
     subs.push_back(
         nh.subscribe<std_msgs::String>(topic, 10, [&](const std_msgs::String::ConstPtr& m) {
@@ -365,6 +444,15 @@ int run(int argc, char** argv) {
     check(fs::exists(out + "/node/" + f), std::string("node output ") + f);
   h.recording = false;
   h.bag.close();
+  const std::vector<double> lat = image_to_goal_s(h);
+  if (!lat.empty())
+    std::snprintf(line, sizeof line,
+                  "latency, PointCloud2 in to goal out: median %.3f s, 95th percentile %.3f s, "
+                  "max %.3f s over %zu images",
+                  lat[lat.size() / 2], lat[std::min(lat.size() - 1, lat.size() * 95 / 100)],
+                  lat.back(), lat.size());
+  check(lat.size() + 1 >= static_cast<std::size_t>(scans) / 2,
+        lat.empty() ? std::string("latency: no goal after any image") : std::string(line));
   const double node_m2 = h.status.value("explored_m2", 0.0);
   lock.unlock();
   const int node_exit = node.stop();
@@ -382,6 +470,7 @@ int run(int argc, char** argv) {
   std::snprintf(line, sizeof line, "grid --bag explored %.1f m2, the node %.1f m2", bag_m2,
                 node_m2);
   check(bag_m2 > 0.9 * node_m2 && bag_m2 < 1.1 * node_m2, line);
+  replay_check(out, scans, node_m2);
   stop_run(h, out, world, false);
   stop_run(h, out, world, true);
   ros::shutdown();

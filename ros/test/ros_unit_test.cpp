@@ -1,5 +1,6 @@
 // gridnbv_ros's conversions and rosbag input, without a rosmaster.
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <tf2_msgs/TFMessage.h>
 #include <unistd.h>
@@ -132,25 +133,34 @@ geometry_msgs::TransformStamped tf_at(double t, const std::string& parent, const
   return s;
 }
 
+// The scanner's mounting base_link -> sensor in /tf_static.
+tf2_msgs::TFMessage write_mount(rosbag::Bag& bag, const Iso3& T_base_sensor) {
+  tf2_msgs::TFMessage mount;
+  mount.transforms.push_back(tf_at(1.0, "base_link", "sensor", T_base_sensor));
+  bag.write("/tf_static", ros::Time(1.0), mount);
+  return mount;
+}
+
+// A cloud of `points` in the sensor frame at t.
+void write_cloud(rosbag::Bag& bag, double t, const std::vector<Vec3f>& points) {
+  std_msgs::Header h;
+  h.stamp = ros::Time(t), h.frame_id = "sensor";
+  PointCloud c;
+  c.points = points;
+  bag.write("/points", ros::Time(t), to_cloud_msg(c, h, 0, false));
+}
+
 // A bag as a robot records it: clouds in the sensor frame, TF map -> base -> sensor.
 std::string write_bag(const std::string& name) {
   const std::string path = temp_path(name);
   rosbag::Bag bag(path, rosbag::bagmode::Write);
-  tf2_msgs::TFMessage mount;
-  mount.transforms.push_back(
-      tf_at(1.0, "base_link", "sensor", iso3_from_xyzrpy(0, 0, 0.8, 0, 0, 0)));
-  bag.write("/tf_static", ros::Time(1.0), mount);
+  const tf2_msgs::TFMessage mount = write_mount(bag, iso3_from_xyzrpy(0, 0, 0.8, 0, 0, 0));
   for (int i = 0; i < 3; ++i) {
     const double t = 2.0 + i;
     tf2_msgs::TFMessage m;
     m.transforms.push_back(tf_at(t, "map", "base_link", iso3_from_xyzrpy(i, 0, 0, 0, 0, 0.5 * i)));
     bag.write("/tf", ros::Time(t), m);
-    std_msgs::Header h;
-    h.stamp = ros::Time(t), h.frame_id = "sensor";
-    PointCloud c;
-    c.points = {Vec3f(1, 0, 0), Vec3f(std::numeric_limits<float>::quiet_NaN(), 0, 0)};
-    c.points[1] = Vec3f::Constant(std::numeric_limits<float>::quiet_NaN());
-    bag.write("/points", ros::Time(t), to_cloud_msg(c, h, 0, false));
+    write_cloud(bag, t, {Vec3f(1, 0, 0), Vec3f::Constant(std::numeric_limits<float>::quiet_NaN())});
   }
   bag.write("/status", ros::Time(5.0), mount);  // a topic of another type
   bag.close();
@@ -199,6 +209,90 @@ TEST(RosBag, BadBagsTopicsAndFramesAreRefusedByName) {
   EXPECT_EQ(
       message(temp_path("missing.bag"), {"/points", false, "map", 100}).find("cannot read the bag"),
       temp_path("missing.bag").size() + 2);
+}
+
+// A replay's bag: TF odom -> base_link for the first two clouds only, the mounting in /tf_static,
+// and nav_msgs/Odometry for all three.
+std::string write_replay_bag(const std::string& name) {
+  const std::string path = temp_path(name);
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  write_mount(bag, iso3_from_xyzrpy(0.1, 0, 0.8, 0, 0, 0));
+  for (int i = 0; i < 3; ++i) {
+    const double t = 2.0 + i;
+    const Iso3 base = iso3_from_xyzrpy(i, 0.5, 0, 0, 0, 0.5 * i);
+    if (i < 2) {
+      tf2_msgs::TFMessage m;
+      m.transforms.push_back(tf_at(t, "odom", "base_link", base));
+      bag.write("/tf", ros::Time(t), m);
+    }
+    nav_msgs::Odometry o;
+    o.header.stamp = ros::Time(t - 0.01), o.header.frame_id = "odom";
+    o.pose.pose = to_pose_msg(base);
+    bag.write("/odom", ros::Time(t), o);
+    write_cloud(bag, t, {Vec3f(2, 0, 0), Vec3f(1, 1.5f, 0.5f)});
+  }
+  bag.close();
+  return path;
+}
+
+TEST(RosBag, AReplayReadsDepthImagesWithTheirOdometry) {
+  const std::string path = write_replay_bag("replay.bag");
+  const RosiSettings rosi;
+  for (const bool by_topic : {false, true}) {
+    BagImages bag(path, {"/points", "odom", "base_link", by_topic ? "/odom" : "", 100}, rosi);
+    bool from_bag = false;
+    const Iso3 mount = bag.T_base_sensor(Iso3::Identity(), &from_bag);
+    EXPECT_TRUE(from_bag);
+    EXPECT_NEAR(mount.translation().z(), 0.8, 1e-9);
+    EXPECT_EQ(bag.messages(), 3u);
+    int n = 0;
+    while (const auto img = bag.next()) {
+      EXPECT_NEAR(img->odometry.x, n, 1e-9);
+      EXPECT_NEAR(img->odometry.y, 0.5, 1e-9);
+      EXPECT_NEAR(img->odometry.yaw, 0.5 * n, 1e-9);
+      EXPECT_NEAR(img->image.stamp_s, 2.0 + n, 1e-9);
+      // A full RoSi image: every beam, the two points among the returns.
+      EXPECT_EQ(img->image.cloud.size(),
+                static_cast<std::size_t>(rosi.lines * rosi.beams_per_line));
+      EXPECT_EQ(img->image.cloud.count_returns(), 2u);
+      const Iso3 want = iso3_from_xyzrpy(n, 0.5, 0, 0, 0, 0.5 * n) * mount;
+      EXPECT_LT((img->image.T_world_sensor.matrix() - want.matrix()).norm(), 1e-9);
+      ++n;
+    }
+    // By TF the third cloud has no odometry and is left out; the odometry topic has all three.
+    EXPECT_EQ(n, by_topic ? 3 : 2);
+    EXPECT_EQ(bag.skipped(), by_topic ? 0u : 1u);
+  }
+}
+
+TEST(RosBag, AReplayWithoutOdometryOrOfTheWrongTopicIsRefusedByName) {
+  const std::string path = write_replay_bag("replay_bad.bag");
+  const auto message = [&](const BagImagesSettings& s) {
+    try {
+      BagImages bag(path, s, RosiSettings{});
+      while (bag.next()) {
+      }
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"/points", "world", "base_link", "", 100})
+                .find("none of its 3 clouds on /points has odometry at its stamp (TF world"),
+            std::string::npos);
+  EXPECT_NE(message({"/points", "odom", "base_link", "/points", 100}).find("not nav_msgs/Odometry"),
+            std::string::npos);
+  EXPECT_NE(message({"/odom", "odom", "base_link", "", 100}).find("not sensor_msgs/PointCloud2"),
+            std::string::npos);
+  EXPECT_NE(message({"/points", "odom", "base_link", "/nothing", 100}).find("no messages on"),
+            std::string::npos);
+  EXPECT_NE(message({"/points", "odom", "base_link", "", 2}).find("more than 2 clouds"),
+            std::string::npos);
+  // Without the mounting in the bag, the caller's is taken.
+  BagImages bag(path, {"/points", "odom", "base", "", 100}, RosiSettings{});
+  bool from_bag = true;
+  EXPECT_EQ(bag.T_base_sensor(Iso3::Identity(), &from_bag).matrix(), Iso3::Identity().matrix());
+  EXPECT_FALSE(from_bag);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ namespace gridnbv {
 namespace {
 // Unwinds Sec. IV's nested loops from the image after which a stop was asked for.
 struct StopRequested {};
+// ... and from the image a log player no longer has.
+struct RecordingEnded {};
 
 const ExplorationSettings& validated(const ExplorationSettings& s) {
   s.validate();
@@ -65,6 +67,11 @@ ExplorationResult Explorer::run(const StepCallback& on_scan) {
     r_.finished = false;
     r_.interrupted = true;
     r_.finish_reason = "interrupted";
+  } catch (const RecordingEnded&) {
+    r_.finished = false;
+    r_.recording_ended = true;
+    r_.finish_reason = "the recording ended (" + std::to_string(r_.scans) +
+                       " depth images) before the mission did";
   }
   conclude();
   pose_.release_images();  // the model's peak memory comes after, in the caller's outputs
@@ -90,6 +97,7 @@ void Explorer::conclude() {
 }
 
 double Explorer::scan(Mode mode, const ViewPlan* plan) {
+  if (robot_.exhausted()) throw RecordingEnded{};  // after its last decision, not its last image
   DepthImage img = robot_.take_depth_image();
   if (robot_.ground_truth()) r_.truth.push_back(*robot_.ground_truth());
   const std::optional<LocalizeResult> loc = pose_.localize(img);

@@ -1,5 +1,6 @@
 #include "gridnbv/mission/report_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -33,16 +34,19 @@ nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s
 
 namespace {
 
-nlohmann::json localization_json(const MissionReport& r) {
-  const ExplorationResult& x = r.exploration;
+// `truth`: the final poses against the ground truth, where there is one.
+nlohmann::json localization_json(PoseSource source, const ExplorationResult& x,
+                                 const TrajectoryError* truth) {
   nlohmann::json loc;
-  loc["pose_source"] = to_string(r.pose_source);
+  loc["pose_source"] = to_string(source);
   // Absolute trajectory error: every depth image's final pose against the truth (RMS).
-  loc["ate_m"] = r.trajectory.ate_m;
-  loc["ate_deg"] = r.trajectory.ate_deg;
-  loc["max_error_m"] = r.trajectory.max_error_m;
+  if (truth) {
+    loc["ate_m"] = truth->ate_m;
+    loc["ate_deg"] = truth->ate_deg;
+    loc["max_error_m"] = truth->max_error_m;
+  }
   const LocalizerStats& st = x.localization;
-  if (r.pose_source == PoseSource::kRegistration)
+  if (source == PoseSource::kRegistration)
     loc["registration"] = {{"images", st.images},
                            {"accepted", st.accepted},
                            {"failed", st.failed},
@@ -60,6 +64,7 @@ nlohmann::json exploration_json(const ExplorationResult& x) {
   nlohmann::json s;
   s["finished"] = x.finished;
   s["interrupted"] = x.interrupted;
+  s["recording_ended"] = x.recording_ended;
   s["finish_reason"] = x.finish_reason;
   s["modes"] = nlohmann::json::array();
   for (const auto& m : x.modes) s["modes"].push_back({{"mode", m.mode}, {"scans", m.scans}});
@@ -123,7 +128,7 @@ nlohmann::json summary_json(const MissionReport& r) {
                    {"wall_samples", r.wall_samples}};
   s["model_error"] =
       r.model_error ? model_error_json(*r.model_error, r.evaluation) : nlohmann::json(nullptr);
-  s["localization"] = localization_json(r);
+  s["localization"] = localization_json(r.pose_source, r.exploration, &r.trajectory);
   s["doors_found"] = r.doors_found;
   s["map_regions"] = map_regions_json(r.map_regions);
   s["coverage_curve"] = nlohmann::json::array();
@@ -134,6 +139,50 @@ nlohmann::json summary_json(const MissionReport& r) {
                                    {"floor", p.floor},
                                    {"walls", p.walls}});
   s["config"] = r.config_yaml;  // `--config` takes it back as it is
+  return s;
+}
+
+namespace {
+
+nlohmann::json view_offsets_json(const std::vector<ViewOffset>& v) {
+  std::vector<double> d;
+  for (const auto& o : v) d.push_back(o.distance_m);
+  std::sort(d.begin(), d.end());
+  nlohmann::json j;
+  j["views"] = v.size();
+  j["median_m"] = d.empty() ? 0.0 : d[d.size() / 2];
+  j["max_m"] = d.empty() ? 0.0 : d.back();
+  const auto near = std::count_if(d.begin(), d.end(), [](double x) { return x <= 0.5; });
+  j["within_0_5_m"] = d.empty() ? 0.0 : static_cast<double>(near) / d.size();
+  j["each"] = nlohmann::json::array();
+  for (const auto& o : v)
+    j["each"].push_back({{"scan", o.scan},
+                         {"view", {o.view.x, o.view.y, rad2deg(o.view.yaw)}},
+                         {"recorded", {o.recorded.x, o.recorded.y, rad2deg(o.recorded.yaw)}},
+                         {"distance_m", o.distance_m},
+                         {"heading_deg", o.heading_deg}});
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json replay_summary_json(const ReplayReport& r) {
+  const ExplorationResult& x = r.exploration;
+  nlohmann::json s = exploration_json(x);
+  s["gridnbv_version"] = GRIDNBV_VERSION;
+  s["planner"] = to_string(r.planner);
+  nlohmann::json rep;
+  rep["source"] = r.source;
+  rep["recorded_images"] = r.recorded;
+  rep["replayed_images"] = x.scans;
+  rep["left_images"] = r.recorded >= static_cast<std::size_t>(x.scans) ? r.recorded - x.scans : 0;
+  rep["view_offsets"] = view_offsets_json(r.view_offsets);
+  s["replay"] = rep;
+  s["explored_m2"] = r.explored_m2;
+  s["localization"] = localization_json(r.pose_source, x, nullptr);
+  s["doors_found"] = r.doors_found;
+  s["map_regions"] = map_regions_json(r.map_regions);
+  s["config"] = r.config_yaml;
   return s;
 }
 

@@ -5,20 +5,17 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/core/format.hpp"
 #include "gridnbv/eval/coverage.hpp"
-#include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/atomic_file.hpp"
-#include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/png.hpp"
-#include "gridnbv/io/poses_file.hpp"
 #include "gridnbv/io/text_file.hpp"
 #include "gridnbv/mission/report_json.hpp"
-#include "gridnbv/mission/segment_files.hpp"
 #include "gridnbv/render/coverage_image.hpp"
 #include "gridnbv/render/error_images.hpp"
 #include "gridnbv/render/step_images.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
 #include "gridnbv/sim/start_poses.hpp"
 #include "gridnbv/world/load.hpp"
+#include "mission_files.hpp"
 
 namespace gridnbv {
 
@@ -80,83 +77,16 @@ void evaluate(MissionReport& r, const CloudVisitor& clouds, const World& w, cons
   write_png((fs::path(dir) / "model_error.png").string(), top.image());
 }
 
-// The final grid cut into regions (regions.png/.json, aligned with map.pgm) and, where the world
-// knows its rooms and doors, compared with them.
-MissionRegions segment_final_grid(const NavGrid& g, const World& w, const Config& c,
-                                  const std::string& dir) {
-  MissionRegions out;
-  if (g.empty()) return out;
-  const SegmentSource src = segment_source_from_grid(g, (fs::path(dir) / "grid.gnbv").string());
-  const Segmentation seg = segment_free_space(src.map, c.segmentation);
-  nlohmann::json extra = nlohmann::json::object();
-  if (!w.rooms.empty()) {
-    out.rooms = score_segmentation(seg.label, ground_truth_from_rooms(w.rooms, src));
-    extra["rooms_score"] = {{"recall", out.rooms->recall}, {"precision", out.rooms->precision}};
-  }
-  std::vector<Vec2> found, truth;
-  for (const auto& d : seg.doors)
-    found.push_back(src.frame.to_metres(d.center_px.x(), d.center_px.y()));
-  for (const auto& d : w.doors) truth.push_back(d.center);
-  if (!truth.empty()) {
-    out.door_score = score_doors(found, truth);
-    extra["doors_score"] = {{"precision", out.door_score->precision},
-                            {"recall", out.door_score->recall}};
-  }
-  write_segmentation(dir, "regions", seg, src, extra);
-  for (const auto& r : seg.regions)
-    out.regions.push_back(
-        {r.id, r.type, r.area_m2, src.frame.to_metres(r.centroid_px.x(), r.centroid_px.y())});
-  out.doors = seg.doors.size();
-  return out;
-}
-
-// images/: each depth image in the world frame by its final pose (returns and, kept for this,
-// no-returns), and the sensor poses as TUM.
-void write_image_clouds(const MapModel& map, const std::string& dir, NoReturns mode,
-                        std::span<const double> t_s) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(dir, "cannot create folder: " + ec.message());
-  std::vector<Iso3> poses;
-  for (std::size_t i = 0; i < map.images(); ++i) {
-    PointCloud c = map.sensor_image(i).cloud;
-    c.returned.assign(c.size(), 1);
-    c.append(map.no_returns(i));
-    const Iso3 T = map.sensor_pose(i);
-    c.transform(T);
-    char name[32];
-    std::snprintf(name, sizeof name, "%03zu.pcd", i + 1);
-    write_cloud((fs::path(dir) / name).string(), c, CloudWriteOptions{std::nullopt, mode, T});
-    poses.push_back(T);
-  }
-  write_poses_tum((fs::path(dir) / "sensor_poses.tum").string(), t_s, poses,
-                  "gridnbv: the sensor in map, the final estimate");
-}
-
-// The map, the trajectory, the events, the model and its error, the summary.
+// The mission's files, its model's error, its regions and the summary.
 void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
                    const World& w, const Config& c, const std::string& dir,
                    const MissionOptions& o) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
-  // World frame, by the final poses; one image at a time.
-  const CloudVisitor model = ex.map().world_model();
-  write_ply_points(file("model.ply"), model);
-  write_ros_map(ex.grid(), file("map.yaml"));
-  ex.grid().save(file("grid.gnbv"));  // for gridnbv plan
+  write_mission_files(ex, r.exploration, c, dir, {o.octomap, o.save_images, o.no_returns});
   write_png(file("coverage.png"), render_coverage(cov, ex.grid()));
-  write_trajectory_csv(file("trajectory.csv"), r.exploration);
-  write_trajectory_tum(file("trajectory.tum"), r.exploration.trajectory_t,
-                       r.exploration.final_poses);
-  if (!r.exploration.truth.empty())
-    write_trajectory_tum(file("trajectory_truth.tum"), r.exploration.trajectory_t,
-                         r.exploration.truth);
-  write_events_jsonl(file("events.jsonl"), r.exploration);
-  if (o.octomap) ex.map().volume_of_images(c.volumetric.map).write_bt(file("octomap.bt"));
-  if (o.save_images)
-    write_image_clouds(ex.map(), file("images"), o.no_returns, r.exploration.trajectory_t);
-  evaluate(r, model, w, c.evaluation, dir);
+  evaluate(r, ex.map().world_model(), w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
-  r.map_regions = segment_final_grid(ex.grid(), w, c, dir);
+  r.map_regions = segment_final_grid(ex.grid(), &w, c, dir);
   const nlohmann::json s = summary_json(r);
   write_file_atomic(file("summary.json"), [&](std::ostream& f) { f << s.dump(2) << '\n'; });
 }

@@ -73,8 +73,10 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
         std::string("scan --world builtin:lab --pose 1,x"),
         std::string("scan --world builtin:lab --out x.xyz"),
         "scan --config " + tmp.file("bad.yaml"), std::string("world --world builtin:moon"),
-        std::string("scan --frame robot"),
-        std::string("world --world builtin:lab --unknown maybe")}) {
+        std::string("scan --frame robot"), std::string("world --world builtin:lab --unknown maybe"),
+        std::string("explore --cloud-topic /points --out ") + tmp.file("e"),
+        "explore --replay " + tmp.file("none.bag") + " --cloud-topic /p --out " + tmp.file("r"),
+        "explore --replay " + tmp.file("none.bag") + " --out " + tmp.file("r")}) {
     const CliRun r = run_cli(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;

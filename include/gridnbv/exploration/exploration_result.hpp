@@ -69,7 +69,8 @@ struct Leftover {
 
 struct ExplorationResult {
   bool finished = false;
-  bool interrupted = false;  // ended on request (Explorer::stop_when), not by itself
+  bool interrupted = false;      // ended on request (Explorer::stop_when), not by itself
+  bool recording_ended = false;  // it asked a log player for an image after its last one
   std::string finish_reason;
   std::vector<ModeSpan> modes;
   int scans = 0;

@@ -34,6 +34,8 @@ class Robot {
   virtual std::optional<Pose2> ground_truth() const { return std::nullopt; }
   // Sensor mounting, to turn a base pose into T_world_sensor.
   virtual Iso3 T_base_sensor() const = 0;
+  // A log player (LogRobot) has no image after its last one: the mission ends there.
+  virtual bool exhausted() const { return false; }
 };
 
 }  // namespace gridnbv

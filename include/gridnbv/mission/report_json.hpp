@@ -3,12 +3,16 @@
 #include <span>
 
 #include "gridnbv/eval/model_error.hpp"
+#include "gridnbv/mission/replay_mission.hpp"
 #include "gridnbv/mission/simulated_mission.hpp"
 
 namespace gridnbv {
 
 // The schema of summary.json (docs/exploration.md).
 nlohmann::json summary_json(const MissionReport& r);
+// A replayed mission's summary.json: no coverage, model error or ATE (no ground truth), a replay
+// section instead.
+nlohmann::json replay_summary_json(const ReplayReport& r);
 // A model's error as summary.json and `gridnbv evaluate --json` write it.
 nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
 nlohmann::json error_stats_json(const ErrorStats& s);

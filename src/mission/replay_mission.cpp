@@ -1,0 +1,69 @@
+#include "gridnbv/mission/replay_mission.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "gridnbv/core/error.hpp"
+#include "gridnbv/io/atomic_file.hpp"
+#include "gridnbv/mission/report_json.hpp"
+#include "gridnbv/render/step_images.hpp"
+#include "mission_files.hpp"
+
+namespace gridnbv {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<ViewOffset> offset_of(const StepView& v) {
+  const ViewPlan* d = v.decision;
+  if (!d || d->outcome != ViewPlan::Outcome::kView) return std::nullopt;
+  ViewOffset o;
+  o.scan = v.so_far.scans;
+  o.view = {d->position.x(), d->position.y(), d->heading};
+  o.recorded = v.pose;
+  o.distance_m = std::hypot(o.view.x - o.recorded.x, o.view.y - o.recorded.y);
+  o.heading_deg = std::abs(rad2deg(wrap_angle(o.view.yaw - o.recorded.yaw)));
+  return o;
+}
+
+}  // namespace
+
+ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const Config& c,
+                                const std::function<void(const StepView&)>& progress) {
+  if (c.explorer.pose_source == PoseSource::kGroundTruth)
+    throw Error(o.source,
+                "a recording has no ground truth: set explorer.pose_source to registration or "
+                "odometry");
+  ReplayReport r;
+  r.source = o.source, r.recorded = o.recorded;
+  r.planner = c.explorer.planner, r.pose_source = c.explorer.pose_source;
+  r.config_yaml = dump_config(c);
+  const MissionFolder folder(o.out_dir, o.folder);
+  std::error_code ec;
+  if (o.images) fs::create_directories(fs::path(o.out_dir) / "steps", ec);
+  if (ec) throw Error(o.out_dir, "cannot create folder: " + ec.message());
+  StepImages images(o.out_dir, c.doors);
+  LiveLog log(folder);
+  Explorer ex(robot, c.exploration());
+  ex.stop_when(o.stop);
+  if (o.octomap || o.save_images) ex.keep_no_returns();
+  r.exploration = ex.run([&](const StepView& v) {
+    if (const auto off = offset_of(v)) r.view_offsets.push_back(*off);
+    if (progress) progress(v);
+    if (o.images) images.add(v.so_far.scans, v.grid(), v.decision, v.pose);
+    log.append(v.so_far);
+  });
+  images.write_animation();
+  write_mission_files(ex, r.exploration, c, o.out_dir, {o.octomap, o.save_images, o.no_returns});
+  const NavGrid& g = ex.grid();
+  r.explored_m2 = static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
+  r.doors_found = find_doors(g, c.doors).size();
+  r.map_regions = segment_final_grid(g, nullptr, c, o.out_dir);
+  const nlohmann::json s = replay_summary_json(r);
+  write_file_atomic((fs::path(o.out_dir) / "summary.json").string(),
+                    [&](std::ostream& f) { f << s.dump(2) << '\n'; });
+  return r;
+}
+
+}  // namespace gridnbv
