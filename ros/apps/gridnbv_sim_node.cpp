@@ -76,6 +76,11 @@ class SimNode {
         nh, param<std::string>(pnh, "move_base_action", "move_base"),
         [this](const move_base_msgs::MoveBaseGoalConstPtr& g) { on_goal(*g); }, false);
     server_->start();
+    // A base without move_base: goals as geometry_msgs/PoseStamped, driven without an answer.
+    const std::string goal_topic = param<std::string>(pnh, "goal_topic", "");
+    if (!goal_topic.empty())
+      goal_sub_ = nh.subscribe<geometry_msgs::PoseStamped>(
+          goal_topic, 10, [this](const geometry_msgs::PoseStamped::ConstPtr& g) { drive(*g); });
     std::lock_guard<std::mutex> lock(m_);
     publish_pose(ros::Time::now());
     publish_status();
@@ -129,20 +134,27 @@ class SimNode {
     publish_status();
   }
 
-  // The goal in the odometry frame (through gridnbv's map -> odom), driven at once.
   void on_goal(const move_base_msgs::MoveBaseGoal& g) {
+    const MoveResult r = drive(g.target_pose);
+    if (r.ok)
+      server_->setSucceeded();
+    else
+      server_->setAborted({}, (r.collision ? "collision: " : "") + r.reason);
+  }
+
+  // The goal in the odometry frame (through gridnbv's map -> odom), driven at once.
+  MoveResult drive(const geometry_msgs::PoseStamped& target) {
     Iso3 T_odom_goal;
     try {
-      const std::string& frame = g.target_pose.header.frame_id;
+      const std::string& frame = target.header.frame_id;
       const Iso3 T_odom_frame =
           frame.empty() || frame == f_.odom
               ? Iso3::Identity()
               : to_iso3(tf_.lookupTransform(f_.odom, frame, ros::Time(0), ros::Duration(2.0))
                             .transform);
-      T_odom_goal = T_odom_frame * to_iso3(g.target_pose.pose);
+      T_odom_goal = T_odom_frame * to_iso3(target.pose);
     } catch (const std::exception& e) {
-      server_->setAborted({}, std::string("no transform to the goal's frame: ") + e.what());
-      return;
+      return {false, false, std::string("no transform to the goal's frame: ") + e.what(), 0.0, 0.0};
     }
     std::lock_guard<std::mutex> lock(m_);
     const Pose2 goal = pose2_of(T_odom_goal);
@@ -152,10 +164,7 @@ class SimNode {
     collisions_ += r.collision ? 1 : 0;
     publish_pose(ros::Time::now());
     publish_status();
-    if (r.ok)
-      server_->setSucceeded();
-    else
-      server_->setAborted({}, (r.collision ? "collision: " : "") + r.reason);
+    return r;
   }
 
   ros::NodeHandle& nh_;
@@ -168,6 +177,7 @@ class SimNode {
   tf2_ros::StaticTransformBroadcaster static_tf_;
   Frames f_;
   ros::Publisher cloud_, odom_, truth_, status_;
+  ros::Subscriber goal_sub_;
   ros::ServiceServer scan_;
   ros::WallTimer timer_, scan_timer_;
   std::unique_ptr<MoveBaseServer> server_;

@@ -246,21 +246,33 @@ bool pause_holds(Heard& h) {
 }
 
 // A second mission, stopped by ~stop after five images: it ends "stopped", and the node exits 3.
-// `free_running`: the scanner sends an image every 0.3 s unasked and odometry comes as
-// nav_msgs/Odometry (~scan_service "", ~odom_topic).
-void stop_run(Heard& h, const std::string& out, const std::string& world, bool free_running) {
+// kFreeRunning: the scanner sends an image every 0.3 s unasked and odometry comes as
+// nav_msgs/Odometry (~scan_service "", ~odom_topic); kTopicGoals: no move_base, goals as
+// geometry_msgs/PoseStamped on ~goal_topic only (~move_base_action "").
+enum class Variant { kStop, kFreeRunning, kTopicGoals };
+
+void stop_run(Heard& h, const std::string& out, const std::string& world, Variant v) {
   {
     std::lock_guard<std::mutex> lock(h.m);
     h.status = nlohmann::json::object(), h.sim_status = nlohmann::json::object();
   }
-  const std::string tag = free_running ? "free_" : "stop_";
+  const std::string tag = v == Variant::kFreeRunning  ? "free_"
+                          : v == Variant::kTopicGoals ? "topic_"
+                                                      : "stop_";
   std::vector<std::string> sim_args = {GRIDNBV_SIM_NODE_PATH, "__name:=gridnbv_sim",
                                        "_world:=" + world},
                            node_args = {GRIDNBV_NODE_PATH, "__name:=gridnbv",
                                         "_out:=" + out + "/" + tag + "out"};
-  if (free_running) {
+  std::string how;
+  if (v == Variant::kFreeRunning) {
     sim_args.push_back("_scan_period_s:=0.3");
     node_args.insert(node_args.end(), {"_scan_service:=", "_odom_topic:=odom"});
+    how = " (free-running scanner, nav_msgs/Odometry)";
+  } else if (v == Variant::kTopicGoals) {  // the parameters of the runs before stay on the master
+    sim_args.insert(sim_args.end(), {"_scan_period_s:=0", "_goal_topic:=/gridnbv/goal"});
+    node_args.insert(node_args.end(),
+                     {"_scan_service:=rosi/scan", "_odom_topic:=", "_move_base_action:="});
+    how = " (goals on a topic, no move_base)";
   }
   Child sim("gridnbv_sim_node", sim_args, out + "/" + tag + "sim_node.log");
   Child node("gridnbv_node", node_args, out + "/" + tag + "node.log");
@@ -275,7 +287,6 @@ void stop_run(Heard& h, const std::string& out, const std::string& world, bool f
   for (int i = 0; i < 600 && field("state") != "stopped" && node.running(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const std::string images = field("scans");
-  const std::string how = free_running ? " (free-running scanner, nav_msgs/Odometry)" : "";
   check(field("state") == "stopped",
         "~stop ends the mission as stopped, after " + images + " images" + how);
   const int st = node.stop();
@@ -284,6 +295,10 @@ void stop_run(Heard& h, const std::string& out, const std::string& world, bool f
         "a stopped mission writes its files" + how);
   std::lock_guard<std::mutex> lock(h.m);
   check(h.sim_status.value("collisions", -1) == 0, "no collision" + how);
+  char drove[96];
+  std::snprintf(drove, sizeof drove, "the robot drove %.1f m",
+                h.sim_status.value("distance_m", 0.0));
+  check(h.sim_status.value("distance_m", 0.0) > 0.5, drove + how);
 }
 
 int run(int argc, char** argv) {
@@ -471,8 +486,9 @@ int run(int argc, char** argv) {
                 node_m2);
   check(bag_m2 > 0.9 * node_m2 && bag_m2 < 1.1 * node_m2, line);
   replay_check(out, scans, node_m2);
-  stop_run(h, out, world, false);
-  stop_run(h, out, world, true);
+  stop_run(h, out, world, Variant::kStop);
+  stop_run(h, out, world, Variant::kFreeRunning);
+  stop_run(h, out, world, Variant::kTopicGoals);
   ros::shutdown();
   return g_failures == 0 ? 0 : 1;
 }

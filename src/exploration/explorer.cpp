@@ -52,7 +52,7 @@ void Explorer::event(Mode mode, EventType type, const std::string& detail) {
   r_.events.push_back({step_, robot_.clock_s(), label(mode), type, detail});
 }
 
-void Explorer::end_by_collision() { r_.finish_reason = "collision: " + r_.events.back().detail; }
+void Explorer::end_by_failed_move() { r_.finish_reason = failed_move_; }
 
 ExplorationResult Explorer::run(const StepCallback& on_scan) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -179,11 +179,13 @@ bool Explorer::follow(const std::vector<Vec2>& pts, double yaw, Mode mode) {
   r_.path_length_m += m.distance_m;
   since_scan_m_ += m.distance_m;
   pose_.sync();
-  if (m.collision) {
-    ++r_.collisions;
-    event(mode, EventType::kCollision, m.reason);
-  }
-  return m.ok;
+  if (m.ok) return true;
+  // A move cut short by a stop request (Explorer::stop_when) ends the mission as interrupted.
+  if (stop_ && stop_->load()) throw StopRequested{};
+  if (m.collision) ++r_.collisions;
+  event(mode, m.collision ? EventType::kCollision : EventType::kMove, m.reason);
+  failed_move_ = (m.collision ? "collision: " : "the robot could not move: ") + m.reason;
+  return false;
 }
 
 // With a localisation (ground truth in simulation) the robot knows where it is while driving:
@@ -259,8 +261,8 @@ void Explorer::run_views() {
     }
     event(Mode::kPlanner, EventType::kDecision, d.note);
     if (d.outcome == ViewPlan::Outcome::kRetry) continue;
-    if (!drive(d.path.waypoints, d.heading, Mode::kPlanner)) return end_by_collision();
-    const double gain = scan(Mode::kPlanner);
+    if (!drive(d.path.waypoints, d.heading, Mode::kPlanner)) return end_by_failed_move();
+    const double gain = scan(Mode::kPlanner, &d);
     const std::string note = planner_->viewed(d, gain >= s_.explorer.min_gain_m2);
     if (!note.empty()) event(Mode::kPlanner, EventType::kDecision, note);
   }

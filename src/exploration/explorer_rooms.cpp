@@ -32,7 +32,7 @@ void Explorer::run_rooms() {
                                             : "region done: the best view rates below min_quality");
       rooms_.stall = 0;
       if (find_new_room()) continue;
-      if (r_.collisions > 0) return end_by_collision();
+      if (r_.collisions > 0) return end_by_failed_move();
       if (stall_all_ >= e.finish_stall_views) {
         r_.finished = true;
         r_.finish_reason = "no open door left and the last " + std::to_string(stall_all_) +
@@ -47,7 +47,7 @@ void Explorer::run_rooms() {
       event(mode, EventType::kDecision, "back to an unfinished region");
     }
     event(mode, EventType::kDecision, d.note);
-    if (!drive(d.path.waypoints, d.heading, mode)) return end_by_collision();
+    if (!drive(d.path.waypoints, d.heading, mode)) return end_by_failed_move();
     // The unexplored cells this view aims at (its beams' ends) and did not see are hidden in 3D:
     // no view aims at them again (without this, views creep by a lattice step towards the same
     // hidden cells). mark_unseen leaves explored cells alone.

@@ -2,6 +2,7 @@
 // (exploration/test_robots.hpp).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -48,6 +49,46 @@ TEST(Explorer, GroundTruthPosesNeedARobotThatHasThem) {
   s.explorer.pose_source = PoseSource::kGroundTruth;
   BoxRoomRobot robot({1.5, 1.5, 0.0});
   EXPECT_THROW(Explorer(robot, s), Error);
+}
+
+// A base that refuses its second drive (a move_base abort without a collision); with `stop`, the
+// refusal comes from a stop request that arrived during the drive.
+class RefusingRobot : public BoxRoomRobot {
+ public:
+  RefusingRobot(std::atomic<bool>* stop) : BoxRoomRobot({1.5, 1.5, 0.0}), stop_(stop) {}
+  MoveResult follow(const std::vector<Vec2>& w, double yaw) override {
+    if (++drives_ < 2) return BoxRoomRobot::follow(w, yaw);
+    if (stop_) *stop_ = true;
+    return {false, false, stop_ ? "stopped" : "move_base: aborted, no path", 0.0, 0.0};
+  }
+
+ private:
+  std::atomic<bool>* stop_;
+  int drives_ = 0;
+};
+
+TEST(Explorer, AMoveTheBaseRefusesEndsTheMissionWithItsReason) {
+  RefusingRobot robot(nullptr);
+  Explorer ex(robot, ExplorationSettings{});
+  const ExplorationResult r = ex.run();
+  EXPECT_FALSE(r.finished);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.finish_reason, "the robot could not move: move_base: aborted, no path");
+  bool logged = false;
+  for (const MissionEvent& e : r.events) logged |= e.type == EventType::kMove;
+  EXPECT_TRUE(logged);
+}
+
+TEST(Explorer, AStopDuringAMoveEndsTheMissionAsInterrupted) {
+  std::atomic<bool> stop{false};
+  RefusingRobot robot(&stop);
+  Explorer ex(robot, ExplorationSettings{});
+  ex.stop_when(&stop);
+  const ExplorationResult r = ex.run();
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.finish_reason, "interrupted");
+  EXPECT_EQ(r.collisions, 0);
 }
 
 }  // namespace

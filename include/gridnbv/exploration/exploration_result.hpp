@@ -20,6 +20,7 @@ enum class EventType {
   kRegion,
   kDoor,
   kCollision,
+  kMove,  // a move the robot could not make, without a collision (its base refused, a timeout)
   kFinish
 };
 inline std::span<const EnumName<EventType>> names_of(EventType) {
@@ -32,6 +33,7 @@ inline std::span<const EnumName<EventType>> names_of(EventType) {
                                                    {EventType::kRegion, "region"},
                                                    {EventType::kDoor, "door"},
                                                    {EventType::kCollision, "collision"},
+                                                   {EventType::kMove, "move"},
                                                    {EventType::kFinish, "finish"}};
   return kNames;
 }

@@ -80,7 +80,7 @@ class Explorer {
  private:
   const char* label(Mode mode) const;
   void event(Mode mode, EventType type, const std::string& detail);
-  void end_by_collision();
+  void end_by_failed_move();  // ends the mission by the last failed move's reason
   // Images and moves.
   double scan(Mode mode, const ViewPlan* plan = nullptr);
   void log_scan(Mode mode, const DepthImage& img, const Pose2& est, double gain_m2);
@@ -116,6 +116,7 @@ class Explorer {
   ExplorationResult r_;
   StepCallback on_scan_;
   int step_ = 0;
+  std::string failed_move_;    // the last move that failed, as a finish reason
   double since_scan_m_ = 0.0;  // driven since the last image
   bool looking_back_ =
       false;           // taking the image turned around (ExplorerSettings::look_back_drift_m)
