@@ -90,7 +90,7 @@ Evaluation evaluate(const EvaluateOptions& o, const Config& c, bool as_given) {
             render_error_histogram(e.error.distances, e.error.all, c.evaluation));
   ImageRgb top;
   try {
-    top = render_error_top_view(e.model, e.error.distances, w, c.evaluation);
+    top = render_error_top_view(e.model, e.error.distances, w, c.evaluation, &e.error.all);
   } catch (const Error& err) {
     throw Error(o.model, err.what());
   }

@@ -26,23 +26,21 @@ bool fsync_path(const std::string& p, int flags) {
 
 }  // namespace
 
-void write_path_atomic(const std::string& path,
-                       const std::function<void(const std::string&)>& write) {
+std::string temp_path_for(const std::string& path) {
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path() && !fs::is_directory(target.parent_path(), ec))
     throw Error(path, "folder " + target.parent_path().string() + " does not exist");
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    write(tmp);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+void commit_temp_file(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
   if (!fsync_path(tmp, O_RDONLY)) {
     fs::remove(tmp, ec);
     throw Error(path, "cannot write: fsync failed");
   }
+  const fs::path target(path);
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp, ec);
@@ -50,6 +48,19 @@ void write_path_atomic(const std::string& path,
   }
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   fsync_path(dir.string(), O_RDONLY | O_DIRECTORY);  // best effort: some file systems refuse
+}
+
+void write_path_atomic(const std::string& path,
+                       const std::function<void(const std::string&)>& write) {
+  const std::string tmp = temp_path_for(path);
+  try {
+    write(tmp);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  commit_temp_file(tmp, path);
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {

@@ -51,7 +51,13 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
   r.exploration = ex.run([&](const StepView& v) {
     if (const auto off = offset_of(v)) r.view_offsets.push_back(*off);
     if (progress) progress(v);
-    if (o.images) images.add(v.so_far.scans, v.grid(), v.decision, v.pose);
+    if (o.images) {
+      const NavGrid& g = v.grid();
+      images.add(g, v.decision, v.pose, v.so_far.trajectory,
+                 {v.so_far.scans, v.mode_name, std::nullopt, std::nullopt,
+                  static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m(),
+                  robot.clock_s(), v.so_far.path_length_m});
+    }
     log.append(v.so_far);
   });
   images.write_animation();

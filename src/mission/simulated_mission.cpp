@@ -74,7 +74,7 @@ void evaluate(MissionReport& r, const CloudVisitor& clouds, const World& w, cons
   merge_model_slabs(clouds, s.merge_resolution_m,
                     [&](const PointCloud& slab) { top.add(slab.points, ev.add(slab.points)); });
   r.model_error = ev.finish();
-  write_png((fs::path(dir) / "model_error.png").string(), top.image());
+  write_png((fs::path(dir) / "model_error.png").string(), top.image(&r.model_error->all));
 }
 
 // The mission's files, its model's error, its regions and the summary.
@@ -83,7 +83,7 @@ void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference
                    const MissionOptions& o) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
   write_mission_files(ex, r.exploration, c, dir, {o.octomap, o.save_images, o.no_returns});
-  write_png(file("coverage.png"), render_coverage(cov, ex.grid()));
+  write_png(file("coverage.png"), render_coverage(cov, ex.grid(), cov.wall_coverage()));
   evaluate(r, ex.map().world_model(), w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
   r.map_regions = segment_final_grid(ex.grid(), &w, c, dir);
@@ -123,6 +123,10 @@ struct Replay {
   std::string world;   // the world as the interrupted mission was given it
   std::vector<Pose2> poses;
 };
+
+double explored_m2(const NavGrid& g) {
+  return static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
+}
 
 MissionReport run_mission(
     const MissionOptions& o, const Config& c, const Replay* replay,
@@ -170,7 +174,10 @@ MissionReport run_mission(
                                         "cannot resume it");
     }
     if (progress && !replayed) progress(v, p);
-    if (o.images) images.add(v.so_far.scans, v.grid(), v.decision, v.pose);
+    if (o.images)
+      images.add(v.grid(), v.decision, v.pose, v.so_far.trajectory,
+                 {v.so_far.scans, v.mode_name, p.floor, p.walls, explored_m2(v.grid()),
+                  robot.clock_s(), v.so_far.path_length_m});
     log.append(v.so_far);
     if (o.checkpoint_every > 0 && v.so_far.scans % o.checkpoint_every == 0)
       write_checkpoint(o, r.world, c, v.so_far, false, checkpoint);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace gridnbv {
 
@@ -48,6 +49,39 @@ void draw_text(ImageRgb& img, int x, int y, const std::string& s, Rgb c, int sca
     fill_rect(img, x + static_cast<int>(a.x * scale), y + static_cast<int>(a.y * scale),
               x + static_cast<int>(b.x * scale) - 1, y + static_cast<int>(b.y * scale) - 1, c);
   }
+}
+
+ImageRgb with_caption(const ImageRgb& img, const std::vector<std::string>& lines, int ts) {
+  const int line_h = 12 * ts + 6, band = 8 + line_h * static_cast<int>(lines.size());
+  int w = img.width;
+  for (const auto& l : lines)
+    w = std::max(w, 16 + stb_easy_font_width(const_cast<char*>(l.c_str())) * ts);
+  ImageRgb out(w, img.height + band, {255, 255, 255});
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    draw_text(out, 8, 6 + static_cast<int>(i) * line_h, lines[i], {0, 0, 0}, ts);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) out.set(x, band + y, img.get(x, y));
+  return out;
+}
+
+int draw_swatch(ImageRgb& img, int x, int y, Rgb c, const std::string& name, int ts) {
+  const int box = 10 * ts;
+  fill_rect(img, x, y, x + box - 1, y + box - 1, {90, 90, 90});
+  fill_rect(img, x + 1, y + 1, x + box - 2, y + box - 2, c);
+  draw_text(img, x + box + 4 * ts, y + ts, name, {0, 0, 0}, ts);
+  return x + box + 4 * ts + stb_easy_font_width(const_cast<char*>(name.c_str())) * ts + 14 * ts;
+}
+
+void draw_scale_bar(ImageRgb& img, int x, int y, double ppm, int ts) {
+  double len = 0.1;
+  for (int k = 0; k < 15 && len * ppm < 100.0; ++k) len *= (k % 3 == 1) ? 2.5 : 2.0;
+  const int px = static_cast<int>(std::lround(len * ppm));
+  fill_rect(img, x, y + 4 * ts, x + px, y + 6 * ts, {0, 0, 0});
+  fill_rect(img, x, y, x + ts, y + 6 * ts, {0, 0, 0});
+  fill_rect(img, x + px - ts, y, x + px, y + 6 * ts, {0, 0, 0});
+  char label[32];
+  std::snprintf(label, sizeof label, len < 1 ? "%.1f m" : "%.0f m", len);
+  draw_text(img, x + px + 6 * ts, y, label, {0, 0, 0}, ts);
 }
 
 Rgb ramp_color(double t) {

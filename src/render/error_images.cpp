@@ -80,32 +80,49 @@ void ErrorTopView::add(const std::vector<Vec3f>& points, const std::vector<float
   }
 }
 
-ImageRgb ErrorTopView::image() const {
+ImageRgb ErrorTopView::image(const ErrorStats* st) const {
   const ImageRgb& img = v_->tv.img;
-  // Legend: the colour scale from -clip to +clip.
-  ImageRgb out(img.width, img.height + 40, {255, 255, 255});
+  // Legend: the colour scale from -clip to +clip, in centimetres.
+  ImageRgb out(std::max(img.width, 520), img.height + 44, {255, 255, 255});
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) out.set(x, y, img.get(x, y));
-  const int lw = std::min(200, img.width - 20);
+  const int lw = 240, y0 = img.height + 6;
   for (int x = 0; x < lw; ++x) {
-    const double t = 2.0 * x / std::max(1, lw - 1) - 1.0;
+    const double t = 2.0 * x / (lw - 1) - 1.0;
     const auto fade = static_cast<std::uint8_t>(255 * (1 - std::abs(t)));
-    fill_rect(out, 10 + x, img.height + 5, 10 + x, img.height + 15,
+    fill_rect(out, 10 + x, y0, 10 + x, y0 + 12,
               t >= 0 ? Rgb{255, fade, fade} : Rgb{fade, fade, 255});
   }
-  char t[64];
-  std::snprintf(t, sizeof(t), "-%g .. +%g cm", 100 * s_.error_clip_m, 100 * s_.error_clip_m);
-  draw_text(out, 10, img.height + 20, t, {0, 0, 0}, 1);
-  return out;
+  char t[96];
+  std::snprintf(t, sizeof(t), "-%g cm", 100 * s_.error_clip_m);
+  draw_text(out, 10, y0 + 18, t, {0, 0, 0}, 1);
+  draw_text(out, 10 + lw / 2 - 4, y0 + 18, "0", {0, 0, 0}, 1);
+  std::snprintf(t, sizeof(t), "+%g cm", 100 * s_.error_clip_m);
+  draw_text(out, 10 + lw - 30, y0 + 18, t, {0, 0, 0}, 1);
+  draw_text(out, 20 + lw, y0 + 2, "blue: behind the surface, red: in front", {0, 0, 0}, 1);
+  draw_scale_bar(out, 20 + lw, y0 + 18, 1.0 / s_.top_view_m_per_px, 1);
+  std::vector<std::string> lines = {
+      "model error: signed distance of the model to the true surface"};
+  if (st) {
+    char l[200];
+    std::snprintf(l, sizeof l, "%zu points   mean %.2f cm   std %.2f cm   p95 |d| %.2f cm",
+                  st->points, 100 * st->mean_m, 100 * st->std_m, 100 * st->p95_m);
+    lines.push_back(l);
+    std::snprintf(l, sizeof l,
+                  "within %g cm: %.1f %%   max |d| %.1f cm (each pixel: its worst point)",
+                  100 * s_.within_m, 100 * st->within_share, 100 * st->max_abs_m);
+    lines.push_back(l);
+  }
+  return with_caption(out, lines, 2);
 }
 
 ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& d,
-                               const World& world, const EvalSettings& s) {
+                               const World& world, const EvalSettings& s, const ErrorStats* st) {
   Bounds3 b = world.bounds();
   for (const auto& p : model.points) b.extend(p.cast<double>());
   ErrorTopView view(b, world, s);
   view.add(model.points, d);
-  return view.image();
+  return view.image(st);
 }
 
 }  // namespace gridnbv

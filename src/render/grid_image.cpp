@@ -9,10 +9,7 @@
 namespace gridnbv {
 
 namespace {
-struct Legend {
-  const char* name;
-  Rgb color;
-};
+using Legend = GridLegendEntry;
 const Legend kLegend[] = {
     {"unexplored", {70, 70, 70}},
     {"explored, no floor seen", {170, 170, 190}},
@@ -25,7 +22,12 @@ const Legend kLegend[] = {
     {"door", {0, 190, 0}},
 };
 
-Rgb color_of(const NavGrid& g, int x, int y) {
+}  // namespace
+
+std::span<const GridLegendEntry> grid_legend() { return kLegend; }
+Rgb grid_door_color() { return kLegend[8].color; }
+
+Rgb grid_cell_color(const NavGrid& g, int x, int y) {
   const GridCell& c = g.cell(x, y);
   if (!(c.flags & kExplored)) return kLegend[0].color;
   if (c.flags & kWall) return kLegend[6].color;
@@ -36,7 +38,6 @@ Rgb color_of(const NavGrid& g, int x, int y) {
   if (g.near_count(x, y) > 0) return kLegend[3].color;
   return kLegend[2].color;
 }
-}  // namespace
 
 CellWindow explored_window(const NavGrid& g, int margin) {
   CellWindow w{g.width(), g.height(), -1, -1};
@@ -64,7 +65,7 @@ ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k
     fill_rect(img, px, py, px + k - 1, py + k - 1, c);
   };
   for (int y = win.y0; y <= win.y1; ++y)
-    for (int x = win.x0; x <= win.x1; ++x) cell_rect(x, y, color_of(g, x, y));
+    for (int x = win.x0; x <= win.x1; ++x) cell_rect(x, y, grid_cell_color(g, x, y));
   for (const auto& d : doors) {
     const Vec2 along(-d.normal.y(), d.normal.x());
     for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)

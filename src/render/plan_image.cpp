@@ -59,24 +59,6 @@ void draw_view(ImageRgb& img, const GridPixels& px, const ViewPlan& v) {
 
 }  // namespace
 
-CellWindow plan_window(const NavGrid& g, const ViewPlan* plan, const Pose2& robot) {
-  CellWindow w = explored_window(g, static_cast<int>(std::ceil(1.0 / g.cell_m())));
-  const auto hold = [&](const Vec2& p) {
-    const int x = static_cast<int>(std::floor((p.x() - g.origin().x()) / g.cell_m()));
-    const int y = static_cast<int>(std::floor((p.y() - g.origin().y()) / g.cell_m()));
-    w.x0 = std::clamp(std::min(w.x0, x - 4), 0, g.width() - 1);
-    w.x1 = std::clamp(std::max(w.x1, x + 4), 0, g.width() - 1);
-    w.y0 = std::clamp(std::min(w.y0, y - 4), 0, g.height() - 1);
-    w.y1 = std::clamp(std::max(w.y1, y + 4), 0, g.height() - 1);
-  };
-  hold({robot.x, robot.y});
-  if (plan) {
-    for (const auto& p : plan->path.waypoints) hold(p);
-    if (plan->outcome == ViewPlan::Outcome::kView) hold(plan->position);
-  }
-  return w;
-}
-
 ImageRgb render_plan(const NavGrid& g, const std::vector<GridDoor>& doors, const ViewPlan* plan,
                      const Pose2& robot, int k, const CellWindow* window) {
   const CellWindow win = window ? *window : CellWindow{0, 0, g.width() - 1, g.height() - 1};

@@ -1,6 +1,7 @@
 // The CLI as a user meets it: real processes, exit codes, one-line errors.
 #include <gtest/gtest.h>
 #include <octomap/octomap.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -258,6 +259,27 @@ TEST(Cli, ExploreWritesEveryProduct) {
   EXPECT_LT(s["model_error"]["std_m"].get<double>(),
             0.05);  // ground-truth poses: the scanner's noise
   EXPECT_TRUE(std::filesystem::exists(tmp.file("e/model_error.png")));
+  // Issue 23: one canvas size for every step picture, and every output readable by all, as the
+  // umask allows (explore.gif was 0600).
+  const auto png_size = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    unsigned char h[24] = {};
+    in.read(reinterpret_cast<char*>(h), 24);
+    return std::pair<int, int>((h[16] << 24) | (h[17] << 16) | (h[18] << 8) | h[19],
+                               (h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23]);
+  };
+  int steps = 0;
+  for (const auto& e : std::filesystem::directory_iterator(tmp.file("e/steps"))) {
+    EXPECT_EQ(png_size(e.path().string()), std::make_pair(1280, 800)) << e.path();
+    ++steps;
+  }
+  EXPECT_GE(steps, 3);
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  const auto want = static_cast<std::filesystem::perms>(0666 & ~mask);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(tmp.file("e")))
+    if (e.is_regular_file())
+      EXPECT_EQ(e.status().permissions() & std::filesystem::perms::all, want) << e.path();
   // trajectory.csv: base_link in map with z and quaternion, for the estimate, final and truth.
   std::ifstream traj(tmp.file("e/trajectory.csv"));
   std::string header, row;

@@ -258,7 +258,9 @@ TEST(ModelError, ImagesHaveContent) {
   int x = 0, y = 0;
   TopView tv(w.bounds(), s.top_view_m_per_px, 0.5);
   ASSERT_TRUE(tv.to_px({1.03, 0.0}, x, y));
-  const Rgb px = t.get(x, y);
+  const int caption = t.height - tv.img.height - 44;  // the text band above, the scale below
+  ASSERT_GT(caption, 0);
+  const Rgb px = t.get(x, caption + y);
   EXPECT_EQ(px[0], 255);
   EXPECT_LT(px[1], 200);
 }

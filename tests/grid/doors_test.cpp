@@ -10,6 +10,7 @@
 #include "gridnbv/io/png.hpp"
 #include "gridnbv/render/grid_image.hpp"
 #include "gridnbv/render/plan_image.hpp"
+#include "gridnbv/render/step_frame.hpp"
 #include "gridnbv/sensor/rosi.hpp"
 #include "gridnbv/world/load.hpp"
 #include "gridnbv/world/world_spec.hpp"
@@ -156,23 +157,26 @@ TEST(Doors, ClinicDoorsOfScannedRoomsAndNoFalseDoor) {
   EXPECT_GE(near_truth, 4);
 }
 
-// Step images show the explored area (and the robot), not the unknown the grid also holds around
-// each view.
+// Step images show the explored area (and the robot), scaled to fill their canvas, not the
+// unknown the grid also holds around each view.
 TEST(GridExport, StepImagesAreCroppedToTheExploredArea) {
   const World lab = load_world("builtin:lab");
   const NavGrid g = grid_of(lab, {{1.5, 4.0}});
-  const CellWindow all{0, 0, g.width() - 1, g.height() - 1};
-  const CellWindow win = plan_window(g, nullptr, {1.5, 4.0, 0.0});
-  ASSERT_FALSE(win.empty());
-  EXPECT_LE(win.width(), all.width());
-  EXPECT_LE(win.height(), all.height());
-  std::size_t inside = 0;
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x)
-      if (g.is_explored(x, y)) inside += x >= win.x0 && x <= win.x1 && y >= win.y0 && y <= win.y1;
-  EXPECT_EQ(inside, g.count_explored());
-  const ImageRgb img = render_plan(g, find_doors(g), nullptr, {1.5, 4.0, 0.0}, 2, &win);
-  EXPECT_EQ(img.width, win.width() * 2 + kGridLegendWidthPx);
+  const StepImageSettings s;
+  const ImageRgb img =
+      render_step_frame(g, find_doors(g), nullptr, {1.5, 4.0, 0.0}, {}, {1, "MakeFirstScan"}, s);
+  // The drawn cells' extent in the map area (below the header, left of the legend, above the
+  // scale bar).
+  const int x_end = s.width_px - 190, y0 = 26, y1 = s.height_px - 40;
+  int lo_x = img.width, hi_x = -1, lo_y = img.height, hi_y = -1;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < x_end; ++x)
+      if (img.get(x, y) != Rgb{70, 70, 70})
+        lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y),
+        hi_y = std::max(hi_y, y);
+  const double wide = static_cast<double>(hi_x - lo_x) / x_end,
+               tall = static_cast<double>(hi_y - lo_y) / (y1 - y0);
+  EXPECT_GT(std::max(wide, tall), 0.7) << wide << " x " << tall;
   const CellWindow outside{0, 0, g.width(), 0};
   EXPECT_THROW(render_grid(g, {}, 2, &outside), Error);
 }

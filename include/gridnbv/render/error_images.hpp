@@ -11,9 +11,10 @@ namespace gridnbv {
 ImageRgb render_error_histogram(const std::vector<float>& signed_m, const ErrorStats& st,
                                 const EvalSettings& s);
 // The model from above, each pixel coloured by its worst point's signed distance (blue: behind
-// the surface, white: on it, red: in front), rooms outlined.
+// the surface, white: on it, red: in front), rooms outlined; with `stats`, their figures above.
 ImageRgb render_error_top_view(const PointCloud& model, const std::vector<float>& signed_m,
-                               const World& world, const EvalSettings& s);
+                               const World& world, const EvalSettings& s,
+                               const ErrorStats* stats = nullptr);
 
 // The same picture drawn from parts of a model (ModelEvaluator's), over bounds known in advance.
 class ErrorTopView {
@@ -22,7 +23,8 @@ class ErrorTopView {
   ErrorTopView(const Bounds3& bounds, const World& world, const EvalSettings& s);
   ~ErrorTopView();
   void add(const std::vector<Vec3f>& points, const std::vector<float>& signed_m);
-  ImageRgb image() const;
+  // With `stats`, the figures they summarise above the picture.
+  ImageRgb image(const ErrorStats* stats) const;
 
  private:
   struct View;

@@ -1,4 +1,5 @@
 #pragma once
+#include <span>
 #include <vector>
 
 #include "gridnbv/core/image.hpp"
@@ -19,6 +20,15 @@ struct CellWindow {
 // The explored cells' bounding box grown by margin_cells, clamped to the grid; the whole grid
 // when nothing is explored.
 CellWindow explored_window(const NavGrid& grid, int margin_cells);
+
+// The colour of each attribute (docs/grid.md), as the legend names them; doors in green.
+struct GridLegendEntry {
+  const char* name;
+  Rgb color;
+};
+std::span<const GridLegendEntry> grid_legend();
+Rgb grid_cell_color(const NavGrid& grid, int x, int y);
+Rgb grid_door_color();
 
 // One colour per attribute, with a legend (docs/grid.md); doors in green. Only `window` is drawn
 // (default: the whole grid).

@@ -12,7 +12,5 @@ namespace gridnbv {
 // Only `window` is drawn (default: the whole grid).
 ImageRgb render_plan(const NavGrid& grid, const std::vector<GridDoor>& doors, const ViewPlan* plan,
                      const Pose2& robot, int px_per_cell = 2, const CellWindow* window = nullptr);
-// The explored area with a 1 m margin, grown to hold the robot and the plan's path and view.
-CellWindow plan_window(const NavGrid& grid, const ViewPlan* plan, const Pose2& robot);
 
 }  // namespace gridnbv

@@ -1,33 +1,34 @@
 #pragma once
+#include <memory>
+#include <span>
 #include <string>
-#include <vector>
 
 #include "gridnbv/core/image.hpp"
 #include "gridnbv/grid/doors.hpp"
+#include "gridnbv/io/gif.hpp"
 #include "gridnbv/planning/planner.hpp"
+#include "gridnbv/render/step_frame.hpp"
 
 namespace gridnbv {
 
-// The pictures of a mission: DIR/steps/NNN.png after every depth image (the grid, the robot and
-// the view that led there, render_plan), and DIR/explore.gif, their animation at one pixel per cell
-// (at most about 60 frames: beyond, every second one goes, so the animation stays even).
+// The pictures of a mission: DIR/steps/NNN.png after every depth image (render_step_frame, one
+// canvas size for the whole mission), and DIR/explore.gif, the same pictures scaled down, one
+// frame per image, written as the mission goes (nothing of it is held but the last frame).
 class StepImages {
  public:
-  StepImages(std::string dir, const DoorSettings& doors);
-  // Image `scan` (1, 2, ...) of the mission: its step picture, and a frame.
-  void add(int scan, const NavGrid& grid, const ViewPlan* plan, const Pose2& robot);
-  // Writes the animation (if any frame) and frees the frames.
+  StepImages(std::string dir, const DoorSettings& doors, const StepImageSettings& s = {});
+  ~StepImages();
+  // The picture of image figures.image; `travelled`: the robot's poses at every image so far.
+  void add(const NavGrid& grid, const ViewPlan* plan, const Pose2& robot,
+           std::span<const Pose2> travelled, const StepFigures& figures);
+  // Finishes explore.gif (if any frame).
   void write_animation();
 
  private:
-  struct Frame {
-    ImageRgb img;
-    Vec2 origin;  // the grid's, at one pixel per cell
-  };
   std::string dir_;
   DoorSettings doors_;
-  double cell_m_ = 0.05;
-  std::vector<Frame> frames_;
+  StepImageSettings s_;
+  std::unique_ptr<GifWriter> gif_;
 };
 
 }  // namespace gridnbv
