@@ -116,6 +116,9 @@ void register_explore(CLI::App& app) {
   cmd->add_option("--no-returns", *no_returns,
                   "in --save-images: flag (max range, returned = 0), nan or drop")
       ->capture_default_str();
+  cmd->add_flag("--raw-model", m->raw_model,
+                "model.ply with every return (large) instead of the merged model at "
+                "evaluation.merge_resolution_m, the set the evaluation judges");
   cmd->add_flag("--octomap", m->octomap,
                 "also write octomap.bt: every image's rays by its final pose, at "
                 "volumetric.map.resolution_m (octovis, octomap_server)");
@@ -164,6 +167,7 @@ void register_explore(CLI::App& app) {
       ReplayOptions ro;
       ro.out_dir = m->out_dir, ro.images = !*no_images, ro.octomap = m->octomap;
       ro.save_images = m->save_images, ro.no_returns = no_returns_mode();
+      ro.raw_model = m->raw_model;
       ro.folder = *force ? FolderUse::kForce : FolderUse::kNew;
       ro.stop = StopOnSignals::flag();
       exit_status() = replay(*rep, ro, c, *quiet);

@@ -13,6 +13,7 @@
 #include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/cloud_io.hpp"
 #include "gridnbv/io/poses_file.hpp"
+#include "gridnbv/mission/model_file.hpp"
 #include "gridnbv_ros/conversions.hpp"
 #include "gridnbv_ros/mission_publisher.hpp"
 #include "gridnbv_ros/params.hpp"
@@ -45,7 +46,8 @@ RosRobotSettings robot_params(const ros::NodeHandle& p) {
 
 // The mission's files in ~out: map.yaml + map.pgm, trajectory.tum (every image's final pose) and
 // model.ply (every returned point by its image's final pose).
-void write_outputs(const std::string& dir, const Explorer& ex, const ExplorationResult& r) {
+void write_outputs(const std::string& dir, const Explorer& ex, const ExplorationResult& r,
+                   const Config& c, bool raw_model) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error(dir, "cannot create folder: " + ec.message());
@@ -55,7 +57,8 @@ void write_outputs(const std::string& dir, const Explorer& ex, const Exploration
     poses.push_back(to_iso3(p));
   write_poses_tum(dir + "/trajectory.tum", r.trajectory_t, poses,
                   "gridnbv_node: the robot base (map frame) at every depth image, final poses");
-  write_ply_points(dir + "/model.ply", ex.map().world_model());
+  write_model_ply(dir + "/model.ply", ex.map().world_model(), c.evaluation.merge_resolution_m,
+                  raw_model);
 }
 
 class Node {
@@ -66,6 +69,7 @@ class Node {
         pub_(pnh, {robot_settings_.map_frame, param(pnh, "model_voxel_m", 0.05)}, c_.doors) {
     autostart_ = param(pnh, "autostart", true);
     out_ = param<std::string>(pnh, "out", "");
+    raw_model_ = param(pnh, "raw_model", false);
     start_srv_ = pnh.advertiseService("start", &Node::on_start, this);
     pause_srv_ = pnh.advertiseService("pause", &Node::on_pause, this);
     stop_srv_ = pnh.advertiseService("stop", &Node::on_stop, this);
@@ -98,7 +102,7 @@ class Node {
     st.reason = r.finish_reason, st.path_m = r.path_length_m, st.mission_time_s = r.mission_time_s;
     const NavGrid& g = ex.map().grid();
     st.explored_m2 = static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
-    if (!out_.empty()) write_outputs(out_, ex, r);
+    if (!out_.empty()) write_outputs(out_, ex, r, c_, raw_model_);
     pub_.status(st);
     ROS_INFO("gridnbv: %s (%s): %d images, %.1f m, %.0f m2 explored", st.state.c_str(),
              st.reason.c_str(), st.scans, st.path_m, st.explored_m2);
@@ -143,7 +147,7 @@ class Node {
   ros::ServiceServer start_srv_, pause_srv_, stop_srv_;
   ros::WallTimer tf_timer_, watch_;
   std::atomic<bool> stop_{false}, started_{false};
-  bool autostart_ = true;
+  bool autostart_ = true, raw_model_ = false;
   std::string out_, last_mode_;
 };
 

@@ -5,6 +5,7 @@
 #include "gridnbv/core/error.hpp"
 #include "gridnbv/grid/ros_map.hpp"
 #include "gridnbv/io/poses_file.hpp"
+#include "gridnbv/mission/model_file.hpp"
 #include "gridnbv/mission/report_json.hpp"
 #include "gridnbv/mission/segment_files.hpp"
 
@@ -40,10 +41,12 @@ void write_image_clouds(const MapModel& map, const std::string& dir, NoReturns m
 }  // namespace
 
 void write_mission_files(const Explorer& ex, const ExplorationResult& x, const Config& c,
-                         const std::string& dir, const MissionFiles& f) {
+                         const std::string& dir, const MissionFiles& f,
+                         const std::function<void(const PointCloud&)>& each_merged_slab) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
   // World frame, by the final poses; one image at a time.
-  write_ply_points(file("model.ply"), ex.map().world_model());
+  write_model_ply(file("model.ply"), ex.map().world_model(), c.evaluation.merge_resolution_m,
+                  f.raw_model, each_merged_slab);
   write_ros_map(ex.grid(), file("map.yaml"));
   ex.grid().save(file("grid.gnbv"));  // for gridnbv plan
   write_trajectory_csv(file("trajectory.csv"), x);

@@ -61,7 +61,8 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
     log.append(v.so_far);
   });
   images.write_animation();
-  write_mission_files(ex, r.exploration, c, o.out_dir, {o.octomap, o.save_images, o.no_returns});
+  write_mission_files(ex, r.exploration, c, o.out_dir,
+                      {o.octomap, o.save_images, o.no_returns, o.raw_model});
   const NavGrid& g = ex.grid();
   r.explored_m2 = static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
   r.doors_found = find_doors(g, c.doors).size();

@@ -55,36 +55,51 @@ void check_start(const Pose2& s, const World& w, const SimulatedRobot& robot,
 }
 
 // Sec. V-A: the merged model against the ground-truth surface, and its picture, a slab of the
-// model at a time (neither the merged model nor its distances are held whole).
-void evaluate(MissionReport& r, const CloudVisitor& clouds, const World& w, const EvalSettings& s,
-              const std::string& dir) {
-  // The picture: the world and the model's points within 5 m of it (a stray point does not
-  // make it huge).
-  const Bounds3 wb = w.bounds();
-  const Vec3 lo = wb.min - Vec3::Constant(5.0), hi = wb.max + Vec3::Constant(5.0);
-  Bounds3 b = wb;
-  bool any = false;
-  clouds([&](const PointCloud& c) {
-    for (const auto& p : c.points) b.extend(p.cast<double>().cwiseMax(lo).cwiseMin(hi)), any = true;
-  });
-  if (!any) return;
-  const SurfaceDistance surface(w.mesh);
-  ModelEvaluator ev(w, surface, s, "model");
-  ErrorTopView top(b, w, s);
-  merge_model_slabs(clouds, s.merge_resolution_m,
-                    [&](const PointCloud& slab) { top.add(slab.points, ev.add(slab.points)); });
-  r.model_error = ev.finish();
-  write_png((fs::path(dir) / "model_error.png").string(), top.image(&r.model_error->all));
-}
+// model at a time as model.ply is written (neither the merged model nor its distances are held
+// whole).
+class ModelJudge {
+ public:
+  ModelJudge(const CloudVisitor& clouds, const World& w, const EvalSettings& s) : surface_(w.mesh) {
+    // The picture: the world and the model's points within 5 m of it (a stray point does not
+    // make it huge).
+    const Bounds3 wb = w.bounds();
+    const Vec3 lo = wb.min - Vec3::Constant(5.0), hi = wb.max + Vec3::Constant(5.0);
+    Bounds3 b = wb;
+    bool any = false;
+    clouds([&](const PointCloud& c) {
+      for (const auto& p : c.points)
+        b.extend(p.cast<double>().cwiseMax(lo).cwiseMin(hi)), any = true;
+    });
+    if (!any) return;
+    ev_.emplace(w, surface_, s, "model");
+    top_.emplace(b, w, s);
+  }
+  void add(const PointCloud& slab) {
+    if (ev_) top_->add(slab.points, ev_->add(slab.points));
+  }
+  void finish(MissionReport& r, const std::string& dir) const {
+    if (!ev_) return;
+    r.model_error = ev_->finish();
+    write_png((fs::path(dir) / "model_error.png").string(), top_->image(&r.model_error->all));
+  }
+
+ private:
+  SurfaceDistance surface_;
+  std::optional<ModelEvaluator> ev_;
+  std::optional<ErrorTopView> top_;
+};
 
 // The mission's files, its model's error, its regions and the summary.
 void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
                    const World& w, const Config& c, const std::string& dir,
                    const MissionOptions& o) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
-  write_mission_files(ex, r.exploration, c, dir, {o.octomap, o.save_images, o.no_returns});
+  ModelJudge judge(ex.map().world_model(), w, c.evaluation);
+  write_mission_files(ex, r.exploration, c, dir,
+                      {o.octomap, o.save_images, o.no_returns, o.raw_model},
+                      [&](const PointCloud& slab) { judge.add(slab); });
+  judge.finish(r, dir);
   write_png(file("coverage.png"), render_coverage(cov, ex.grid(), cov.wall_coverage()));
-  evaluate(r, ex.map().world_model(), w, c.evaluation, dir);
   r.doors_found = find_doors(ex.grid(), c.doors).size();
   r.map_regions = segment_final_grid(ex.grid(), &w, c, dir);
   const nlohmann::json s = summary_json(r);
@@ -108,6 +123,7 @@ void write_checkpoint(const MissionOptions& o, const std::string& world_as_given
   j["images"] = o.images;
   j["octomap"] = o.octomap;
   j["save_images"] = o.save_images;
+  j["raw_model"] = o.raw_model;
   j["no_returns"] = enum_name(o.no_returns);
   j["checkpoint_every"] = o.checkpoint_every;
   j["config"] = dump_config(c);
@@ -231,6 +247,7 @@ MissionReport resume_simulated_mission(
     o.images = j.at("images").get<bool>();
     o.octomap = j.value("octomap", false);
     o.save_images = j.value("save_images", false);
+    o.raw_model = j.value("raw_model", false);
     o.no_returns = parse_enum<NoReturns>(j.value("no_returns", "flag")).value_or(NoReturns::kFlag);
     o.checkpoint_every = j.at("checkpoint_every").get<int>();
     c = parse_config(j.at("config").get<std::string>(), replay.source);

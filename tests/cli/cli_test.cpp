@@ -325,6 +325,10 @@ TEST(Cli, ExploreWritesEveryProduct) {
                             tmp.file("ev"));
   ASSERT_EQ(ev.code, 0) << ev.out;
   const auto j = nlohmann::json::parse(ev.out);
+  // model.ply is the merged model the mission judged: evaluated again, the same figures.
+  EXPECT_EQ(j["points"], s["model_error"]["points"]);
+  for (const char* k : {"mean_m", "std_m", "p95_m"})
+    EXPECT_NEAR(j[k].get<double>(), s["model_error"][k].get<double>(), 1e-4) << k;
   ASSERT_EQ(j["offsets"].size(), 5u);
   for (std::size_t i = 1; i < 5; ++i)
     EXPECT_GT(j["offsets"][i]["std_m"].get<double>(), j["offsets"][i - 1]["std_m"].get<double>())

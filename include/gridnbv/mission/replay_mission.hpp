@@ -22,6 +22,7 @@ struct ReplayOptions {
   bool octomap = false;      // octomap.bt
   bool save_images = false;  // images/NNN.pcd
   NoReturns no_returns = NoReturns::kFlag;
+  bool raw_model = false;  // as MissionOptions::raw_model
   FolderUse folder = FolderUse::kNew;
   const std::atomic<bool>* stop = nullptr;  // as MissionOptions::stop
 };

@@ -30,6 +30,9 @@ struct MissionOptions {
   // sensor's pose, no-returns as `no_returns` says; images/sensor_poses.tum beside them.
   bool save_images = false;
   NoReturns no_returns = NoReturns::kFlag;
+  // model.ply: every return (a big file); by default the merged model at
+  // evaluation.merge_resolution_m, the set the evaluation judges.
+  bool raw_model = false;
   // Called with each of the world loader's warnings (World::warnings) before the mission starts.
   std::function<void(const std::string&)> warn;
   // out_dir must be empty (kNew) or is cleared (kForce); mission_folder.hpp.
