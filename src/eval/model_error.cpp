@@ -59,7 +59,15 @@ void merge_model_slabs(const CloudVisitor& clouds, double res,
         ++per_x[static_cast<std::size_t>(static_cast<std::int64_t>(key_of(c.points[i]) >> 42) -
                                          x_lo)];
   });
-  std::vector<std::pair<std::uint64_t, Vec3f>> keyed;
+  // The point's place in the visit breaks ties: an in-place sort (no buffer as large as the
+  // slab, as a stable sort takes) with the same, deterministic order. 24 bytes a point, as the
+  // pair alone with its padding.
+  struct Keyed {
+    std::uint64_t key;
+    Vec3f p;
+    std::uint32_t seq;
+  };
+  std::vector<Keyed> keyed;
   PointCloud out;
   for (std::size_t first = 0; first < per_x.size();) {
     std::size_t last = first, n = 0;  // the slab: x columns [first, last)
@@ -72,17 +80,18 @@ void merge_model_slabs(const CloudVisitor& clouds, double res,
         if (!c.is_return(i)) continue;
         const std::uint64_t k = key_of(c.points[i]);
         const auto col = static_cast<std::size_t>(static_cast<std::int64_t>(k >> 42) - x_lo);
-        if (col >= first && col < last) keyed.emplace_back(k, c.points[i]);
+        if (col >= first && col < last)
+          keyed.push_back({k, c.points[i], static_cast<std::uint32_t>(keyed.size())});
       }
     });
-    // Stable: equal keys keep the input order, so the sums (and the output) are deterministic.
-    std::stable_sort(keyed.begin(), keyed.end(),
-                     [](const auto& l, const auto& r) { return l.first < r.first; });
+    std::sort(keyed.begin(), keyed.end(), [](const Keyed& l, const Keyed& r) {
+      return l.key != r.key ? l.key < r.key : l.seq < r.seq;
+    });
     for (std::size_t i = 0; i < keyed.size();) {
       std::size_t j = i;
       Vec3 sum = Vec3::Zero();
-      for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j)
-        sum += keyed[j].second.cast<double>();
+      for (; j < keyed.size() && keyed[j].key == keyed[i].key; ++j)
+        sum += keyed[j].p.cast<double>();
       out.points.push_back((sum / static_cast<double>(j - i)).cast<float>());
       i = j;
     }
