@@ -155,11 +155,23 @@ void CoverageReference::sample_walls(const World& world, const RayCaster& rc) {
   for (const auto& p : samples_)
     if (dedupe.emplace(voxel_key(p, inv), static_cast<std::uint32_t>(unique.size())).second)
       unique.push_back(p);
-  samples_ = std::move(unique);
-  covered_.assign(samples_.size(), 0);
+  dedupe = {};
+  // The samples ordered by their match voxel, each voxel's a run: the index holds where it
+  // starts and how many, not a list per voxel.
   const float vinv = static_cast<float>(1.0 / s_.match_m);
-  for (std::uint32_t i = 0; i < samples_.size(); ++i)
-    sample_voxels_[voxel_key(samples_[i], vinv)].push_back(i);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(unique.size());
+  for (std::uint32_t i = 0; i < unique.size(); ++i) order[i] = {voxel_key(unique[i], vinv), i};
+  std::sort(order.begin(), order.end());
+  samples_.clear();
+  samples_.shrink_to_fit();
+  samples_.reserve(unique.size());
+  for (const auto& [key, i] : order) {
+    if (samples_.empty() || key != order[samples_.size() - 1].first)
+      sample_voxels_.emplace(key, static_cast<std::uint64_t>(samples_.size()) << 32);
+    ++sample_voxels_[key];
+    samples_.push_back(unique[i]);
+  }
+  covered_.assign(samples_.size(), 0);
 }
 
 bool CoverageReference::reachable(const Vec2& p) const {
@@ -194,7 +206,8 @@ double CoverageReference::add_model_points(const PointCloud& pc) {
           const Vec3f q((bx + dx + 0.5f) / inv, (by + dy + 0.5f) / inv, (bz + dz + 0.5f) / inv);
           const auto it = sample_voxels_.find(voxel_key(q, inv));
           if (it == sample_voxels_.end()) continue;
-          for (const std::uint32_t s : it->second)
+          const std::size_t first = it->second >> 32, end = first + (it->second & 0xFFFFFFFFu);
+          for (std::size_t s = first; s < end; ++s)
             if (!covered_[s] && (samples_[s] - p).squaredNorm() <= m2)
               covered_[s] = 1, ++covered_count_;
         }

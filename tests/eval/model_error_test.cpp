@@ -80,7 +80,8 @@ TEST(ModelError, ManyDistancesKeepTheirStatistics) {
   std::normal_distribution<float> noise(0.004f, 0.02f);
   std::vector<float> d(ErrorAccumulator::kExactValues * 2 + 12345);
   for (auto& v : d) v = noise(rng);
-  for (std::size_t i = 0; i < 3000; ++i) d[i * 97] = (i % 2 ? 1.0f : -1.0f) * (2.5f + 0.01f * i);
+  for (std::size_t i = 0; i < 3000; ++i)
+    d[i * (d.size() / 3000)] = (i % 2 ? 1.0f : -1.0f) * (2.5f + 0.01f * i);
   ErrorAccumulator a(0.05);
   for (const float v : d) a.add(v);
   const ErrorStats got = a.stats();

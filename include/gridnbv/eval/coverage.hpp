@@ -68,7 +68,8 @@ class CoverageReference {
   std::vector<Vec3f> samples_;
   std::vector<std::uint8_t> covered_;
   std::size_t covered_count_ = 0;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> sample_voxels_;
+  // Per match voxel: its samples' first index (high 32 bits) and count (low 32 bits).
+  std::unordered_map<std::uint64_t, std::uint64_t> sample_voxels_;
 };
 
 }  // namespace gridnbv

@@ -39,10 +39,11 @@ ErrorStats error_stats(const std::vector<float>& signed_m, double within_m);
 
 // ErrorStats of distances added one at a time: exact up to kExactValues values; beyond, the
 // median and p95 come from a histogram of 0.05 mm bins over +-2 m (values beyond kept exactly),
-// within 0.05 mm of the exact ones, in 320 KB whatever the model's size.
+// within 0.05 mm of the exact ones, in 320 KB whatever the model's size. (One per room of the
+// world: the exact values stay few, 256 KB, so that a building's rooms do not add up.)
 class ErrorAccumulator {
  public:
-  static constexpr std::size_t kExactValues = std::size_t{1} << 20;
+  static constexpr std::size_t kExactValues = std::size_t{1} << 16;
   explicit ErrorAccumulator(double within_m) : within_m_(within_m) {}
   void add(float signed_m);
   std::size_t size() const { return n_; }
