@@ -33,14 +33,7 @@ void load_tf(const rosbag::Bag& bag, tf2::BufferCore& tf) {
 // The cloud without what it cannot place: a RoSi image in full, else its finite points.
 PointCloud usable(const PointCloud& c, const RosiSettings& scanner, const std::string& name) {
   if (c.has_line() && c.has_beam()) return rosi_image_from_cloud(c, scanner, name).cloud;
-  PointCloud out;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    if (!c.points[k].allFinite()) continue;
-    out.points.push_back(c.points[k]);
-    if (c.has_returned()) out.returned.push_back(c.returned[k]);
-    if (c.has_intensity()) out.intensity.push_back(c.intensity[k]);
-  }
-  return out;
+  return c.select([&](std::size_t k) { return c.points[k].allFinite(); });
 }
 
 }  // namespace

@@ -34,6 +34,20 @@ void append_field(std::vector<T>& a, const std::vector<T>& b, bool a_was_empty_c
 }
 }  // namespace
 
+PointCloud PointCloud::select(const std::function<bool(std::size_t)>& keep) const {
+  PointCloud out;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (!keep(i)) continue;
+    out.points.push_back(points[i]);
+    if (has_line()) out.line.push_back(line[i]);
+    if (has_beam()) out.beam.push_back(beam[i]);
+    if (has_range()) out.range_m.push_back(range_m[i]);
+    if (has_returned()) out.returned.push_back(returned[i]);
+    if (has_intensity()) out.intensity.push_back(intensity[i]);
+  }
+  return out;
+}
+
 void PointCloud::append(const PointCloud& other) {
   const bool was_empty = points.empty();
   if (other.empty()) return;

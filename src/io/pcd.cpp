@@ -420,17 +420,7 @@ PointCloud with_no_returns(const PointCloud& c, NoReturns mode) {
       if (!c.is_return(i)) out.points[i] = Vec3f(nan, nan, nan);
     return out;
   }
-  out.reserve(c.count_returns());
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!c.is_return(i)) continue;
-    out.points.push_back(c.points[i]);
-    if (c.has_line()) out.line.push_back(c.line[i]);
-    if (c.has_beam()) out.beam.push_back(c.beam[i]);
-    if (c.has_range()) out.range_m.push_back(c.range_m[i]);
-    if (c.has_returned()) out.returned.push_back(1);
-    if (c.has_intensity()) out.intensity.push_back(c.intensity[i]);
-  }
-  return out;
+  return c.select([&](std::size_t i) { return c.is_return(i); });
 }
 
 }  // namespace

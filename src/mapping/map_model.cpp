@@ -23,15 +23,8 @@ MapUpdate MapModel::add(const PointCloud& cloud, const Pose2& pose,
   const Iso3 T = T_world_sensor(pose);
   if (volume_) volume_->insert(cloud, T);
   if (volume_ || keep_misses_) {
-    PointCloud misses;  // kept for rebuilds, with the beams' fields
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      if (cloud.is_return(i)) continue;
-      misses.points.push_back(cloud.points[i]);
-      if (cloud.has_line()) misses.line.push_back(cloud.line[i]);
-      if (cloud.has_beam()) misses.beam.push_back(cloud.beam[i]);
-      if (cloud.has_range()) misses.range_m.push_back(cloud.range_m[i]);
-      if (cloud.has_intensity()) misses.intensity.push_back(cloud.intensity[i]);
-    }
+    // Kept for rebuilds, with the beams' fields.
+    PointCloud misses = cloud.select([&](std::size_t i) { return !cloud.is_return(i); });
     misses.returned.assign(misses.points.size(), 0);
     sensor_misses_.resize(poses_.size());  // images before keep_no_returns: none kept
     sensor_misses_.push_back(std::move(misses));

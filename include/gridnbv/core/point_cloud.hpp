@@ -34,6 +34,8 @@ struct PointCloud {
   // Appends `other`; fields missing on either side are dropped from the result unless both lack
   // them (so the result never holds a half-filled field).
   void append(const PointCloud& other);
+  // The points i for which keep(i) holds, with every field they have.
+  PointCloud select(const std::function<bool(std::size_t)>& keep) const;
   // Maps every point by T (e.g. T_world_scan to take a scan into the world frame).
   void transform(const Iso3& T);
   // Throws Error(name, ...) if a field's size differs from the point count or a coordinate is not
