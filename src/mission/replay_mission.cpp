@@ -61,6 +61,10 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
     log.append(v.so_far);
   });
   images.write_animation();
+  if (ex.grid().empty())
+    throw Error(o.source, "none of its " + std::to_string(r.exploration.scans) +
+                              " depth images has a return: nothing was mapped (are the clouds "
+                              "the scanner's, in its frame?)");
   write_mission_files(ex, r.exploration, c, o.out_dir,
                       {o.octomap, o.save_images, o.no_returns, o.raw_model});
   const NavGrid& g = ex.grid();

@@ -14,6 +14,7 @@ StepImages::~StepImages() = default;
 
 void StepImages::add(const NavGrid& grid, const ViewPlan* plan, const Pose2& robot,
                      std::span<const Pose2> travelled, const StepFigures& figures) {
+  if (grid.empty()) return;  // an image without a return (a recording's): nothing to draw yet
   char name[32];
   std::snprintf(name, sizeof(name), "steps/%03d.png", figures.image);
   const ImageRgb img =

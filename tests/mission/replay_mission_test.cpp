@@ -79,6 +79,25 @@ TEST(ReplayMission, AReplayRetakesTheMissionAndWritesItsFiles) {
   EXPECT_EQ(s["localization"]["pose_source"], "registration");
 }
 
+// A recording of nothing (no return at all) is an error naming it, not a crash or a picture of an
+// empty grid.
+TEST(ReplayMission, ARecordingWithoutReturnsIsRefusedByName) {
+  std::vector<LoggedImage> log(2);
+  log[1].image.stamp_s = 1.0;
+  LogRobot robot(test::play(log, 2), Iso3::Identity(), "empty.bag");
+  test::TempDir tmp;
+  ReplayOptions o;
+  o.source = "empty.bag", o.out_dir = tmp.file("out");
+  try {
+    run_replay_mission(robot, o, Config{});
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("empty.bag: none of its 2 depth images has a return"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ReplayMission, GroundTruthPosesAreRefusedForARecording) {
   Config c;
   c.explorer.pose_source = PoseSource::kGroundTruth;
