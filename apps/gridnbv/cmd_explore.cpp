@@ -1,6 +1,5 @@
 // gridnbv explore: the main job. A simulated robot explores a world with the strategy of Sec. IV
 // and writes how (steps, events, trajectory, an animation) and how well (summary.json).
-#include <algorithm>
 #include <cstdio>
 
 #include "common.hpp"
@@ -52,29 +51,20 @@ int replay(const ReplayCli& b, ReplayOptions o, const Config& c, bool quiet) {
   o.recorded = bag.messages();
   const ReplayReport r = run_replay_mission(robot, o, c, [&](const StepView& v) {
     if (!quiet)
-      std::printf(
-          "step %3d  %-13s  scans %3d  explored %7.1f m2  path %6.1f m\n", v.step, v.mode_name,
-          v.so_far.scans,
-          static_cast<double>(v.grid().count_explored()) * v.grid().cell_m() * v.grid().cell_m(),
-          v.so_far.path_length_m);
+      std::printf("step %3d  %-13s  scans %3d  explored %7.1f m2  path %6.1f m\n", v.step,
+                  v.mode_name, v.so_far.scans, v.grid().explored_m2(), v.so_far.path_length_m);
   });
   const ExplorationResult& x = r.exploration;
   if (bag.skipped() > 0)
     std::printf("%s: %zu clouds left out (no odometry at their stamp)\n", b.bag.c_str(),
                 bag.skipped());
-  double median = 0.0;
-  if (!r.view_offsets.empty()) {
-    std::vector<double> d;
-    for (const auto& v : r.view_offsets) d.push_back(v.distance_m);
-    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-    median = d[d.size() / 2];
-  }
+  const ViewOffsetStats off = view_offset_stats(r.view_offsets);
   std::printf(
       "replay of %s, %s: %s (%s); %d of %zu images, %.1f m, %.0f s, %.1f m2 explored, %zu views "
       "decided (median %.2f m from where the recording went) -> %s/\n",
       b.bag.c_str(), to_string(r.planner), x.finished ? "finished" : "NOT finished",
       x.finish_reason.c_str(), x.scans, r.recorded, x.path_length_m, x.mission_time_s,
-      r.explored_m2, r.view_offsets.size(), median, o.out_dir.c_str());
+      r.explored_m2, off.views, off.median_m, o.out_dir.c_str());
   return x.interrupted                       ? kExitInterrupted
          : (x.finished || x.recording_ended) ? 0
                                              : kExitNotFinished;

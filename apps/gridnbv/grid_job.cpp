@@ -36,8 +36,7 @@ GridProducts write_grid_products(const std::vector<PointCloud>& clouds, const Co
   j["cell_m"] = out.grid.cell_m();
   j["origin"] = {out.grid.origin().x(), out.grid.origin().y()};
   j["size_cells"] = {out.grid.width(), out.grid.height()};
-  j["explored_m2"] =
-      static_cast<double>(out.grid.count(kExplored)) * out.grid.cell_m() * out.grid.cell_m();
+  j["explored_m2"] = out.grid.explored_m2();
   j["doors"] = nlohmann::json::array();
   for (const auto& d : out.doors)
     j["doors"].push_back({{"center", {d.center.x(), d.center.y()}},

@@ -100,8 +100,7 @@ class Node {
     st.state = r.interrupted ? "stopped" : r.finished ? "finished" : "ended";
     st.mode = last_mode_, st.scans = r.scans, st.finished = r.finished;
     st.reason = r.finish_reason, st.path_m = r.path_length_m, st.mission_time_s = r.mission_time_s;
-    const NavGrid& g = ex.map().grid();
-    st.explored_m2 = static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
+    st.explored_m2 = ex.map().grid().explored_m2();
     if (!out_.empty()) write_outputs(out_, ex, r, c_, raw_model_);
     pub_.status(st);
     ROS_INFO("gridnbv: %s (%s): %d images, %.1f m, %.0f m2 explored", st.state.c_str(),

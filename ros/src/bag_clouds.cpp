@@ -19,6 +19,29 @@ namespace gridnbv::ros1 {
 
 namespace {
 
+void open_bag(rosbag::Bag& bag, const std::string& path) {
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const std::exception& e) {
+    throw Error(path, std::string("cannot read the bag: ") + e.what());
+  }
+}
+
+std::string topics_of(const rosbag::Bag& bag) {
+  rosbag::View all(bag);
+  std::string topics;
+  for (const rosbag::ConnectionInfo* c : all.getConnections())
+    topics += (topics.empty() ? "" : ", ") + c->topic + " (" + c->datatype + ")";
+  return topics;
+}
+
+// A transform buffer that keeps the whole bag's span.
+std::unique_ptr<tf2::BufferCore> tf_buffer_for(const rosbag::Bag& bag) {
+  rosbag::View all(bag);
+  const double span_s = (all.getEndTime() - all.getBeginTime()).toSec();
+  return std::make_unique<tf2::BufferCore>(ros::Duration(std::max(10.0, span_s + 10.0)));
+}
+
 // Every transform of the bag, for lookups at any stamp it covers.
 void load_tf(const rosbag::Bag& bag, tf2::BufferCore& tf) {
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf", "/tf_static"}));
@@ -42,24 +65,14 @@ BagClouds read_bag_clouds(const std::string& path, const BagCloudsSettings& s,
                           const RosiSettings& scanner) {
   if (s.cloud_topic.empty()) throw Error(path, "--cloud-topic must name the clouds' topic");
   rosbag::Bag bag;
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-  } catch (const std::exception& e) {
-    throw Error(path, std::string("cannot read the bag: ") + e.what());
-  }
+  open_bag(bag, path);
   BagClouds out;
   try {
-    rosbag::View all(bag);
-    const double span_s = (all.getEndTime() - all.getBeginTime()).toSec();
-    tf2::BufferCore tf(ros::Duration(std::max(10.0, span_s + 10.0)));
-    if (s.use_tf) load_tf(bag, tf);
+    const std::unique_ptr<tf2::BufferCore> tf = tf_buffer_for(bag);
+    if (s.use_tf) load_tf(bag, *tf);
     rosbag::View view(bag, rosbag::TopicQuery(s.cloud_topic));
-    if (view.size() == 0) {
-      std::string topics;
-      for (const rosbag::ConnectionInfo* c : all.getConnections())
-        topics += (topics.empty() ? "" : ", ") + c->topic + " (" + c->datatype + ")";
-      throw Error(path, "no messages on '" + s.cloud_topic + "'; the bag holds " + topics);
-    }
+    if (view.size() == 0)
+      throw Error(path, "no messages on '" + s.cloud_topic + "'; the bag holds " + topics_of(bag));
     std::size_t index = 0;
     for (const rosbag::MessageInstance& m : view) {
       const std::string name = path + ": " + s.cloud_topic + " message " + std::to_string(++index);
@@ -70,8 +83,8 @@ BagClouds read_bag_clouds(const std::string& path, const BagCloudsSettings& s,
       Iso3 T = Iso3::Identity();
       if (s.use_tf) {
         try {
-          T = to_iso3(
-              tf.lookupTransform(s.fixed_frame, msg->header.frame_id, msg->header.stamp).transform);
+          T = to_iso3(tf->lookupTransform(s.fixed_frame, msg->header.frame_id, msg->header.stamp)
+                          .transform);
         } catch (const tf2::TransformException&) {
           ++out.messages_without_tf;
           continue;
@@ -94,22 +107,6 @@ BagClouds read_bag_clouds(const std::string& path, const BagCloudsSettings& s,
 }
 
 namespace {
-
-void open_bag(rosbag::Bag& bag, const std::string& path) {
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-  } catch (const std::exception& e) {
-    throw Error(path, std::string("cannot read the bag: ") + e.what());
-  }
-}
-
-std::string topics_of(const rosbag::Bag& bag) {
-  rosbag::View all(bag);
-  std::string topics;
-  for (const rosbag::ConnectionInfo* c : all.getConnections())
-    topics += (topics.empty() ? "" : ", ") + c->topic + " (" + c->datatype + ")";
-  return topics;
-}
 
 struct OdomSample {
   double t_s;
@@ -178,9 +175,7 @@ BagImages::BagImages(const std::string& path, const BagImagesSettings& s,
   if (s.cloud_topic.empty()) throw Error(path, "--cloud-topic must name the clouds' topic");
   open_bag(m.bag, path);
   try {
-    rosbag::View all(m.bag);
-    const double span_s = (all.getEndTime() - all.getBeginTime()).toSec();
-    m.tf = std::make_unique<tf2::BufferCore>(ros::Duration(std::max(10.0, span_s + 10.0)));
+    m.tf = tf_buffer_for(m.bag);
     load_tf(m.bag, *m.tf);
     if (!s.odom_topic.empty()) m.load_odometry();
     m.view = std::make_unique<rosbag::View>(m.bag, rosbag::TopicQuery(s.cloud_topic));

@@ -171,8 +171,7 @@ void MissionPublisher::step(const StepView& v, double mission_time_s) {
   publish_path(v.so_far.trajectory, t);
   MissionStatus st;
   st.state = "running", st.mode = v.mode_name, st.scans = v.so_far.scans;
-  st.explored_m2 =
-      static_cast<double>(v.grid().count_explored()) * v.grid().cell_m() * v.grid().cell_m();
+  st.explored_m2 = v.grid().explored_m2();
   st.path_m = v.so_far.path_length_m, st.mission_time_s = mission_time_s;
   status(st);
 }

@@ -16,6 +16,9 @@ namespace gridnbv::ros1 {
 
 namespace {
 
+// Not registration's compose/relative_pose, though the same math: with their rounding the lab
+// mission through ROS took another course and touched a wall (paths have no margin for it, issue
+// 20), and the mission tests pin the course.
 Pose2 compose(const Pose2& a, const Pose2& b) {
   const double c = std::cos(a.yaw), s = std::sin(a.yaw);
   return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, wrap_angle(a.yaw + b.yaw)};

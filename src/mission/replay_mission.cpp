@@ -1,5 +1,6 @@
 #include "gridnbv/mission/replay_mission.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -29,6 +30,20 @@ std::optional<ViewOffset> offset_of(const StepView& v) {
 
 }  // namespace
 
+ViewOffsetStats view_offset_stats(const std::vector<ViewOffset>& v) {
+  ViewOffsetStats s;
+  s.views = v.size();
+  if (v.empty()) return s;
+  std::vector<double> d;
+  for (const auto& o : v) d.push_back(o.distance_m);
+  std::sort(d.begin(), d.end());
+  s.median_m = d[d.size() / 2], s.max_m = d.back();
+  s.within_0_5_m =
+      static_cast<double>(std::count_if(d.begin(), d.end(), [](double x) { return x <= 0.5; })) /
+      static_cast<double>(d.size());
+  return s;
+}
+
 ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const Config& c,
                                 const std::function<void(const StepView&)>& progress) {
   if (c.explorer.pose_source == PoseSource::kGroundTruth)
@@ -54,8 +69,7 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
     if (o.images) {
       const NavGrid& g = v.grid();
       images.add(g, v.decision, v.pose, v.so_far.trajectory,
-                 {v.so_far.scans, v.mode_name, std::nullopt, std::nullopt,
-                  static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m(),
+                 {v.so_far.scans, v.mode_name, std::nullopt, std::nullopt, g.explored_m2(),
                   robot.clock_s(), v.so_far.path_length_m});
     }
     log.append(v.so_far);
@@ -68,7 +82,7 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
   write_mission_files(ex, r.exploration, c, o.out_dir,
                       {o.octomap, o.save_images, o.no_returns, o.raw_model});
   const NavGrid& g = ex.grid();
-  r.explored_m2 = static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
+  r.explored_m2 = g.explored_m2();
   r.doors_found = find_doors(g, c.doors).size();
   r.map_regions = segment_final_grid(g, nullptr, c, o.out_dir);
   const nlohmann::json s = replay_summary_json(r);

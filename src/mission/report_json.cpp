@@ -1,6 +1,5 @@
 #include "gridnbv/mission/report_json.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -145,15 +144,12 @@ nlohmann::json summary_json(const MissionReport& r) {
 namespace {
 
 nlohmann::json view_offsets_json(const std::vector<ViewOffset>& v) {
-  std::vector<double> d;
-  for (const auto& o : v) d.push_back(o.distance_m);
-  std::sort(d.begin(), d.end());
+  const ViewOffsetStats st = view_offset_stats(v);
   nlohmann::json j;
-  j["views"] = v.size();
-  j["median_m"] = d.empty() ? 0.0 : d[d.size() / 2];
-  j["max_m"] = d.empty() ? 0.0 : d.back();
-  const auto near = std::count_if(d.begin(), d.end(), [](double x) { return x <= 0.5; });
-  j["within_0_5_m"] = d.empty() ? 0.0 : static_cast<double>(near) / d.size();
+  j["views"] = st.views;
+  j["median_m"] = st.median_m;
+  j["max_m"] = st.max_m;
+  j["within_0_5_m"] = st.within_0_5_m;
   j["each"] = nlohmann::json::array();
   for (const auto& o : v)
     j["each"].push_back({{"scan", o.scan},

@@ -140,10 +140,6 @@ struct Replay {
   std::vector<Pose2> poses;
 };
 
-double explored_m2(const NavGrid& g) {
-  return static_cast<double>(g.count_explored()) * g.cell_m() * g.cell_m();
-}
-
 MissionReport run_mission(
     const MissionOptions& o, const Config& c, const Replay* replay,
     const std::function<void(const StepView&, const CoveragePoint&)>& progress) {
@@ -192,7 +188,7 @@ MissionReport run_mission(
     if (progress && !replayed) progress(v, p);
     if (o.images)
       images.add(v.grid(), v.decision, v.pose, v.so_far.trajectory,
-                 {v.so_far.scans, v.mode_name, p.floor, p.walls, explored_m2(v.grid()),
+                 {v.so_far.scans, v.mode_name, p.floor, p.walls, v.grid().explored_m2(),
                   robot.clock_s(), v.so_far.path_length_m});
     log.append(v.so_far);
     if (o.checkpoint_every > 0 && v.so_far.scans % o.checkpoint_every == 0)

@@ -139,12 +139,10 @@ void draw_scale(ImageRgb& img, const View& v, int s) {
 
 void draw_legend(ImageRgb& img, int x0, int y0, int s, double cell_m) {
   fill_rect(img, x0, y0, img.width - 1, img.height - 1, kPanel);
-  const int box = 12 * s, line = 16 * s;
+  const int line = 16 * s;
   int y = y0 + 10 * s;
   const auto entry = [&](const char* name, Rgb c) {
-    fill_rect(img, x0 + 10 * s, y, x0 + 10 * s + box - 1, y + box - 1, {120, 120, 120});
-    fill_rect(img, x0 + 10 * s + 1, y + 1, x0 + 10 * s + box - 2, y + box - 2, c);
-    draw_text(img, x0 + 10 * s + box + 6 * s, y + 2 * s, name, {0, 0, 0}, s);
+    draw_swatch(img, x0 + 10 * s, y, c, name, s);
     y += line;
   };
   for (const auto& l : grid_legend()) entry(l.name, l.color);

@@ -99,6 +99,7 @@ class NavGrid {
   double cell_m() const { return s_.cell_m; }
   bool empty() const { return cells_.empty(); }
   std::size_t count_explored() const;
+  double explored_m2() const { return static_cast<double>(count_explored()) * cell_m() * cell_m(); }
   bool contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
   std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * width_ + ix; }
   // The cell holding p, if inside the grid.

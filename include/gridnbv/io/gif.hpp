@@ -21,7 +21,6 @@ class GifWriter {
 
   void add(const ImageRgb& frame);  // throws Error(path) for a frame of another size
   void finish();                    // throws Error(path) without a frame, or when giflib fails
-  int frames() const { return frames_; }
 
  private:
   void put(int delay_cs);

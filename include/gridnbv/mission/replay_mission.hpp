@@ -36,6 +36,13 @@ struct ViewOffset {
   double distance_m = 0.0, heading_deg = 0.0;
 };
 
+// The offsets in figures: how many, their median and largest distance, the share within 0.5 m.
+struct ViewOffsetStats {
+  std::size_t views = 0;
+  double median_m = 0.0, max_m = 0.0, within_0_5_m = 0.0;
+};
+ViewOffsetStats view_offset_stats(const std::vector<ViewOffset>& offsets);
+
 struct ReplayReport {
   std::string source;
   std::size_t recorded = 0;
