@@ -15,6 +15,7 @@ option(GRIDNBV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(GRIDNBV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRIDNBV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(GRIDNBV_ROS "Build gridnbv_node and rosbag input when Debian's ROS 1 is installed" ON)
+option(GRIDNBV_VIEWER "Bundle the browser replay viewer (docs/viewer.md; needs npm at build time)" ON)
 option(GRIDNBV_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; make fuzz)" OFF)
 set(GRIDNBV_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Public real data (read by tests; overridden at run time by $GRIDNBV_DATA)")
@@ -78,6 +79,8 @@ gridnbv_layer(eval DEPS core grid world PRIVATE embree OpenMP::OpenMP_CXX)
 gridnbv_layer(sim DEPS core exploration sensor world)
 gridnbv_layer(render DEPS core eval grid io planning segmentation world PRIVATE ${STB_LIBRARIES})
 target_include_directories(gridnbv_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(gridnbv_render PRIVATE nlohmann_json::nlohmann_json)
+include(cmake/GridnbvViewer.cmake)  # DIR/viewer's script: three.js bundled by esbuild (npm)
 gridnbv_layer(config DEPS core eval exploration io segmentation sensor sim world PRIVATE yaml-cpp)
 gridnbv_layer(mission DEPS config core eval exploration grid io render segmentation sim world
               PUBLIC nlohmann_json::nlohmann_json)
@@ -158,6 +161,22 @@ if(GRIDNBV_BUILD_TESTS)
                    -DCXX=${CMAKE_CXX_COMPILER} -DPKGCONFIG=${GRIDNBV_PC_CHECK}
                    -P ${CMAKE_SOURCE_DIR}/cmake/check_install.cmake)
   set_tests_properties(Install.AnExampleBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 600)
+
+  # The replay viewer in headless Chromium (docs/viewer.md; make deps installs chromium).
+  find_program(GRIDNBV_CHROMIUM NAMES chromium chromium-browser)
+  if(GRIDNBV_VIEWER AND GRIDNBV_CHROMIUM)
+    add_test(NAME Viewer.TheLabReplaysInHeadlessChromium
+             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viewer/run_browser_test.sh
+                     $<TARGET_FILE:gridnbv_cli> ${GRIDNBV_VIEWER_BUILD}/node_modules
+                     ${CMAKE_BINARY_DIR}/viewer-test ${GRIDNBV_CHROMIUM})
+    set_tests_properties(Viewer.TheLabReplaysInHeadlessChromium PROPERTIES TIMEOUT 900)
+  else()
+    add_test(NAME Viewer.TheLabReplaysInHeadlessChromium
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "skipped: no Chromium (make deps installs it) or GRIDNBV_VIEWER=OFF")
+    set_tests_properties(Viewer.TheLabReplaysInHeadlessChromium PROPERTIES SKIP_REGULAR_EXPRESSION
+                         "skipped:")
+  endif()
 
   # Every C++ file as .clang-format has it (make deps installs clang-format).
   file(GLOB_RECURSE GRIDNBV_FORMATTED CONFIGURE_DEPENDS

@@ -18,6 +18,8 @@ DEB_CORE := build-essential cmake pkg-config git \
 DEB_ROS := libroscpp-dev librosbag-dev libtf2-ros-dev libactionlib-dev libsensor-msgs-dev \
   libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev \
   libmove-base-msgs-dev libtopic-tools-dev python3-rosmaster python3-roslaunch python3
+# The replay viewer's browser test (tests/viewer): Debian's Chromium, driven by puppeteer-core.
+DEB_VIEWER := chromium
 DEB_BENCH := libpcl-dev libopen3d-dev
 DEB_FUZZ := clang libclang-rt-14-dev libomp-dev
 
@@ -37,7 +39,15 @@ define install_missing
 endef
 
 deps:
-	$(call install_missing,$(DEB_CORE) $(DEB_ROS))
+	$(call install_missing,$(DEB_CORE) $(DEB_ROS) $(DEB_VIEWER))
+	@# Node.js and npm build the viewer (viewer/): Debian's, unless some npm is on the PATH already
+	@# (Debian's npm package conflicts with NodeSource's nodejs, which brings its own npm).
+	@if ! command -v npm >/dev/null; then \
+	  echo "make deps: installing nodejs npm"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends nodejs npm; \
+	fi
 
 deps-bench: deps
 	$(call install_missing,$(DEB_BENCH))

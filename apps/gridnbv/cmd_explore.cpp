@@ -109,6 +109,9 @@ void register_explore(CLI::App& app) {
   cmd->add_flag("--raw-model", m->raw_model,
                 "model.ply with every return (large) instead of the merged model at "
                 "evaluation.merge_resolution_m, the set the evaluation judges");
+  auto no_viewer = std::make_shared<bool>(false);
+  cmd->add_flag("--no-viewer", *no_viewer,
+                "no viewer/ (the mission replayed in the browser, docs/viewer.md)");
   cmd->add_flag("--octomap", m->octomap,
                 "also write octomap.bt: every image's rays by its final pose, at "
                 "volumetric.map.resolution_m (octovis, octomap_server)");
@@ -157,7 +160,7 @@ void register_explore(CLI::App& app) {
       ReplayOptions ro;
       ro.out_dir = m->out_dir, ro.images = !*no_images, ro.octomap = m->octomap;
       ro.save_images = m->save_images, ro.no_returns = no_returns_mode();
-      ro.raw_model = m->raw_model;
+      ro.raw_model = m->raw_model, ro.viewer = !*no_viewer;
       ro.folder = *force ? FolderUse::kForce : FolderUse::kNew;
       ro.stop = StopOnSignals::flag();
       exit_status() = replay(*rep, ro, c, *quiet);
@@ -178,7 +181,7 @@ void register_explore(CLI::App& app) {
       if (!planner->empty()) c.explorer.planner = *parse_enum<PlannerKind>(*planner);
       MissionOptions options = *m;
       if (!start->empty()) options.start = parse_pose(*start, "--start");
-      options.images = !*no_images;
+      options.images = !*no_images, options.viewer = !*no_viewer;
       options.no_returns = no_returns_mode();
       options.warn = [&](const std::string& m) {
         std::fprintf(stderr, "warning: %s: %s\n", options.world.c_str(), m.c_str());

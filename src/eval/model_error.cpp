@@ -23,8 +23,7 @@ void EvalSettings::validate() const {
   if (threads < 0) bad("threads", "must be >= 0");
 }
 
-void merge_model_slabs(const CloudVisitor& clouds, double res,
-                       const std::function<void(const PointCloud&)>& slab) {
+void merge_model_slabs(const CloudVisitor& clouds, double res, const MergedSlabFn& slab) {
   if (!(res > 0) || !std::isfinite(res)) throw Error("merge", "resolution must be > 0");
   // 21 bits a coordinate: +-2^20 cubes (about +-21 km at 2 cm) around the origin.
   constexpr std::int64_t kHalf = 1 << 20;
@@ -68,6 +67,8 @@ void merge_model_slabs(const CloudVisitor& clouds, double res,
     std::uint32_t seq;
   };
   std::vector<Keyed> keyed;
+  std::vector<std::uint32_t> cloud_start;  // keyed.size() when each cloud's visit began
+  std::vector<std::uint32_t> first_cloud;
   PointCloud out;
   for (std::size_t first = 0; first < per_x.size();) {
     std::size_t last = first, n = 0;  // the slab: x columns [first, last)
@@ -75,7 +76,10 @@ void merge_model_slabs(const CloudVisitor& clouds, double res,
     keyed.clear();
     keyed.reserve(n);
     out.points.clear();
+    first_cloud.clear();
+    cloud_start.clear();
     clouds([&](const PointCloud& c) {
+      cloud_start.push_back(static_cast<std::uint32_t>(keyed.size()));
       for (std::size_t i = 0; i < c.size(); ++i) {
         if (!c.is_return(i)) continue;
         const std::uint64_t k = key_of(c.points[i]);
@@ -93,11 +97,21 @@ void merge_model_slabs(const CloudVisitor& clouds, double res,
       for (; j < keyed.size() && keyed[j].key == keyed[i].key; ++j)
         sum += keyed[j].p.cast<double>();
       out.points.push_back((sum / static_cast<double>(j - i)).cast<float>());
+      // The run's first point has its least seq: the earliest cloud in the cube.
+      first_cloud.push_back(static_cast<std::uint32_t>(
+          std::upper_bound(cloud_start.begin(), cloud_start.end(), keyed[i].seq) -
+          cloud_start.begin() - 1));
       i = j;
     }
-    slab(out);
+    slab(out, first_cloud);
     first = last;
   }
+}
+
+void merge_model_slabs(const CloudVisitor& clouds, double res,
+                       const std::function<void(const PointCloud&)>& slab) {
+  merge_model_slabs(clouds, res,
+                    [&](const PointCloud& s, std::span<const std::uint32_t>) { slab(s); });
 }
 
 PointCloud merge_model(const CloudVisitor& clouds, double res) {

@@ -37,7 +37,53 @@ void write_png_rows(const std::string& path, int w, int h, int bit_depth, int co
   });
 }
 
+void append_bytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + n);
+}
+
 }  // namespace
+
+std::vector<std::uint8_t> encode_png_indexed(int width, int height,
+                                             std::span<const std::array<std::uint8_t, 4>> palette,
+                                             const std::vector<std::uint8_t>& indices) {
+  if (width <= 0 || height <= 0) throw Error("png", "empty image");
+  if (palette.empty() || palette.size() > 256)
+    throw Error("png", "a palette holds 1 to 256 colours");
+  if (indices.size() != static_cast<std::size_t>(width) * height)
+    throw Error("png", "indexed image: the indices do not match the size");
+  for (const std::uint8_t i : indices)
+    if (i >= palette.size()) throw Error("png", "indexed image: an index beyond the palette");
+  const int depth = palette.size() <= 2    ? 1
+                    : palette.size() <= 4  ? 2
+                    : palette.size() <= 16 ? 4
+                                           : 8;
+  std::vector<png_color> rgb;
+  std::vector<png_byte> alpha;
+  for (const auto& c : palette) rgb.push_back({c[0], c[1], c[2]}), alpha.push_back(c[3]);
+  while (!alpha.empty() && alpha.back() == 255) alpha.pop_back();  // tRNS: only up to the last
+  std::vector<std::uint8_t> out;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw Error("png", "libpng failed to encode");
+  }
+  png_set_write_fn(png, &out, append_bytes, nullptr);
+  png_set_compression_level(png, 9);
+  png_set_IHDR(png, info, width, height, depth, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_PLTE(png, info, rgb.data(), static_cast<int>(rgb.size()));
+  if (!alpha.empty())
+    png_set_tRNS(png, info, alpha.data(), static_cast<int>(alpha.size()), nullptr);
+  png_write_info(png, info);
+  png_set_packing(png);  // one index a byte in, `depth` bits a pixel in the file
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, const_cast<png_bytep>(&indices[static_cast<std::size_t>(y) * width]));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
 
 void write_png(const std::string& path, const ImageRgb& img) {
   write_png_rows(path, img.width, img.height, 8, PNG_COLOR_TYPE_RGB, [&](int y) {

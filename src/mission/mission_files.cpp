@@ -42,7 +42,7 @@ void write_image_clouds(const MapModel& map, const std::string& dir, NoReturns m
 
 void write_mission_files(const Explorer& ex, const ExplorationResult& x, const Config& c,
                          const std::string& dir, const MissionFiles& f,
-                         const std::function<void(const PointCloud&)>& each_merged_slab) {
+                         const MergedSlabFn& each_merged_slab) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
   // World frame, by the final poses; one image at a time.
   write_model_ply(file("model.ply"), ex.map().world_model(), c.evaluation.merge_resolution_m,
@@ -84,6 +84,40 @@ MissionRegions segment_final_grid(const NavGrid& g, const World* w, const Config
         {r.id, r.type, r.area_m2, src.frame.to_metres(r.centroid_px.x(), r.centroid_px.y())});
   out.doors = seg.doors.size();
   return out;
+}
+
+MissionSteps::MissionSteps(const std::string& dir, const Config& c, bool images, bool viewer,
+                           const std::function<void(const std::string&)>& warn)
+    : images_on_(images), images_(dir, c.doors) {
+  if (!viewer) return;
+  if (viewer_script().empty()) {
+    if (warn)
+      warn("this gridnbv was built without the replay viewer (GRIDNBV_VIEWER=OFF): no viewer/");
+    return;
+  }
+  viewer_.emplace(dir, c.doors);
+}
+
+void MissionSteps::add(const StepView& v, const StepFigures& f) {
+  if (images_on_) images_.add(v.grid(), v.decision, v.pose, v.so_far.trajectory, f);
+  if (!viewer_) return;
+  std::vector<TypedSpot> typed;
+  for (const auto& r : v.so_far.regions) typed.push_back({r.spot, r.type});
+  viewer_->add_step(v.grid(), v.decision, v.pose, f, typed);
+}
+
+void MissionSteps::add_model(const PointCloud& slab, std::span<const std::uint32_t> first_image,
+                             std::span<const float> signed_m) {
+  if (viewer_) viewer_->add_model(slab, first_image, signed_m);
+}
+
+void MissionSteps::finish_viewer(const Explorer& ex, const ExplorationResult& x,
+                                 const std::string& world_name, const Config& c) {
+  if (!viewer_) return;
+  viewer_->finish({world_name, enum_name(c.explorer.planner), x.finish_reason, x.scans,
+                   c.exploration().grid.robot_radius_m, ex.map().T_base_sensor(),
+                   c.evaluation.merge_resolution_m});
+  viewer_.reset();
 }
 
 }  // namespace gridnbv

@@ -11,7 +11,7 @@
 namespace gridnbv {
 
 void write_model_ply(const std::string& path, const CloudVisitor& model, double res, bool raw,
-                     const std::function<void(const PointCloud&)>& each_slab) {
+                     const MergedSlabFn& each_slab) {
   if (raw) {
     write_ply_points(path, model);
     if (each_slab) merge_model_slabs(model, res, each_slab);
@@ -24,11 +24,13 @@ void write_model_ply(const std::string& path, const CloudVisitor& model, double 
     {
       std::ofstream f(body, std::ios::binary | std::ios::trunc);
       if (!f) throw Error(path, "cannot open " + body + " for writing");
-      merge_model_slabs(model, res, [&](const PointCloud& slab) {
-        for (const Vec3f& p : slab.points) f.write(reinterpret_cast<const char*>(p.data()), 12);
-        n += slab.size();
-        if (each_slab) each_slab(slab);
-      });
+      merge_model_slabs(model, res,
+                        [&](const PointCloud& slab, std::span<const std::uint32_t> first) {
+                          for (const Vec3f& p : slab.points)
+                            f.write(reinterpret_cast<const char*>(p.data()), 12);
+                          n += slab.size();
+                          if (each_slab) each_slab(slab, first);
+                        });
       f.flush();
       if (!f) throw Error(path, "write failed (disk full?)");
     }

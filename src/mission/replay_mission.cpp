@@ -58,7 +58,7 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
   std::error_code ec;
   if (o.images) fs::create_directories(fs::path(o.out_dir) / "steps", ec);
   if (ec) throw Error(o.out_dir, "cannot create folder: " + ec.message());
-  StepImages images(o.out_dir, c.doors);
+  MissionSteps steps(o.out_dir, c, o.images, o.viewer, {});
   LiveLog log(folder);
   Explorer ex(robot, c.exploration());
   ex.stop_when(o.stop);
@@ -66,21 +66,21 @@ ReplayReport run_replay_mission(LogRobot& robot, const ReplayOptions& o, const C
   r.exploration = ex.run([&](const StepView& v) {
     if (const auto off = offset_of(v)) r.view_offsets.push_back(*off);
     if (progress) progress(v);
-    if (o.images) {
-      const NavGrid& g = v.grid();
-      images.add(g, v.decision, v.pose, v.so_far.trajectory,
-                 {v.so_far.scans, v.mode_name, std::nullopt, std::nullopt, g.explored_m2(),
+    steps.add(v, {v.so_far.scans, v.mode_name, std::nullopt, std::nullopt, v.grid().explored_m2(),
                   robot.clock_s(), v.so_far.path_length_m});
-    }
     log.append(v.so_far);
   });
-  images.write_animation();
+  steps.finish_animation();
   if (ex.grid().empty())
     throw Error(o.source, "none of its " + std::to_string(r.exploration.scans) +
                               " depth images has a return: nothing was mapped (are the clouds "
                               "the scanner's, in its frame?)");
   write_mission_files(ex, r.exploration, c, o.out_dir,
-                      {o.octomap, o.save_images, o.no_returns, o.raw_model});
+                      {o.octomap, o.save_images, o.no_returns, o.raw_model},
+                      [&](const PointCloud& slab, std::span<const std::uint32_t> first) {
+                        steps.add_model(slab, first, {});
+                      });
+  steps.finish_viewer(ex, r.exploration, o.source, c);
   const NavGrid& g = ex.grid();
   r.explored_m2 = g.explored_m2();
   r.doors_found = find_doors(g, c.doors).size();

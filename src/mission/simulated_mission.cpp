@@ -11,7 +11,6 @@
 #include "gridnbv/mission/report_json.hpp"
 #include "gridnbv/render/coverage_image.hpp"
 #include "gridnbv/render/error_images.hpp"
-#include "gridnbv/render/step_images.hpp"
 #include "gridnbv/sim/simulated_robot.hpp"
 #include "gridnbv/sim/start_poses.hpp"
 #include "gridnbv/world/load.hpp"
@@ -74,8 +73,12 @@ class ModelJudge {
     ev_.emplace(w, surface_, s, "model");
     top_.emplace(b, w, s);
   }
-  void add(const PointCloud& slab) {
-    if (ev_) top_->add(slab.points, ev_->add(slab.points));
+  // The slab's signed distances (empty where the world gave nothing to judge against).
+  std::vector<float> add(const PointCloud& slab) {
+    if (!ev_) return {};
+    std::vector<float> d = ev_->add(slab.points);
+    top_->add(slab.points, d);
+    return d;
   }
   void finish(MissionReport& r, const std::string& dir) const {
     if (!ev_) return;
@@ -91,14 +94,17 @@ class ModelJudge {
 
 // The mission's files, its model's error, its regions and the summary.
 void write_outputs(MissionReport& r, const Explorer& ex, const CoverageReference& cov,
-                   const World& w, const Config& c, const std::string& dir,
-                   const MissionOptions& o) {
+                   const World& w, const Config& c, const std::string& dir, const MissionOptions& o,
+                   MissionSteps& steps) {
   auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
   ModelJudge judge(ex.map().world_model(), w, c.evaluation);
   write_mission_files(ex, r.exploration, c, dir,
                       {o.octomap, o.save_images, o.no_returns, o.raw_model},
-                      [&](const PointCloud& slab) { judge.add(slab); });
+                      [&](const PointCloud& slab, std::span<const std::uint32_t> first) {
+                        steps.add_model(slab, first, judge.add(slab));
+                      });
   judge.finish(r, dir);
+  steps.finish_viewer(ex, r.exploration, w.name, c);
   write_png(file("coverage.png"), render_coverage(cov, ex.grid(), cov.wall_coverage()));
   r.doors_found = find_doors(ex.grid(), c.doors).size();
   r.map_regions = segment_final_grid(ex.grid(), &w, c, dir);
@@ -124,6 +130,7 @@ void write_checkpoint(const MissionOptions& o, const std::string& world_as_given
   j["octomap"] = o.octomap;
   j["save_images"] = o.save_images;
   j["raw_model"] = o.raw_model;
+  j["viewer"] = o.viewer;
   j["no_returns"] = enum_name(o.no_returns);
   j["checkpoint_every"] = o.checkpoint_every;
   j["config"] = dump_config(c);
@@ -164,7 +171,7 @@ MissionReport run_mission(
   if (replay) r.resumed_at = static_cast<int>(replay->poses.size());
 
   CoverageReference cov(w, rc, r.start, c.coverage());
-  StepImages images(o.out_dir, c.doors);
+  MissionSteps steps(o.out_dir, c, o.images, o.viewer, o.warn);
   LiveLog log(folder);
   Explorer ex(robot, c.exploration());
   ex.stop_when(o.stop);
@@ -186,9 +193,7 @@ MissionReport run_mission(
                                         "cannot resume it");
     }
     if (progress && !replayed) progress(v, p);
-    if (o.images)
-      images.add(v.grid(), v.decision, v.pose, v.so_far.trajectory,
-                 {v.so_far.scans, v.mode_name, p.floor, p.walls, v.grid().explored_m2(),
+    steps.add(v, {v.so_far.scans, v.mode_name, p.floor, p.walls, v.grid().explored_m2(),
                   robot.clock_s(), v.so_far.path_length_m});
     log.append(v.so_far);
     if (o.checkpoint_every > 0 && v.so_far.scans % o.checkpoint_every == 0)
@@ -199,13 +204,13 @@ MissionReport run_mission(
     throw Error(replay->source, "the mission ended at depth image " +
                                     std::to_string(r.exploration.scans) + ", before the " +
                                     std::to_string(r.resumed_at) + " the checkpoint holds");
-  images.write_animation();
+  steps.finish_animation();
   r.floor_coverage = r.coverage_curve.empty() ? 0.0 : r.coverage_curve.back().floor;
   r.wall_coverage = cov.wall_coverage();
   r.reachable_floor_m2 = cov.reachable_floor_m2();
   r.wall_samples = cov.wall_samples();
   r.trajectory = trajectory_error(r.exploration.final_poses, r.exploration.truth);
-  write_outputs(r, ex, cov, w, c, o.out_dir, o);
+  write_outputs(r, ex, cov, w, c, o.out_dir, o, steps);
   write_checkpoint(o, r.world, c, r.exploration, !r.exploration.interrupted, checkpoint);
   return r;
 }
@@ -244,6 +249,7 @@ MissionReport resume_simulated_mission(
     o.octomap = j.value("octomap", false);
     o.save_images = j.value("save_images", false);
     o.raw_model = j.value("raw_model", false);
+    o.viewer = j.value("viewer", true);
     o.no_returns = parse_enum<NoReturns>(j.value("no_returns", "flag")).value_or(NoReturns::kFlag);
     o.checkpoint_every = j.at("checkpoint_every").get<int>();
     c = parse_config(j.at("config").get<std::string>(), replay.source);

@@ -25,18 +25,33 @@ const Legend kLegend[] = {
 }  // namespace
 
 std::span<const GridLegendEntry> grid_legend() { return kLegend; }
-Rgb grid_door_color() { return kLegend[8].color; }
+int grid_door_class() { return 8; }
+Rgb grid_door_color() { return kLegend[grid_door_class()].color; }
+
+int grid_cell_class(const NavGrid& g, int x, int y) {
+  const GridCell& c = g.cell(x, y);
+  if (!(c.flags & kExplored)) return 0;
+  if (c.flags & kWall) return 6;
+  if (c.flags & kStep) return 7;
+  if (c.flags & kLowObstacle) return 4;
+  if (c.flags & kHighObstacle) return 5;
+  if (!(c.flags & kGround)) return 1;
+  if (g.near_count(x, y) > 0) return 3;
+  return 2;
+}
 
 Rgb grid_cell_color(const NavGrid& g, int x, int y) {
-  const GridCell& c = g.cell(x, y);
-  if (!(c.flags & kExplored)) return kLegend[0].color;
-  if (c.flags & kWall) return kLegend[6].color;
-  if (c.flags & kStep) return kLegend[7].color;
-  if (c.flags & kLowObstacle) return kLegend[4].color;
-  if (c.flags & kHighObstacle) return kLegend[5].color;
-  if (!(c.flags & kGround)) return kLegend[1].color;
-  if (g.near_count(x, y) > 0) return kLegend[3].color;
-  return kLegend[2].color;
+  return kLegend[grid_cell_class(g, x, y)].color;
+}
+
+void for_each_door_cell(const NavGrid& g, const std::vector<GridDoor>& doors,
+                        const std::function<void(int x, int y)>& cell) {
+  for (const auto& d : doors) {
+    const Vec2 along(-d.normal.y(), d.normal.x());
+    for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)
+      for (double n = -0.5 * d.depth_m; n <= 0.5 * d.depth_m; n += g.cell_m() * 0.5)
+        if (const auto c = g.cell_of(d.center + along * a + d.normal * n)) cell(c->x(), c->y());
+  }
 }
 
 CellWindow explored_window(const NavGrid& g, int margin) {
@@ -66,14 +81,10 @@ ImageRgb render_grid(const NavGrid& g, const std::vector<GridDoor>& doors, int k
   };
   for (int y = win.y0; y <= win.y1; ++y)
     for (int x = win.x0; x <= win.x1; ++x) cell_rect(x, y, grid_cell_color(g, x, y));
-  for (const auto& d : doors) {
-    const Vec2 along(-d.normal.y(), d.normal.x());
-    for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)
-      for (double n = -0.5 * d.depth_m; n <= 0.5 * d.depth_m; n += g.cell_m() * 0.5)
-        if (const auto c = g.cell_of(d.center + along * a + d.normal * n))
-          if (c->x() >= win.x0 && c->x() <= win.x1 && c->y() >= win.y0 && c->y() <= win.y1)
-            cell_rect(c->x(), c->y(), kLegend[8].color);
-  }
+  for_each_door_cell(g, doors, [&](int x, int y) {
+    if (x >= win.x0 && x <= win.x1 && y >= win.y0 && y <= win.y1)
+      cell_rect(x, y, grid_door_color());
+  });
   const int lx = win.width() * k + 10;
   int ly = 10;
   for (const auto& l : kLegend) {

@@ -54,13 +54,8 @@ View fit(const NavGrid& g, const ViewPlan* plan, const Pose2& robot,
 void draw_cells(ImageRgb& img, const NavGrid& g, const std::vector<GridDoor>& doors,
                 const View& v) {
   std::vector<std::uint8_t> door(static_cast<std::size_t>(g.width()) * g.height(), 0);
-  for (const auto& d : doors) {
-    const Vec2 along(-d.normal.y(), d.normal.x());
-    for (double a = -0.5 * d.width_m; a <= 0.5 * d.width_m; a += g.cell_m() * 0.5)
-      for (double n = -0.5 * d.depth_m; n <= 0.5 * d.depth_m; n += g.cell_m() * 0.5)
-        if (const auto c = g.cell_of(d.center + along * a + d.normal * n))
-          door[static_cast<std::size_t>(c->y()) * g.width() + c->x()] = 1;
-  }
+  for_each_door_cell(g, doors,
+                     [&](int x, int y) { door[static_cast<std::size_t>(y) * g.width() + x] = 1; });
   for (int y = v.y0; y < v.y1; ++y)
     for (int x = v.x0; x < v.x1; ++x) {
       const auto c = g.cell_of(v.world(x, y));

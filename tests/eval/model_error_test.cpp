@@ -189,6 +189,30 @@ TEST(ModelError, MergedSetHasThePromisedResolution) {
   EXPECT_THROW(merge_model({a}, 0.0), Error);
 }
 
+TEST(ModelError, EachMergedPointKnowsTheFirstImageThatSawIt) {
+  // Cloud 0 and cloud 2 see x in [0, 1); cloud 1 alone sees [1, 2); cloud 2 alone [2, 3). An
+  // empty cloud between them keeps the numbering.
+  PointCloud c0, c1, c2, empty;
+  for (int i = 0; i < 100; ++i) {
+    const float y = 0.013f * i;
+    c0.points.emplace_back(0.5f, y, 1.0f);
+    c1.points.emplace_back(1.5f, y, 1.0f);
+    c2.points.emplace_back(0.5f, y, 1.0f);
+    c2.points.emplace_back(2.5f, y, 1.0f);
+  }
+  std::size_t n = 0;
+  merge_model_slabs(visit_each({c0, empty, c1, c2}), 0.02,
+                    [&](const PointCloud& slab, std::span<const std::uint32_t> first) {
+                      ASSERT_EQ(first.size(), slab.size());
+                      for (std::size_t i = 0; i < slab.size(); ++i) {
+                        const float x = slab.points[i].x();
+                        EXPECT_EQ(first[i], x < 1.0f ? 0u : x < 2.0f ? 2u : 3u) << x;
+                      }
+                      n += slab.size();
+                    });
+  EXPECT_EQ(n, 3u * 65u);  // 100 points 1.3 cm apart: 65 cubes of 2 cm in each column
+}
+
 TEST(ModelError, LargeModelsMergeSlabBySlab) {
   // 2.4 M points: more than one slab of the merge; every 2 cm cube once, in key order.
   std::mt19937 rng(3);

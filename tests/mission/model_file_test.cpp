@@ -28,7 +28,11 @@ TEST(ModelFile, TheMergedModelByDefaultEveryReturnOnRequest) {
   const std::vector<PointCloud> images = two_images();
   const PointCloud merged = merge_model(images, 0.02);
   std::size_t slab_points = 0;
-  const auto count = [&](const PointCloud& s) { slab_points += s.size(); };
+  const auto count = [&](const PointCloud& s, std::span<const std::uint32_t> first) {
+    slab_points += s.size();
+    ASSERT_EQ(first.size(), s.size());
+    for (const auto f : first) EXPECT_LT(f, 2u);
+  };
   write_model_ply(tmp.file("m.ply"), visit_each(images), 0.02, false, count);
   const PointCloud m = read_cloud(tmp.file("m.ply")).cloud;
   ASSERT_EQ(m.size(), merged.size());

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,11 @@ PointCloud merge_model(const CloudVisitor& clouds, double resolution_m);
 // cube), so that a model of any size is evaluated without being held whole.
 void merge_model_slabs(const CloudVisitor& clouds, double resolution_m,
                        const std::function<void(const PointCloud&)>& slab);
+// ... with, per merged point, the first cloud of the visit (0, 1, ...) that has a point in its
+// cube (the image that first saw it).
+using MergedSlabFn =
+    std::function<void(const PointCloud& slab, std::span<const std::uint32_t> first_cloud)>;
+void merge_model_slabs(const CloudVisitor& clouds, double resolution_m, const MergedSlabFn& slab);
 inline PointCloud merge_model(const std::vector<PointCloud>& clouds, double resolution_m) {
   return merge_model(visit_each(clouds), resolution_m);
 }

@@ -48,6 +48,7 @@ class MapModel {
   const VolumetricMap* volume() const { return volume_ ? &*volume_ : nullptr; }
   const std::vector<Pose2>& poses() const { return poses_; }
   std::size_t images() const { return poses_.size(); }
+  const Iso3& T_base_sensor() const { return T_base_sensor_; }
   // The last image's returns in the world frame (as inserted).
   const PointCloud& last_points() const { return last_world_; }
   // Every image's returns in the world frame, by the current poses.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gridnbv/core/point_cloud.hpp"
+#include "gridnbv/eval/model_error.hpp"  // MergedSlabFn
 
 namespace gridnbv {
 
@@ -14,6 +15,6 @@ namespace gridnbv {
 // file beside `path`, never all in memory; `path` appears whole or not at all. Throws
 // Error(path, ...).
 void write_model_ply(const std::string& path, const CloudVisitor& model, double merge_resolution_m,
-                     bool raw, const std::function<void(const PointCloud&)>& each_merged_slab = {});
+                     bool raw, const MergedSlabFn& each_merged_slab = {});
 
 }  // namespace gridnbv

@@ -23,6 +23,7 @@ struct ReplayOptions {
   bool save_images = false;  // images/NNN.pcd
   NoReturns no_returns = NoReturns::kFlag;
   bool raw_model = false;  // as MissionOptions::raw_model
+  bool viewer = true;      // as MissionOptions::viewer
   FolderUse folder = FolderUse::kNew;
   const std::atomic<bool>* stop = nullptr;  // as MissionOptions::stop
 };

@@ -33,6 +33,8 @@ struct MissionOptions {
   // model.ply: every return (a big file); by default the merged model at
   // evaluation.merge_resolution_m, the set the evaluation judges.
   bool raw_model = false;
+  // viewer/: the mission replayed in the browser, step by step (docs/viewer.md).
+  bool viewer = true;
   // Called with each of the world loader's warnings (World::warnings) before the mission starts.
   std::function<void(const std::string&)> warn;
   // out_dir must be empty (kNew) or is cleared (kForce); mission_folder.hpp.

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct GridLegendEntry {
 std::span<const GridLegendEntry> grid_legend();
 Rgb grid_cell_color(const NavGrid& grid, int x, int y);
 Rgb grid_door_color();
+// The same as indices into grid_legend() (the viewer's cell codes, docs/viewer.md).
+int grid_cell_class(const NavGrid& grid, int x, int y);
+int grid_door_class();
+// The cells a door's opening covers (width x depth around its centre), each once or more.
+void for_each_door_cell(const NavGrid& grid, const std::vector<GridDoor>& doors,
+                        const std::function<void(int x, int y)>& cell);
 
 // One colour per attribute, with a legend (docs/grid.md); doors in green. Only `window` is drawn
 // (default: the whole grid).
