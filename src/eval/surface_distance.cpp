@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "gridnbv/core/error.hpp"
@@ -13,7 +14,15 @@ namespace gridnbv {
 
 namespace {
 
-// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, Sec. 5.1.5).
+Vec3f closest_on_segment(const Vec3f& p, const Vec3f& a, const Vec3f& b) {
+  const Vec3f ab = b - a;
+  const float l2 = ab.squaredNorm();
+  const float t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0f, 1.0f) : 0.0f;
+  return a + ab * t;
+}
+
+// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, Sec. 5.1.5). A
+// degenerate triangle (zero area: real meshes hold them) is its nearest edge.
 Vec3f closest_on_triangle(const Vec3f& p, const Vec3f& a, const Vec3f& b, const Vec3f& c) {
   const Vec3f ab = b - a, ac = c - a, ap = p - a;
   const float d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -31,7 +40,14 @@ Vec3f closest_on_triangle(const Vec3f& p, const Vec3f& a, const Vec3f& b, const 
   const float va = d3 * d6 - d5 * d4;
   if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
     return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const float denom = 1.0f / (va + vb + vc);
+  const float sum = va + vb + vc;
+  if (!(sum > 0)) {
+    Vec3f best = closest_on_segment(p, a, b);
+    for (const Vec3f& q : {closest_on_segment(p, b, c), closest_on_segment(p, c, a)})
+      if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
+    return best;
+  }
+  const float denom = 1.0f / sum;
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
@@ -66,7 +82,7 @@ bool on_triangle(RTCPointQueryFunctionArguments* args) {
   const float d2 = off.squaredNorm();
   // Equally near triangles (within float noise) meet at an edge: take the best aligned normal.
   const float tie = 1e-6f * q->best_d2 + 1e-12f;
-  if (d2 > q->best_d2 + tie) return false;
+  if (!(d2 <= q->best_d2 + tie)) return false;  // farther (or not a number: never taken)
   const float d = std::sqrt(d2);
   const float along = off.dot(q->m->n[t]);
   const float align = d > 1e-9f ? std::abs(along) / d : 1.0f;

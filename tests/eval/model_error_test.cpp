@@ -48,6 +48,21 @@ TEST(SurfaceDistance, KnownSignedDistancesOfABox) {
   EXPECT_NEAR(d[2], s3, 1e-5);
 }
 
+TEST(SurfaceDistance, DegenerateTrianglesGiveFiniteDistances) {
+  // Real meshes hold triangles of zero area (three points on a line, or all three equal): the
+  // distance to them is the distance to their edges, never NaN (it was, for the small house).
+  TriangleMesh m;
+  m.add_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0});  // a line
+  m.add_triangle({5, 5, 5}, {5, 5, 5}, {5, 5, 5});  // a point
+  const SurfaceDistance sd(m);
+  for (const Vec3f& p : {Vec3f(1, 1, 0), Vec3f(0.5f, 0, 0.5f), Vec3f(5, 5, 6), Vec3f(1, 0, 0)}) {
+    const double d = sd.signed_distance(p);
+    EXPECT_TRUE(std::isfinite(d)) << p.transpose();
+  }
+  EXPECT_NEAR(std::abs(sd.signed_distance({1, 1, 0})), 1.0, 1e-5);
+  EXPECT_NEAR(std::abs(sd.signed_distance({5, 5, 6})), 1.0, 1e-5);
+}
+
 TEST(SurfaceDistance, InsideARoomIsPositive) {
   // A room is the inside of walls: its walls' faces point into it, so points in the room are in
   // front.
