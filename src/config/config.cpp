@@ -202,6 +202,21 @@ void fields(ExplorerSettings& s, V& v) {
 }
 
 template <class V>
+void fields(SafetySettings& s, V& v) {
+  v("enabled", s.enabled,
+    "before every drive leg, check its swept footprint against the latest depth image in the "
+    "robot's own frame; blocked: stop short, take an image, plan again");
+  v("footprint_radius_m", s.footprint_radius_m,
+    "the robot's own footprint (grid.robot_radius_m adds a margin for drift)");
+  v("margin_m", s.margin_m, "kept free beyond the footprint");
+  v("min_points", s.min_points, "returns in the swept footprint that block it (fewer: noise)");
+  v("stop_short_m", s.stop_short_m, "a blocked leg is driven up to this short of the obstacle");
+  v("cell_m", s.cell_m,
+    "cells of the obstacle test: a return more than grid.floor_tolerance_m above the lowest in "
+    "its cell, or above any ground the grid allows, and below grid.robot_height_m");
+}
+
+template <class V>
 void fields(FrontierSettings& s, V& v) {
   v("potential_scale", s.potential_scale, "cost per metre of path to the frontier (explore_lite)");
   v("gain_scale", s.gain_scale, "cost bonus per metre of frontier size (explore_lite)");
@@ -350,6 +365,9 @@ void sections(Config& c, V& v) {
             [&](auto& f) { fields(c.planner, f); });
   v.section("explorer", "the exploration strategy (Sec. IV)",
             [&](auto& f) { fields(c.explorer, f); });
+  v.section("safety",
+            "the safety stop from the depth image (beyond the paper; Sec. I's one sensor)",
+            [&](auto& f) { fields(c.safety, f); });
   v.section("frontier", "baseline planner: frontier exploration as in explore_lite",
             [&](auto& f) { fields(c.frontier, f); });
   v.section("volumetric", "baseline planner: volumetric next best view as in nbvplanner",

@@ -27,6 +27,11 @@ void ExplorationSettings::validate() const {
   planners.validate();
   registration.validate();
   segmentation.validate();
+  safety.validate();
+  if (safety.footprint_radius_m > grid.robot_radius_m)
+    throw Error("safety",
+                "footprint_radius_m must not exceed grid.robot_radius_m (the planner's "
+                "clearance: the footprint plus a margin for drift)");
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     throw Error("regions", "floor_no_return_share must lie in [0, 1]");
 }

@@ -110,6 +110,10 @@ double Explorer::scan(Mode mode, const ViewPlan* plan) {
                 "): odometry only");
   }
   const Pose2 est = pose_.estimate();
+  if (s_.safety.enabled) {
+    safety_.obstacles = obstacle_returns(img.cloud, robot_.T_base_sensor(), s_.grid, s_.safety);
+    safety_.at = est, safety_.valid = true;
+  }
   std::optional<PoseUpdate> update;
   if (loc) update = PoseUpdate{pose_.graph_poses(), loc->rebuild};
   const MapUpdate added = map_.add(img.cloud, est, std::move(update));
@@ -208,7 +212,55 @@ bool Explorer::go(const std::vector<Vec2>& pts, double yaw, Mode mode) {
   return true;
 }
 
-bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mode) {
+// The safety stop (safety.hpp): the leg against the latest depth image, in the robot's frame at
+// that image. Blocked: the leg is cut short of the obstacle and driven, and a new image taken.
+std::optional<Explorer::Drive> Explorer::leg_blocked(const std::vector<Vec2>& leg, Mode mode) {
+  if (!s_.safety.enabled || !safety_.valid || leg.size() < 2) return std::nullopt;
+  const Pose2& at = safety_.at;
+  const double c = std::cos(at.yaw), s = std::sin(at.yaw);
+  std::vector<Vec2> local;  // the leg in the base frame at the image
+  for (const Vec2& p : leg) {
+    const Vec2 d = p - Vec2(at.x, at.y);
+    local.emplace_back(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  }
+  const SweptCheck k = check_swept_path(safety_.obstacles, local, s_.safety);
+  if (!k.blocked) return std::nullopt;
+  // The leg up to stop_short_m before the first block.
+  const double go_m = k.free_m - s_.safety.stop_short_m;
+  std::vector<Vec2> cut = {leg.front()};
+  double done = 0.0;
+  for (std::size_t i = 1; i < leg.size() && done < go_m; ++i) {
+    const double len = (leg[i] - leg[i - 1]).norm();
+    if (done + len <= go_m) {
+      cut.push_back(leg[i]);
+    } else {
+      cut.push_back(leg[i - 1] + (leg[i] - leg[i - 1]) * ((go_m - done) / len));
+    }
+    done += len;
+  }
+  const Vec2 obstacle(c * k.at.x() - s * k.at.y() + at.x, s * k.at.x() + c * k.at.y() + at.y);
+  safety_.last = std::to_string(k.returns) + " returns of the latest depth image at " +
+                 fmt_xy(obstacle) + " in the path, " + fmt_g(k.free_m, 3) + " m ahead";
+  event(mode, EventType::kSafety, "safety stop: " + safety_.last);
+  ++r_.safety_stops;
+  if (cut.size() >= 2 && go_m > 0.05) {
+    const Vec2 d = cut.back() - cut[cut.size() - 2];
+    if (!go(cut, std::atan2(d.y(), d.x()), mode)) return Drive::kFailed;
+  }
+  scan(mode);  // the obstacle into the map, for the next plan
+  return Drive::kBlocked;
+}
+
+// Three safety stops in a row without arriving anywhere: the planner keeps planning through
+// something the map does not hold; the mission ends rather than pushing on.
+bool Explorer::too_often_blocked() {
+  if (++safety_.blocked_in_a_row < 3) return false;
+  failed_move_ = "the safety stop held the robot " + std::to_string(safety_.blocked_in_a_row) +
+                 " times in a row (last: " + safety_.last + ")";
+  return true;
+}
+
+Explorer::Drive Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mode) {
   const Pose2 start = pose_.estimate();
   const Vec2 here(start.x, start.y);
   // A path planned from elsewhere would be driven blind from here to its start.
@@ -217,6 +269,10 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
                                 std::to_string((waypoints.front() - here).norm()) +
                                 " m from the robot (planned from a stale pose)");
   std::vector<Vec2> leg = {waypoints.empty() ? here : waypoints.front()};
+  const auto leg_to = [&](double yaw) {
+    if (const auto blocked = leg_blocked(leg, mode)) return *blocked;
+    return go(leg, yaw, mode) ? Drive::kArrived : Drive::kFailed;
+  };
   // With registration the pose is corrected at scans only: drives are cut more often.
   const ExplorerSettings& e = s_.explorer;
   const double every_m = pose_.registers() ? std::min(e.intermediate_scan_m, e.registration_scan_m)
@@ -228,7 +284,9 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
     while (since_scan_m_ + (to - from).norm() > every_m) {
       const Vec2 cut = from + (to - from).normalized() * (every_m - since_scan_m_);
       leg.push_back(cut);
-      if (!go(leg, std::atan2(to.y() - from.y(), to.x() - from.x()), mode)) return false;
+      if (const Drive d = leg_to(std::atan2(to.y() - from.y(), to.x() - from.x()));
+          d != Drive::kArrived)
+        return d;
       event(mode, EventType::kIntermediate,
             "scan on the way after " + std::to_string(every_m) + " m");
       on_the_way_ = true;  // for the pose: over known ground it adds little, and that is no stall
@@ -239,7 +297,9 @@ bool Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mo
     }
     leg.push_back(to);
   }
-  return go(leg, heading, mode);
+  const Drive d = leg_to(heading);
+  if (d == Drive::kArrived) safety_.blocked_in_a_row = 0;
+  return d;
 }
 
 // The planner's own loop (the baselines, issue 8): decide, drive, look, until it has nothing left.
@@ -261,7 +321,11 @@ void Explorer::run_views() {
     }
     event(Mode::kPlanner, EventType::kDecision, d.note);
     if (d.outcome == ViewPlan::Outcome::kRetry) continue;
-    if (!drive(d.path.waypoints, d.heading, Mode::kPlanner)) return end_by_failed_move();
+    if (const Drive dr = drive(d.path.waypoints, d.heading, Mode::kPlanner);
+        dr != Drive::kArrived) {
+      if (dr == Drive::kFailed || too_often_blocked()) return end_by_failed_move();
+      continue;  // blocked: plan again on the map with the new image
+    }
     const double gain = scan(Mode::kPlanner, &d);
     const std::string note = planner_->viewed(d, gain >= s_.explorer.min_gain_m2);
     if (!note.empty()) event(Mode::kPlanner, EventType::kDecision, note);

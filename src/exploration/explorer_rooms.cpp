@@ -47,7 +47,10 @@ void Explorer::run_rooms() {
       event(mode, EventType::kDecision, "back to an unfinished region");
     }
     event(mode, EventType::kDecision, d.note);
-    if (!drive(d.path.waypoints, d.heading, mode)) return end_by_failed_move();
+    if (const Drive dr = drive(d.path.waypoints, d.heading, mode); dr != Drive::kArrived) {
+      if (dr == Drive::kFailed || too_often_blocked()) return end_by_failed_move();
+      continue;  // blocked: plan again on the map with the new image
+    }
     // The unexplored cells this view aims at (its beams' ends) and did not see are hidden in 3D:
     // no view aims at them again (without this, views creep by a lattice step towards the same
     // hidden cells). mark_unseen leaves explored cells alone.
@@ -203,7 +206,7 @@ Explorer::DoorAttempt Explorer::through_door(const DoorOption& o) {
   // From where the robot is now (an earlier attempt may have moved it).
   const Pose2 now = pose_.estimate();
   const PathResult to_door = plan_path(grid(), PathField(grid(), {now.x, now.y}), o.approach);
-  if (!to_door.reachable || !drive(to_door.waypoints, o.facing, mode)) {
+  if (!to_door.reachable || drive(to_door.waypoints, o.facing, mode) != Drive::kArrived) {
     if (r_.collisions > 0) return DoorAttempt::kStopped;
     rooms_.failed_doors.push_back(o.center);
     return DoorAttempt::kFailed;
@@ -219,7 +222,12 @@ Explorer::DoorAttempt Explorer::through_door(const DoorOption& o) {
     rooms_.failed_doors.push_back(o.center);
     return DoorAttempt::kFailed;
   }
-  if (!drive(cross.waypoints, o.facing, mode)) return DoorAttempt::kStopped;
+  if (const Drive dr = drive(cross.waypoints, o.facing, mode); dr != Drive::kArrived) {
+    if (dr == Drive::kFailed) return DoorAttempt::kStopped;
+    event(mode, EventType::kDoor, "cannot cross the door at " + fmt_xy(o.center) + ": blocked");
+    rooms_.failed_doors.push_back(o.center);
+    return DoorAttempt::kFailed;
+  }
   rooms_.crossed_doors.push_back(o.center);
   event(mode, EventType::kDoor, "crossed the door at " + fmt_xy(o.center));
   fast_room_scan(false);

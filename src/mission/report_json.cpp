@@ -86,6 +86,7 @@ nlohmann::json exploration_json(const ExplorationResult& x) {
                             {"scans", g.scans},
                             {"area_m2", g.area_m2}});
   s["collisions"] = x.collisions;
+  s["safety_stops"] = x.safety_stops;
   s["leftovers"] = nlohmann::json::array();
   for (const auto& l : x.leftovers)
     s["leftovers"].push_back({{"what", l.what}, {"reason", l.reason}});

@@ -16,10 +16,13 @@ namespace gridnbv::test {
 
 class BoxRoomRobot : public Robot {
  public:
-  explicit BoxRoomRobot(const Pose2& start) : pose_(start) {}
+  // `room`: the box's size (x, y, z) from the origin; `lines` x `beams` per depth image.
+  explicit BoxRoomRobot(const Pose2& start, const Vec3& room = {5.0, 4.0, 2.5}, int lines = 180,
+                        int beams = 360)
+      : pose_(start), room_(room), lines_(lines), beams_(beams) {}
 
   DepthImage take_depth_image() override {
-    constexpr int kLines = 180, kBeams = 360;
+    const int kLines = lines_, kBeams = beams_;
     constexpr float kMax = 8.0f;
     DepthImage img;
     img.lines = kLines, img.beams = kBeams, img.max_range_m = kMax;
@@ -35,9 +38,10 @@ class BoxRoomRobot : public Robot {
         const Vec3 w = T.linear() * d;
         double t = 1e9;  // to the first face of the room, from inside
         for (int k = 0; k < 3; ++k) {
-          if (w[k] > 1e-12) t = std::min(t, (kRoom[k] - o[k]) / w[k]);
+          if (w[k] > 1e-12) t = std::min(t, (room_[k] - o[k]) / w[k]);
           if (w[k] < -1e-12) t = std::min(t, -o[k] / w[k]);
         }
+        t = std::min(t, obstacle_hit(o, w));
         const bool ret = t <= kMax;
         const float r = ret ? static_cast<float>(t) : kMax;
         img.cloud.points.push_back(d.cast<float>() * r);
@@ -50,11 +54,22 @@ class BoxRoomRobot : public Robot {
     clock_ += 5.0;
     return img;
   }
+  // Driven in 1 cm steps; a step onto a spot the footprint cannot stand on (touches) ends it.
   MoveResult follow(const std::vector<Vec2>& waypoints, double final_yaw) override {
     MoveResult m;
-    for (std::size_t i = 1; i < waypoints.size(); ++i)
-      m.distance_m += (waypoints[i] - waypoints[i - 1]).norm();
-    if (!waypoints.empty()) pose_.x = waypoints.back().x(), pose_.y = waypoints.back().y();
+    for (std::size_t i = 1; i < waypoints.size(); ++i) {
+      const Vec2 a = waypoints[i - 1], d = waypoints[i] - a;
+      const int n = std::max(1, static_cast<int>(d.norm() / 0.01));
+      for (int k = 1; k <= n; ++k) {
+        const Vec2 p = a + d * (static_cast<double>(k) / n);
+        if (touches(p)) {
+          m.ok = false, m.collision = true, m.reason = "touched an obstacle";
+          return m;
+        }
+        m.distance_m += d.norm() / n;
+        pose_.x = p.x(), pose_.y = p.y();
+      }
+    }
     pose_.yaw = final_yaw;
     m.duration_s = m.distance_m / 0.5;
     clock_ += m.duration_s;
@@ -69,10 +84,22 @@ class BoxRoomRobot : public Robot {
   double clock_s() const override { return clock_; }
   Iso3 T_base_sensor() const override { return iso3_from_xyzrpy(0, 0, 0.8, 0, 0, 0); }
 
-  static constexpr double kRoom[3] = {5.0, 4.0, 2.5};
+ protected:
+  // Beyond the room's faces: the range along w from o to an obstacle (1e9: none), and whether
+  // the footprint at p touches one.
+  virtual double obstacle_hit(const Vec3& o, const Vec3& w) const {
+    (void)o, (void)w;
+    return 1e9;
+  }
+  virtual bool touches(const Vec2& p) const {
+    (void)p;
+    return false;
+  }
 
  private:
   Pose2 pose_;
+  Vec3 room_;
+  int lines_, beams_;
   double clock_ = 0.0;
 };
 

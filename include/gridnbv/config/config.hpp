@@ -33,6 +33,7 @@ struct Config {
   SegmentSettings segmentation;
   NbvSettings planner;
   ExplorerSettings explorer;
+  SafetySettings safety;
   FrontierSettings frontier;
   VolumetricSettings volumetric;
   SimSettings sim;
@@ -52,8 +53,8 @@ struct Config {
   // What the explorer needs (the sections explorer, grid, doors, regions, planner, frontier,
   // volumetric, registration and segmentation).
   ExplorationSettings exploration() const {
-    return {explorer,     grid,        doors, regions, {planner, frontier, volumetric},
-            registration, segmentation};
+    return {explorer,     grid,         doors, regions, {planner, frontier, volumetric},
+            registration, segmentation, safety};
   }
   // Throws Error for an impossible value.
   void validate() const;

@@ -20,7 +20,8 @@ enum class EventType {
   kRegion,
   kDoor,
   kCollision,
-  kMove,  // a move the robot could not make, without a collision (its base refused, a timeout)
+  kMove,    // a move the robot could not make, without a collision (its base refused, a timeout)
+  kSafety,  // the safety stop held the robot short of an obstacle in its latest depth image
   kFinish
 };
 inline std::span<const EnumName<EventType>> names_of(EventType) {
@@ -34,6 +35,7 @@ inline std::span<const EnumName<EventType>> names_of(EventType) {
                                                    {EventType::kDoor, "door"},
                                                    {EventType::kCollision, "collision"},
                                                    {EventType::kMove, "move"},
+                                                   {EventType::kSafety, "safety"},
                                                    {EventType::kFinish, "finish"}};
   return kNames;
 }
@@ -80,6 +82,7 @@ struct ExplorationResult {
   double mission_time_s = 0.0;
   double compute_s = 0.0;
   int collisions = 0;
+  int safety_stops = 0;  // legs the safety stop cut short (safety.hpp)
   int doors_found = 0;
   std::vector<RegionRecord> regions;
   std::vector<Leftover> leftovers;

@@ -2,6 +2,7 @@
 #include <span>
 
 #include "gridnbv/core/enum_names.hpp"
+#include "gridnbv/exploration/safety.hpp"
 #include "gridnbv/grid/doors.hpp"
 #include "gridnbv/grid/regions.hpp"
 #include "gridnbv/planning/planners.hpp"
@@ -57,6 +58,7 @@ struct ExplorationSettings {
   PlannerSettings planners;        // Sec. III and the baselines
   LocalizerSettings registration;  // Sec. I, for pose source registration
   SegmentSettings segmentation;    // regions.rule shape: the cut and the type rules
+  SafetySettings safety;           // the safety stop from the depth image (safety.hpp)
   void validate() const;
 };
 

@@ -85,7 +85,12 @@ class Explorer {
   double scan(Mode mode, const ViewPlan* plan = nullptr);
   void log_scan(Mode mode, const DepthImage& img, const Pose2& est, double gain_m2);
   double look_back(Mode mode, double drift_m, const Pose2& est);
-  bool drive(const std::vector<Vec2>& waypoints, double heading, Mode mode);
+  // kBlocked: the safety stop held the robot short of an obstacle and it took a new image (the
+  // caller plans again); kFailed: the move failed (failed_move_ says why).
+  enum class Drive { kArrived, kBlocked, kFailed };
+  Drive drive(const std::vector<Vec2>& waypoints, double heading, Mode mode);
+  std::optional<Drive> leg_blocked(const std::vector<Vec2>& leg, Mode mode);  // nullopt: clear
+  bool too_often_blocked();
   bool go(const std::vector<Vec2>& pts, double yaw, Mode mode);
   bool follow(const std::vector<Vec2>& pts, double yaw, Mode mode);
   // Sec. IV, room by room (explorer_rooms.cpp).
@@ -121,7 +126,14 @@ class Explorer {
   bool looking_back_ =
       false;           // taking the image turned around (ExplorerSettings::look_back_drift_m)
   int stall_all_ = 0;  // views and ring images in a row, anywhere, adding less than min_gain_m2
-  bool on_the_way_ = false;                 // the scan being taken cuts a drive (not a view)
+  bool on_the_way_ = false;       // the scan being taken cuts a drive (not a view)
+  struct Safety {                 // safety.hpp: the latest image's obstacle returns
+    std::vector<Vec2> obstacles;  // in the base frame at that image
+    Pose2 at;                     // the pose estimate of that image
+    bool valid = false;
+    int blocked_in_a_row = 0;
+    std::string last;  // the last stop, for the finish reason
+  } safety_;
   struct Rooms {                            // Sec. IV's state
     RegionType region = RegionType::kRoom;  // the type of the region being explored
     int stall = 0;                          // its views in a row adding little
