@@ -64,6 +64,12 @@ std::pair<int, int> png_size(const std::string& uri) {
   return wh;
 }
 
+StepFigures first_scan() {
+  StepFigures f;
+  f.image = 1, f.mode = "MakeFirstScan";
+  return f;
+}
+
 PointCloud row_of_points(int n, float y) {
   PointCloud c;
   for (int i = 0; i < n; ++i) c.points.emplace_back(0.02f * i, y, 1.0f);
@@ -146,7 +152,7 @@ TEST(MissionViewer, WritesItsFilesOnlyWhenFinishedAndEachIsDocumentedData) {
 TEST(MissionViewer, ThinsABigModelEvenlyAndTheSameWayEveryTime) {
   const auto write = [](const std::string& dir) {
     MissionViewer v(dir, {}, {1000, 4});
-    v.add_step(test::west_known(4.0), nullptr, {1, 1, 0}, {1, "MakeFirstScan"}, {});
+    v.add_step(test::west_known(4.0), nullptr, {1, 1, 0}, first_scan(), {});
     PointCloud c;
     for (int i = 0; i < 10000; ++i) c.points.emplace_back(0.02f * (i % 100), 0.02f * (i / 100), 0);
     v.add_model(c, std::vector<std::uint32_t>(c.size(), 0), {});
@@ -165,7 +171,7 @@ TEST(MissionViewer, AMissionThatDiesLeavesNoDataFiles) {
   test::TempDir tmp;
   {
     MissionViewer v(tmp.path().string(), {});
-    v.add_step(test::west_known(4.0), nullptr, {1, 1, 0}, {1, "MakeFirstScan"}, {});
+    v.add_step(test::west_known(4.0), nullptr, {1, 1, 0}, first_scan(), {});
   }
   EXPECT_TRUE(fs::is_empty(tmp.file("viewer/data")));
   EXPECT_THROW(MissionViewer(tmp.path().string(), {}, {0, 4}), Error);
