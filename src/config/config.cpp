@@ -211,6 +211,8 @@ void fields(SafetySettings& s, V& v) {
   v("margin_m", s.margin_m, "kept free beyond the footprint");
   v("min_points", s.min_points, "returns in the swept footprint that block it (fewer: noise)");
   v("stop_short_m", s.stop_short_m, "a blocked leg is driven up to this short of the obstacle");
+  v("max_stops", s.max_stops,
+    "stops in a row on the way to one view: the view is given up (no view near it again)");
   v("cell_m", s.cell_m,
     "cells of the obstacle test: a return more than grid.floor_tolerance_m above the lowest in "
     "its cell, or above any ground the grid allows, and below grid.robot_height_m");

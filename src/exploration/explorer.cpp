@@ -85,7 +85,8 @@ void Explorer::conclude() {
   event(Mode::kFinished, EventType::kFinish, r_.finish_reason);
   const std::vector<GridDoor> doors = find_doors(grid(), s_.doors);
   r_.leftovers = explain_leftovers(grid(), doors, pose_.estimate(), rooms_.crossed_doors,
-                                   rooms_.failed_doors, planner_->why_frontier_left());
+                                   rooms_.failed_doors, planner_->why_frontier_left(),
+                                   s_.safety.footprint_radius_m + s_.safety.margin_m);
   r_.final_poses = map_.poses();
   r_.localization = pose_.stats();
   const RegionMap regions = segment_regions(grid(), doors);
@@ -251,13 +252,17 @@ std::optional<Explorer::Drive> Explorer::leg_blocked(const std::vector<Vec2>& le
   return Drive::kBlocked;
 }
 
-// Three safety stops in a row without arriving anywhere: the planner keeps planning through
-// something the map does not hold; the mission ends rather than pushing on.
-bool Explorer::too_often_blocked() {
-  if (++safety_.blocked_in_a_row < 3) return false;
-  failed_move_ = "the safety stop held the robot " + std::to_string(safety_.blocked_in_a_row) +
-                 " times in a row (last: " + safety_.last + ")";
-  return true;
+// Safety stops in a row on the way to one view (the map holds no way past what the image
+// sees): the view is given up, no later view is planned within min_view_spacing_m of it, and the
+// planner is told it added nothing (a baseline blacklists it).
+void Explorer::give_up_blocked(const ViewPlan& view, Mode mode) {
+  if (++safety_.blocked_in_a_row < s_.safety.max_stops) return;
+  safety_.blocked_in_a_row = 0;
+  rooms_.blocked_views.push_back(view.position);
+  planner_->viewed(view, false);
+  event(mode, EventType::kSafety,
+        "view " + fmt_xy(view.position) + " given up after " + std::to_string(s_.safety.max_stops) +
+            " safety stops (last: " + safety_.last + ")");
 }
 
 Explorer::Drive Explorer::drive(const std::vector<Vec2>& waypoints, double heading, Mode mode) {
@@ -323,7 +328,8 @@ void Explorer::run_views() {
     if (d.outcome == ViewPlan::Outcome::kRetry) continue;
     if (const Drive dr = drive(d.path.waypoints, d.heading, Mode::kPlanner);
         dr != Drive::kArrived) {
-      if (dr == Drive::kFailed || too_often_blocked()) return end_by_failed_move();
+      if (dr == Drive::kFailed) return end_by_failed_move();
+      give_up_blocked(d, Mode::kPlanner);
       continue;  // blocked: plan again on the map with the new image
     }
     const double gain = scan(Mode::kPlanner, &d);

@@ -48,7 +48,8 @@ void Explorer::run_rooms() {
     }
     event(mode, EventType::kDecision, d.note);
     if (const Drive dr = drive(d.path.waypoints, d.heading, mode); dr != Drive::kArrived) {
-      if (dr == Drive::kFailed || too_often_blocked()) return end_by_failed_move();
+      if (dr == Drive::kFailed) return end_by_failed_move();
+      give_up_blocked(d, mode);
       continue;  // blocked: plan again on the map with the new image
     }
     // The unexplored cells this view aims at (its beams' ends) and did not see are hidden in 3D:
@@ -68,7 +69,9 @@ bool Explorer::fresh_spot(const Eigen::Vector2i& c) const {
   const Vec2 p = grid().cell_center(c.x(), c.y());
   const double spacing = s_.explorer.min_view_spacing_m;
   return std::none_of(r_.trajectory.begin(), r_.trajectory.end(),
-                      [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < spacing; });
+                      [&](const Pose2& q) { return (Vec2(q.x, q.y) - p).norm() < spacing; }) &&
+         std::none_of(rooms_.blocked_views.begin(), rooms_.blocked_views.end(),
+                      [&](const Vec2& q) { return (q - p).norm() < spacing; });
 }
 
 // The map's regions, bounded by walls and doors, and the next view in the one the robot is in

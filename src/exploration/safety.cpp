@@ -16,6 +16,7 @@ void SafetySettings::validate() const {
   if (min_points < 1) bad("min_points must be >= 1");
   if (!(stop_short_m >= 0 && stop_short_m < 5)) bad("stop_short_m must lie in [0, 5)");
   if (!(cell_m >= 0.02 && cell_m <= 1)) bad("cell_m must lie in [0.02, 1]");
+  if (max_stops < 1) bad("max_stops must be >= 1");
 }
 
 std::vector<Vec2> obstacle_returns(const PointCloud& cloud, const Iso3& T_base_sensor,
@@ -50,11 +51,16 @@ SweptCheck check_swept_path(std::span<const Vec2> obstacles, std::span<const Vec
                             const SafetySettings& s) {
   SweptCheck r;
   if (path.size() < 2) return r;
-  const double reach = s.footprint_radius_m + s.margin_m;
-  std::vector<double> at;  // per blocking return: the path length where the footprint meets it
+  // A robot already closer than the reach to something (it stopped near what it just saw) may
+  // leave, and pass along it, but not come closer than it is (less a noise tolerance).
+  double now = std::numeric_limits<double>::infinity();
+  for (const Vec2& o : obstacles) now = std::min(now, (o - path.front()).norm());
+  const double reach =
+      std::min(s.footprint_radius_m + s.margin_m, now - SafetySettings::kNoiseTolerance_m);
+  if (!(reach > 0)) return r;  // touching already: the robot's own contact check decides
+  std::vector<double> at;      // per blocking return: the path length where the footprint meets it
   std::vector<Vec2> where;
   for (const Vec2& o : obstacles) {
-    if ((o - path.front()).norm() <= reach) continue;  // beside the robot already
     double along = 0.0, first = std::numeric_limits<double>::infinity();
     for (std::size_t i = 1; i < path.size() && !std::isfinite(first); ++i) {
       const Vec2 a = path[i - 1], d = path[i] - a;

@@ -63,7 +63,8 @@ TEST(Safety, ObstacleReturnsAreWhatTheRobotWouldHit) {
 }
 
 TEST(Safety, TheSweptFootprintIsBlockedWhereItMeetsAnObstacle) {
-  SafetySettings s;  // reach 0.28 m
+  SafetySettings s;
+  s.margin_m = 0.03;  // reach 0.28 m
   const std::vector<Vec2> path = {{0, 0}, {2, 0}, {2, 2}};
   // Three returns of a box at (2, 1) on the second segment: met 1 m + 1 m - 0.28 m along.
   const std::vector<Vec2> box = {{2.0, 1.0}, {2.05, 1.0}, {1.95, 1.0}};
@@ -79,6 +80,14 @@ TEST(Safety, TheSweptFootprintIsBlockedWhereItMeetsAnObstacle) {
   EXPECT_FALSE(
       check_swept_path(std::vector<Vec2>{{-0.2, 0.1}, {-0.1, 0.2}, {0, 0.25}}, path, s).blocked);
   EXPECT_FALSE(check_swept_path(box, std::vector<Vec2>{{0, 0}}, s).blocked);
+  // A robot 0.2 m from a wall (closer than the reach) may drive along it, not towards it.
+  std::vector<Vec2> wall;
+  for (double x = -1; x < 4; x += 0.05) wall.emplace_back(x, 0.2);
+  EXPECT_FALSE(check_swept_path(wall, std::vector<Vec2>{{0, 0}, {3, 0}}, s).blocked);
+  EXPECT_FALSE(check_swept_path(wall, std::vector<Vec2>{{0, 0}, {3, -0.5}}, s).blocked);
+  const SweptCheck towards = check_swept_path(wall, std::vector<Vec2>{{0, 0}, {2, 0.1}}, s);
+  EXPECT_TRUE(towards.blocked);
+  EXPECT_LT(towards.free_m, 1.0);
   s.min_points = 0;
   EXPECT_THROW(s.validate(), Error);
 }

@@ -90,7 +90,7 @@ class Explorer {
   enum class Drive { kArrived, kBlocked, kFailed };
   Drive drive(const std::vector<Vec2>& waypoints, double heading, Mode mode);
   std::optional<Drive> leg_blocked(const std::vector<Vec2>& leg, Mode mode);  // nullopt: clear
-  bool too_often_blocked();
+  void give_up_blocked(const ViewPlan& view, Mode mode);
   bool go(const std::vector<Vec2>& pts, double yaw, Mode mode);
   bool follow(const std::vector<Vec2>& pts, double yaw, Mode mode);
   // Sec. IV, room by room (explorer_rooms.cpp).
@@ -131,13 +131,14 @@ class Explorer {
     std::vector<Vec2> obstacles;  // in the base frame at that image
     Pose2 at;                     // the pose estimate of that image
     bool valid = false;
-    int blocked_in_a_row = 0;
-    std::string last;  // the last stop, for the finish reason
+    int blocked_in_a_row = 0;  // stops since the robot last arrived where it drove to
+    std::string last;          // the last stop, for the events
   } safety_;
   struct Rooms {                            // Sec. IV's state
     RegionType region = RegionType::kRoom;  // the type of the region being explored
     int stall = 0;                          // its views in a row adding little
     std::vector<Vec2> crossed_doors, failed_doors;
+    std::vector<Vec2> blocked_views;       // given up after safety stops (no view near them again)
     std::vector<double> no_return_shares;  // of the images since the ring began
   } rooms_;
 };

@@ -15,11 +15,13 @@ namespace gridnbv {
 struct SafetySettings {
   bool enabled = true;
   double footprint_radius_m = 0.25;  // the robot's own (grid.robot_radius_m adds a drift margin)
-  double margin_m = 0.03;            // kept free beyond the footprint
-  int min_points = 3;                // returns in the swept footprint that block it (not noise)
-  double stop_short_m = 0.3;         // a blocked leg is driven up to this short of the obstacle
-  double cell_m = 0.1;               // cells of the height-difference test
-  void validate() const;             // throws Error("safety", ...)
+  double margin_m = 0.0;  // kept free beyond the footprint (grid.robot_radius_m is the planner's)
+  int min_points = 3;     // returns in the swept footprint that block it (not noise)
+  double stop_short_m = 0.3;  // a blocked leg is driven up to this short of the obstacle
+  double cell_m = 0.1;        // cells of the height-difference test
+  int max_stops = 3;          // stops in a row on the way to one view: the view is given up
+  static constexpr double kNoiseTolerance_m = 0.02;  // of a return's position (RoSi: ~1 cm)
+  void validate() const;                             // throws Error("safety", ...)
 };
 
 // The returns of a depth image the robot would hit, in its base frame (x ahead, the floor at
@@ -36,8 +38,8 @@ struct SweptCheck {
   int returns = 0;                                          // returns in the swept footprint
 };
 // The footprint (radius + margin) swept along `path` (same frame as `obstacles`) against the
-// obstacle returns. Returns already within reach of the start are left out: the robot stands
-// there without touching them, and leaving must stay possible.
+// obstacle returns. A robot that already stands closer than that to a return may pass at the
+// distance it keeps now (less kNoiseTolerance_m), never closer: leaving must stay possible.
 SweptCheck check_swept_path(std::span<const Vec2> obstacles, std::span<const Vec2> path,
                             const SafetySettings& s);
 
