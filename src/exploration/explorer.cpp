@@ -248,7 +248,10 @@ std::optional<Explorer::Drive> Explorer::leg_blocked(const std::vector<Vec2>& le
     const Vec2 d = cut.back() - cut[cut.size() - 2];
     if (!go(cut, std::atan2(d.y(), d.x()), mode)) return Drive::kFailed;
   }
-  scan(mode);  // the obstacle into the map, for the next plan
+  on_the_way_ =
+      true;  // an image for the map (the obstacle), not a view: no stall if it adds little
+  scan(mode);
+  on_the_way_ = false;
   return Drive::kBlocked;
 }
 

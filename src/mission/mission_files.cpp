@@ -115,7 +115,7 @@ void MissionSteps::finish_viewer(const Explorer& ex, const ExplorationResult& x,
                                  const std::string& world_name, const Config& c) {
   if (!viewer_) return;
   viewer_->finish({world_name, enum_name(c.explorer.planner), x.finish_reason, x.scans,
-                   c.exploration().grid.robot_radius_m, ex.map().T_base_sensor(),
+                   c.safety.footprint_radius_m, ex.map().T_base_sensor(),
                    c.evaluation.merge_resolution_m});
   viewer_.reset();
 }
