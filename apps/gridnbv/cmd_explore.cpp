@@ -1,6 +1,7 @@
 // gridnbv explore: the main job. A simulated robot explores a world with the strategy of Sec. IV
 // and writes how (steps, events, trajectory, an animation) and how well (summary.json).
 #include <cstdio>
+#include <filesystem>
 
 #include "common.hpp"
 #include "gridnbv/core/error.hpp"
@@ -14,6 +15,15 @@ namespace gridnbv::cli {
 
 namespace {
 
+// Where to look at the mission (docs/viewer.md), if it wrote its viewer.
+void print_viewer(const std::string& out) {
+  std::error_code ec;
+  const std::filesystem::path index = std::filesystem::path(out) / "viewer" / "index.html";
+  if (std::filesystem::is_regular_file(index, ec))
+    std::printf("replay it: open %s in a browser\n",
+                std::filesystem::absolute(index, ec).string().c_str());
+}
+
 void print_summary(const MissionReport& r, const std::string& out) {
   const ExplorationResult& x = r.exploration;
   const double mean = r.model_error ? r.model_error->all.mean_m : 0.0;
@@ -24,6 +34,7 @@ void print_summary(const MissionReport& r, const std::string& out) {
       r.world_name.c_str(), to_string(r.planner), x.finished ? "finished" : "NOT finished",
       x.finish_reason.c_str(), x.scans, x.path_length_m, x.mission_time_s, 100 * r.floor_coverage,
       100 * r.wall_coverage, 100 * mean, 100 * std, r.trajectory.ate_m, x.collisions, out.c_str());
+  print_viewer(out);
 }
 
 struct ReplayCli {
@@ -65,6 +76,7 @@ int replay(const ReplayCli& b, ReplayOptions o, const Config& c, bool quiet) {
       b.bag.c_str(), to_string(r.planner), x.finished ? "finished" : "NOT finished",
       x.finish_reason.c_str(), x.scans, r.recorded, x.path_length_m, x.mission_time_s,
       r.explored_m2, off.views, off.median_m, o.out_dir.c_str());
+  print_viewer(o.out_dir);
   return x.interrupted                       ? kExitInterrupted
          : (x.finished || x.recording_ended) ? 0
                                              : kExitNotFinished;
