@@ -1,5 +1,6 @@
 #include "gridnbv/mission/report_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -114,6 +115,24 @@ nlohmann::json map_regions_json(const MissionRegions& m) {
 
 }  // namespace
 
+nlohmann::json milestones_json(std::span<const CoveragePoint> curve, double mission_time_s) {
+  nlohmann::json j = nlohmann::json::object();
+  nlohmann::json t99 = nullptr;
+  for (const int share : {90, 95, 99}) {
+    const auto p = std::find_if(curve.begin(), curve.end(), [&](const CoveragePoint& c) {
+      return c.floor >= share / 100.0 - 1e-12;
+    });
+    const std::string key = "floor_" + std::to_string(share);
+    j[key] = p == curve.end()
+                 ? nlohmann::json(nullptr)
+                 : nlohmann::json{{"scan", p->scan}, {"time_s", p->time_s}, {"path_m", p->path_m}};
+    if (share == 99 && p != curve.end()) t99 = p->time_s;
+  }
+  j["after_floor_99_s"] =
+      t99.is_null() ? nlohmann::json(nullptr) : nlohmann::json(mission_time_s - t99.get<double>());
+  return j;
+}
+
 nlohmann::json summary_json(const MissionReport& r) {
   nlohmann::json s = exploration_json(r.exploration);
   s["gridnbv_version"] = GRIDNBV_VERSION;
@@ -131,6 +150,7 @@ nlohmann::json summary_json(const MissionReport& r) {
   s["localization"] = localization_json(r.pose_source, r.exploration, &r.trajectory);
   s["doors_found"] = r.doors_found;
   s["map_regions"] = map_regions_json(r.map_regions);
+  s["milestones"] = milestones_json(r.coverage_curve, r.exploration.mission_time_s);
   s["coverage_curve"] = nlohmann::json::array();
   for (const auto& p : r.coverage_curve)
     s["coverage_curve"].push_back({{"scan", p.scan},

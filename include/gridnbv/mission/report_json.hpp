@@ -13,6 +13,9 @@ nlohmann::json summary_json(const MissionReport& r);
 // A replayed mission's summary.json: no coverage, model error or ATE (no ground truth), a replay
 // section instead.
 nlohmann::json replay_summary_json(const ReplayReport& r);
+// When the floor coverage first reached 90, 95 and 99 % (the image, mission time and path then;
+// null if never) and the mission time from 99 % to the end: summary.json's `milestones`.
+nlohmann::json milestones_json(std::span<const CoveragePoint> curve, double mission_time_s);
 // A model's error as summary.json and `gridnbv evaluate --json` write it.
 nlohmann::json model_error_json(const ModelErrorResult& r, const EvalSettings& s);
 nlohmann::json error_stats_json(const ErrorStats& s);
