@@ -88,22 +88,24 @@ MissionRegions segment_final_grid(const NavGrid& g, const World* w, const Config
 
 MissionSteps::MissionSteps(const std::string& dir, const Config& c, bool images, bool viewer,
                            const std::function<void(const std::string&)>& warn)
-    : images_on_(images), images_(dir, c.doors) {
+    : images_on_(images), doors_(c.doors), images_(dir) {
   if (!viewer) return;
   if (viewer_script().empty()) {
     if (warn)
       warn("this gridnbv was built without the replay viewer (GRIDNBV_VIEWER=OFF): no viewer/");
     return;
   }
-  viewer_.emplace(dir, c.doors);
+  viewer_.emplace(dir);
 }
 
 void MissionSteps::add(const StepView& v, const StepFigures& f) {
-  if (images_on_) images_.add(v.grid(), v.decision, v.pose, v.so_far.trajectory, f);
+  if ((!images_on_ && !viewer_) || v.grid().empty()) return;
+  const std::vector<GridDoor> doors = find_doors(v.grid(), doors_);  // once for both
+  if (images_on_) images_.add(v.grid(), doors, v.decision, v.pose, v.so_far.trajectory, f);
   if (!viewer_) return;
   std::vector<TypedSpot> typed;
   for (const auto& r : v.so_far.regions) typed.push_back({r.spot, r.type});
-  viewer_->add_step(v.grid(), v.decision, v.pose, f, typed);
+  viewer_->add_step(v.grid(), doors, v.decision, v.pose, f, typed);
 }
 
 void MissionSteps::add_model(const PointCloud& slab, std::span<const std::uint32_t> first_image,

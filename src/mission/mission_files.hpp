@@ -48,6 +48,7 @@ class MissionSteps {
 
  private:
   bool images_on_;
+  DoorSettings doors_;
   StepImages images_;
   std::optional<MissionViewer> viewer_;
 };

@@ -183,7 +183,6 @@ void write_base64(std::ostream& out, std::span<const std::uint8_t> bytes) {
 
 struct MissionViewer::Impl {
   fs::path dir, data;
-  DoorSettings doors;
   ViewerSettings s;
   std::string steps_tmp, model_tmp;
   std::ofstream steps, model;
@@ -202,12 +201,12 @@ struct MissionViewer::Impl {
   }
 };
 
-MissionViewer::MissionViewer(std::string dir, const DoorSettings& doors, const ViewerSettings& s)
+MissionViewer::MissionViewer(std::string dir, const ViewerSettings& s)
     : p_(std::make_unique<Impl>()) {
   if (s.max_points < 1) throw Error("viewer", "max_points must be at least 1");
   p_->dir = fs::path(dir) / "viewer";
   p_->data = p_->dir / "data";
-  p_->doors = doors, p_->s = s;
+  p_->s = s;
   std::error_code ec;
   fs::create_directories(p_->data, ec);
   if (ec) throw Error(p_->data.string(), "cannot create folder: " + ec.message());
@@ -220,11 +219,11 @@ MissionViewer::MissionViewer(std::string dir, const DoorSettings& doors, const V
 
 MissionViewer::~MissionViewer() = default;
 
-void MissionViewer::add_step(const NavGrid& g, const ViewPlan* plan, const Pose2& robot,
-                             const StepFigures& f, std::span<const TypedSpot> typed) {
+void MissionViewer::add_step(const NavGrid& g, const std::vector<GridDoor>& doors,
+                             const ViewPlan* plan, const Pose2& robot, const StepFigures& f,
+                             std::span<const TypedSpot> typed) {
   if (g.empty()) return;  // an image without a return: nothing to show yet
   p_->cell_m = g.cell_m();
-  const std::vector<GridDoor> doors = find_doors(g, p_->doors);
   const CellWindow w = explored_window(g, p_->s.margin_cells);
   json j = {{"image", f.image}, {"mode", f.mode}, {"header", step_header(f)}};
   j["figures"] = {{"floor", f.floor ? json(round_to(*f.floor, 1e-4)) : json()},

@@ -7,18 +7,17 @@
 
 namespace gridnbv {
 
-StepImages::StepImages(std::string dir, const DoorSettings& doors, const StepImageSettings& s)
-    : dir_(std::move(dir)), doors_(doors), s_(s) {}
+StepImages::StepImages(std::string dir, const StepImageSettings& s) : dir_(std::move(dir)), s_(s) {}
 
 StepImages::~StepImages() = default;
 
-void StepImages::add(const NavGrid& grid, const ViewPlan* plan, const Pose2& robot,
-                     std::span<const Pose2> travelled, const StepFigures& figures) {
+void StepImages::add(const NavGrid& grid, const std::vector<GridDoor>& doors, const ViewPlan* plan,
+                     const Pose2& robot, std::span<const Pose2> travelled,
+                     const StepFigures& figures) {
   if (grid.empty()) return;  // an image without a return (a recording's): nothing to draw yet
   char name[32];
   std::snprintf(name, sizeof(name), "steps/%03d.png", figures.image);
-  const ImageRgb img =
-      render_step_frame(grid, find_doors(grid, doors_), plan, robot, travelled, figures, s_);
+  const ImageRgb img = render_step_frame(grid, doors, plan, robot, travelled, figures, s_);
   write_png((std::filesystem::path(dir_) / name).string(), img);
   const ImageRgb small = downscale(img, s_.gif_width_px);
   if (!gif_)

@@ -80,14 +80,14 @@ TEST(MissionViewer, WritesItsFilesOnlyWhenFinishedAndEachIsDocumentedData) {
   test::TempDir tmp;
   const NavGrid g = test::west_known(4.0);
   {
-    MissionViewer v(tmp.path().string(), {});
+    MissionViewer v(tmp.path().string());
     ViewPlan plan;
     plan.outcome = ViewPlan::Outcome::kView;
     plan.position = {2.0, 1.0};
     plan.path.waypoints = {{1.0, 1.0}, {2.0, 1.0}};
     plan.beams = {{0.0, 3.0, SimulatedBeam::kWall}, {1.0, 2.0, SimulatedBeam::kUnexplored}};
-    v.add_step(g, nullptr, {1, 1, 0}, {1, "MakeFirstScan", 0.2, 0.1, 10, 5, 0}, {});
-    v.add_step(g, &plan, {1.5, 1, 0}, {2, "ExploreRoom", std::nullopt, std::nullopt, 12, 9, 1},
+    v.add_step(g, {}, nullptr, {1, 1, 0}, {1, "MakeFirstScan", 0.2, 0.1, 10, 5, 0}, {});
+    v.add_step(g, {}, &plan, {1.5, 1, 0}, {2, "ExploreRoom", std::nullopt, std::nullopt, 12, 9, 1},
                std::vector<TypedSpot>{{{1.0, 1.0}, RegionType::kRoom}});
     const PointCloud a = row_of_points(100, 0.0f), b = row_of_points(50, 1.0f);
     const std::vector<std::uint32_t> fa(100, 1), fb(50, 0);
@@ -151,8 +151,8 @@ TEST(MissionViewer, WritesItsFilesOnlyWhenFinishedAndEachIsDocumentedData) {
 
 TEST(MissionViewer, ThinsABigModelEvenlyAndTheSameWayEveryTime) {
   const auto write = [](const std::string& dir) {
-    MissionViewer v(dir, {}, {1000, 4});
-    v.add_step(test::west_known(4.0), nullptr, {1, 1, 0}, first_scan(), {});
+    MissionViewer v(dir, {1000, 4});
+    v.add_step(test::west_known(4.0), {}, nullptr, {1, 1, 0}, first_scan(), {});
     PointCloud c;
     for (int i = 0; i < 10000; ++i) c.points.emplace_back(0.02f * (i % 100), 0.02f * (i / 100), 0);
     v.add_model(c, std::vector<std::uint32_t>(c.size(), 0), {});
@@ -170,11 +170,11 @@ TEST(MissionViewer, ThinsABigModelEvenlyAndTheSameWayEveryTime) {
 TEST(MissionViewer, AMissionThatDiesLeavesNoDataFiles) {
   test::TempDir tmp;
   {
-    MissionViewer v(tmp.path().string(), {});
-    v.add_step(test::west_known(4.0), nullptr, {1, 1, 0}, first_scan(), {});
+    MissionViewer v(tmp.path().string());
+    v.add_step(test::west_known(4.0), {}, nullptr, {1, 1, 0}, first_scan(), {});
   }
   EXPECT_TRUE(fs::is_empty(tmp.file("viewer/data")));
-  EXPECT_THROW(MissionViewer(tmp.path().string(), {}, {0, 4}), Error);
+  EXPECT_THROW(MissionViewer(tmp.path().string(), {0, 4}), Error);
 }
 
 }  // namespace

@@ -135,9 +135,10 @@ async function main() {
     // Play a few frames.
     await page.$eval('#slider', (s) => { s.value = '0'; s.dispatchEvent(new Event('input')); });
     await page.click('#play');
-    await page.waitForFunction(() => window.gridnbvViewer.step >= 2, { timeout: 20000 });
+    const played = await page.waitForFunction(() => window.gridnbvViewer.step >= 2,
+      { timeout: 20000 }).then(() => true, () => false);
     await page.click('#play');
-    check(true, 'play advances the steps');
+    check(played, 'play advances the steps');
     check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
   } finally {
     await browser.close();

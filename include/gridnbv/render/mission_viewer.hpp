@@ -49,15 +49,16 @@ class MissionViewer {
  public:
   // Writes into `dir`/viewer; nothing appears there until finish() (a mission that dies leaves
   // no half viewer). Throws Error(dir, ...) if the folder cannot be made.
-  MissionViewer(std::string dir, const DoorSettings& doors, const ViewerSettings& s = {});
+  explicit MissionViewer(std::string dir, const ViewerSettings& s = {});
   ~MissionViewer();
   MissionViewer(const MissionViewer&) = delete;
   MissionViewer& operator=(const MissionViewer&) = delete;
 
-  // The step after image figures.image: the grid (its attributes, regions and doors), the plan
-  // (candidates' quality, beams, path, view), the robot, the header's figures.
-  void add_step(const NavGrid& grid, const ViewPlan* plan, const Pose2& robot,
-                const StepFigures& figures, std::span<const TypedSpot> typed);
+  // The step after image figures.image: the grid (its attributes, regions and `doors`, the
+  // grid's find_doors), the plan (candidates' quality, beams, path, view), the robot, the
+  // header's figures.
+  void add_step(const NavGrid& grid, const std::vector<GridDoor>& doors, const ViewPlan* plan,
+                const Pose2& robot, const StepFigures& figures, std::span<const TypedSpot> typed);
   // The merged model a slab at a time (merge_model_slabs): per point the first image (0, 1, ...)
   // that saw its cube and, where the ground truth is known, its signed distance (else empty).
   void add_model(const PointCloud& slab, std::span<const std::uint32_t> first_image,

@@ -16,17 +16,17 @@ namespace gridnbv {
 // frame per image, written as the mission goes (nothing of it is held but the last frame).
 class StepImages {
  public:
-  StepImages(std::string dir, const DoorSettings& doors, const StepImageSettings& s = {});
+  explicit StepImages(std::string dir, const StepImageSettings& s = {});
   ~StepImages();
-  // The picture of image figures.image; `travelled`: the robot's poses at every image so far.
-  void add(const NavGrid& grid, const ViewPlan* plan, const Pose2& robot,
-           std::span<const Pose2> travelled, const StepFigures& figures);
+  // The picture of image figures.image; `doors`: the grid's (find_doors); `travelled`: the
+  // robot's poses at every image so far.
+  void add(const NavGrid& grid, const std::vector<GridDoor>& doors, const ViewPlan* plan,
+           const Pose2& robot, std::span<const Pose2> travelled, const StepFigures& figures);
   // Finishes explore.gif (if any frame).
   void write_animation();
 
  private:
   std::string dir_;
-  DoorSettings doors_;
   StepImageSettings s_;
   std::unique_ptr<GifWriter> gif_;
 };
