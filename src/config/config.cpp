@@ -96,13 +96,17 @@ void fields(GridSettings& s, V& v) {
   v("ceiling_cutoff_m", s.ceiling_cutoff_m,
     "points from robot height to this are high obstacles; above: ceiling (max 2.8)");
   v("robot_radius_m", s.robot_radius_m, "low obstacles are inflated by it (isNearObstacle)");
+  v("passage_radius_m", s.passage_radius_m,
+    "paths (not goals) may pass closer to obstacles, keeping more than this between cell centres "
+    "(narrow doors)");
+  v("passage_cost", s.passage_cost, "a metre closer than robot_radius_m costs this much more");
   v("step_max_m", s.step_max_m, "neighbouring ground differing more is a step (negative obstacle)");
   v("slope_max_deg", s.slope_max_deg, "steeper ground is not drivable");
   v("slope_baseline_m", s.slope_baseline_m, "distance the slope is measured over");
   v("ground_max_height_m", s.ground_max_height_m,
     "highest ground level above the floor (ramps, steps up)");
   v("grow_margin_m", s.grow_margin_m, "the grid grows at least this far beyond new points");
-  v("max_cells", s.max_cells, "the grid never grows beyond this many cells (16 bytes each)");
+  v("max_cells", s.max_cells, "the grid never grows beyond this many cells (18 bytes each)");
 }
 
 template <class V>

@@ -28,10 +28,10 @@ void ExplorationSettings::validate() const {
   registration.validate();
   segmentation.validate();
   safety.validate();
-  if (safety.footprint_radius_m > grid.robot_radius_m)
+  if (safety.footprint_radius_m > grid.passage_radius_m)
     throw Error("safety",
-                "footprint_radius_m must not exceed grid.robot_radius_m (the planner's "
-                "clearance: the footprint plus a margin for drift)");
+                "footprint_radius_m must not exceed grid.passage_radius_m (the closest a path "
+                "passes an obstacle)");
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     throw Error("regions", "floor_no_return_share must lie in [0, 1]");
 }

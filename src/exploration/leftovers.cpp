@@ -123,7 +123,7 @@ class WidestWays {
 std::string why_unreachable(const WidestWays& ways, const Vec2& p, const NavGrid& g,
                             double footprint_m, const char* otherwise) {
   const auto [width, at] = ways.to(p);
-  const double need = g.settings().robot_radius_m;
+  const double need = g.settings().passage_radius_m;
   std::ostringstream o;
   o.precision(2);
   o << std::fixed;
@@ -135,7 +135,7 @@ std::string why_unreachable(const WidestWays& ways, const Vec2& p, const NavGrid
   else if (width <= need)
     o << "unreachable for the planner: the footprint (" << footprint_m
       << " m) fits, but the widest way narrows to " << width << " m at " << fmt_xy(at)
-      << " and the planner needs more than grid.robot_radius_m = " << need << " m";
+      << " and a path needs more than grid.passage_radius_m = " << need << " m";
   else
     return otherwise;
   return o.str();

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
 #include "gridnbv/io/atomic_file.hpp"
 
 namespace gridnbv {
@@ -34,9 +35,9 @@ std::int16_t to_mm(float z) {
 
 void GridSettings::validate() const {
   auto bad = [](const std::string& m) { throw Error("grid", m); };
-  for (double v :
-       {cell_m, floor_z_m, floor_tolerance_m, robot_height_m, ceiling_cutoff_m, robot_radius_m,
-        step_max_m, slope_max_deg, slope_baseline_m, ground_max_height_m, grow_margin_m})
+  for (double v : {cell_m, floor_z_m, floor_tolerance_m, robot_height_m, ceiling_cutoff_m,
+                   robot_radius_m, passage_radius_m, passage_cost, step_max_m, slope_max_deg,
+                   slope_baseline_m, ground_max_height_m, grow_margin_m})
     if (!std::isfinite(v)) bad("every setting must be finite");
   if (!(cell_m >= 0.005 && cell_m <= 1.0)) bad("cell_m must lie in [0.005, 1]");
   if (!(floor_tolerance_m > 0 && floor_tolerance_m < robot_height_m))
@@ -45,6 +46,11 @@ void GridSettings::validate() const {
   if (ceiling_cutoff_m > kBins * kBinM - kBinBelowFloorM)
     bad("ceiling_cutoff_m must be at most 2.8 m (the height bins end there)");
   if (!(robot_radius_m >= 0 && robot_radius_m <= 5)) bad("robot_radius_m must lie in [0, 5]");
+  if (!(passage_radius_m >= 0 && passage_radius_m <= robot_radius_m))
+    bad("passage_radius_m (" + fmt_g(passage_radius_m) +
+        ") must lie in [0, robot_radius_m = " + fmt_g(robot_radius_m) +
+        "]: a path cannot need more room than a goal; lower it with robot_radius_m");
+  if (!(passage_cost >= 0 && passage_cost <= 1000)) bad("passage_cost must lie in [0, 1000]");
   if (!(step_max_m > 0)) bad("step_max_m must be > 0");
   if (!(slope_max_deg > 0 && slope_max_deg < 90)) bad("slope_max_deg must lie in (0, 90)");
   if (!(slope_baseline_m >= cell_m)) bad("slope_baseline_m must be at least one cell");
@@ -57,10 +63,17 @@ void GridSettings::validate() const {
 
 NavGrid::NavGrid(const GridSettings& s) : s_(s) {
   s_.validate();
-  const double r = s_.robot_radius_m / s_.cell_m + 1e-9;  // 0.3 / 0.05 must give 6 cells, not 5.999
-  const int ri = static_cast<int>(std::floor(r));
-  for (int dy = -ri; dy <= ri; ++dy)
-    disk_.emplace_back(dy, static_cast<int>(std::floor(std::sqrt(std::max(0.0, r * r - dy * dy)))));
+  const auto disk = [&](double radius_m) {
+    const double r = radius_m / s_.cell_m + 1e-9;  // 0.3 / 0.05 must give 6 cells, not 5.999
+    const int ri = static_cast<int>(std::floor(r));
+    std::vector<std::pair<int, int>> rows;
+    for (int dy = -ri; dy <= ri; ++dy)
+      rows.emplace_back(dy,
+                        static_cast<int>(std::floor(std::sqrt(std::max(0.0, r * r - dy * dy)))));
+    return rows;
+  };
+  disk_ = disk(s_.robot_radius_m);
+  tight_disk_ = disk(s_.passage_radius_m);
   slope_cells_ = std::max(1, static_cast<int>(std::lround(s_.slope_baseline_m / s_.cell_m)));
   const double z0 = s_.floor_z_m - kBinBelowFloorM;
   band_.floor = static_cast<float>(s_.floor_z_m);
@@ -77,11 +90,13 @@ NavGrid::NavGrid(const GridSettings& s) : s_(s) {
 void NavGrid::clear_cells() {
   std::fill(cells_.begin(), cells_.end(), GridCell{});
   std::fill(near_.begin(), near_.end(), std::uint16_t{0});
+  std::fill(tight_.begin(), tight_.end(), std::uint16_t{0});
 }
 
 void NavGrid::clear() {
   cells_.clear();
   near_.clear();
+  tight_.clear();
   width_ = height_ = 0;
   origin_ = Vec2::Zero();
 }
@@ -126,15 +141,17 @@ void NavGrid::grow_to(const Vec2& lo, const Vec2& hi) {
                             ") would grow the grid to " + std::to_string(nw) + " x " +
                             std::to_string(nh) + " cells, more than max_cells");
   std::vector<GridCell> next(static_cast<std::size_t>(nw * nh));
-  std::vector<std::uint16_t> next_near(next.size(), 0);
+  std::vector<std::uint16_t> next_near(next.size(), 0), next_tight(next.size(), 0);
   for (int y = 0; y < height_; ++y) {
     const std::ptrdiff_t from = static_cast<std::ptrdiff_t>(y) * width_;
     const std::ptrdiff_t to = static_cast<std::ptrdiff_t>((gy0 + y - ny0) * nw + (gx0 - nx0));
     std::copy_n(cells_.begin() + from, width_, next.begin() + to);
     std::copy_n(near_.begin() + from, width_, next_near.begin() + to);
+    std::copy_n(tight_.begin() + from, width_, next_tight.begin() + to);
   }
   cells_.swap(next);
   near_.swap(next_near);
+  tight_.swap(next_tight);
   width_ = static_cast<int>(nw);
   height_ = static_cast<int>(nh);
   origin_ = Vec2(static_cast<double>(nx0) * cm, static_cast<double>(ny0) * cm);
@@ -167,14 +184,31 @@ void NavGrid::classify(GridCell& c) const {
   if (has_floor && !low) c.flags |= kGround;
 }
 
-void NavGrid::stamp_near(int ix, int iy, int delta) {
-  for (const auto& [dy, hw] : disk_) {
+namespace {
+void stamp_disk(std::vector<std::uint16_t>& plane, int w, int h,
+                const std::vector<std::pair<int, int>>& disk, int ix, int iy, int delta) {
+  for (const auto& [dy, hw] : disk) {
     const int y = iy + dy;
-    if (y < 0 || y >= height_) continue;
-    const int x0 = std::max(0, ix - hw), x1 = std::min(width_ - 1, ix + hw);
-    std::uint16_t* row = &near_[index(0, y)];
+    if (y < 0 || y >= h) continue;
+    const int x0 = std::max(0, ix - hw), x1 = std::min(w - 1, ix + hw);
+    std::uint16_t* row = &plane[static_cast<std::size_t>(y) * w];
     for (int x = x0; x <= x1; ++x) row[x] = static_cast<std::uint16_t>(row[x] + delta);
   }
+}
+}  // namespace
+
+void NavGrid::stamp_near(int ix, int iy, int delta) {
+  stamp_disk(near_, width_, height_, disk_, ix, iy, delta);
+  stamp_disk(tight_, width_, height_, tight_disk_, ix, iy, delta);
+}
+
+// The passage plane from the cells (a loaded grid file holds only the robot_radius_m plane).
+void NavGrid::restamp_tight() {
+  tight_.assign(cells_.size(), 0);
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    if (cells_[i].flags & (kLowObstacle | kStepEdge))
+      stamp_disk(tight_, width_, height_, tight_disk_, static_cast<int>(i % width_),
+                 static_cast<int>(i / width_), 1);
 }
 
 // Indirect attributes that depend on neighbours: steps and slopes (Sec. II, last paragraph) and
@@ -388,8 +422,10 @@ void NavGrid::reclassify(std::size_t touched, InsertStats& st) {
 }
 
 namespace {
+// Version 3 added passage_radius_m and passage_cost (version 2 files load with their defaults).
 constexpr char kMagic[16] = {'G', 'R', 'I', 'D', 'N', 'B', 'V', '-',
-                             'G', 'R', 'I', 'D', 0,   0,   0,   2};
+                             'G', 'R', 'I', 'D', 0,   0,   0,   3};
+constexpr std::size_t kV2Settings = 12;
 
 std::vector<double> settings_values(const GridSettings& s) {
   return {s.cell_m,
@@ -403,7 +439,9 @@ std::vector<double> settings_values(const GridSettings& s) {
           s.slope_baseline_m,
           s.ground_max_height_m,
           s.grow_margin_m,
-          static_cast<double>(s.max_cells)};
+          static_cast<double>(s.max_cells),
+          s.passage_radius_m,
+          s.passage_cost};
 }
 }  // namespace
 
@@ -432,10 +470,13 @@ NavGrid NavGrid::load(const std::string& path) {
   char magic[16];
   if (!in.read(magic, 16) || std::memcmp(magic, kMagic, 12) != 0)
     throw Error(path, "not a gridnbv grid file");
-  if (std::memcmp(magic, kMagic, 16) != 0) throw Error(path, "unsupported grid file version");
+  const bool v2 = std::memcmp(magic, kMagic, 15) == 0 && magic[15] == 2;
+  if (!v2 && std::memcmp(magic, kMagic, 16) != 0)
+    throw Error(path, "unsupported grid file version");
   std::uint32_t n = 0;
   in.read(reinterpret_cast<char*>(&n), 4);
-  if (!in || n != settings_values(GridSettings{}).size()) throw Error(path, "bad settings block");
+  if (!in || n != (v2 ? kV2Settings : settings_values(GridSettings{}).size()))
+    throw Error(path, "bad settings block");
   std::vector<double> v(n);
   in.read(reinterpret_cast<char*>(v.data()), n * 8);
   GridSettings s;
@@ -446,6 +487,10 @@ NavGrid NavGrid::load(const std::string& path) {
   for (std::size_t k = 0; k < 11; ++k) *fields[k] = v[k];
   if (!(v[11] >= 1 && v[11] < 1e15)) throw Error(path, "bad max_cells");
   s.max_cells = static_cast<std::uint64_t>(v[11]);
+  if (!v2)
+    s.passage_radius_m = v[12], s.passage_cost = v[13];
+  else  // a version 2 grid's inflation may be smaller than the default passage radius
+    s.passage_radius_m = std::min(s.passage_radius_m, s.robot_radius_m);
   try {
     s.validate();
   } catch (const Error& e) {
@@ -474,6 +519,7 @@ NavGrid NavGrid::load(const std::string& path) {
           static_cast<std::streamsize>(cells * sizeof(GridCell)));
   in.read(reinterpret_cast<char*>(g.near_.data()), static_cast<std::streamsize>(cells * 2));
   if (!in) throw Error(path, "truncated cell data");
+  g.restamp_tight();
   return g;
 }
 

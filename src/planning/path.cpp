@@ -26,6 +26,7 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
   const bool start_floor = g.is_ground(s->x(), s->y());
   const double start_z = start_floor ? g.min_z(s->x(), s->y()) : 0.0;
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const float tight_factor = 1.0f + static_cast<float>(g.settings().passage_cost);
   while (!q.empty()) {
     const auto [d, i] = q.top();
     q.pop();
@@ -34,13 +35,13 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
     const int x = i % w, y = i / w;
     // From an undrivable cell (the robot stands too close to something just seen) the search may
     // go on through obstacle-free ground, for at most the inflation radius, until it reaches
-    // drivable cells: the way out. Step cells on the robot's own level count as ground then (it
+    // passable cells: the way out. Step cells on the robot's own level count as ground then (it
     // may stand on a step's edge band, seen as a step only once it got there), never those across
-    // the step. Drivable cells lead only to drivable cells.
+    // the step. Passable cells lead only to passable cells.
     const bool escaping =
-        !g.is_drivable(x, y) && d < static_cast<float>(g.settings().robot_radius_m);
+        !g.is_passable(x, y) && d < static_cast<float>(g.settings().robot_radius_m);
     auto passable = [&](int cx, int cy) {
-      if (g.is_drivable(cx, cy)) return true;
+      if (g.is_passable(cx, cy)) return true;
       if (!escaping || !g.is_ground(cx, cy) || g.has_low_obstacle(cx, cy)) return false;
       return !g.is_step(cx, cy) ||
              (start_floor && std::abs(g.min_z(cx, cy) - start_z) <= g.settings().step_max_m);
@@ -51,7 +52,11 @@ PathField::PathField(const NavGrid& g, const Vec2& start) : g_(g) {
       // A diagonal step must not cut the corner of an impassable cell.
       if (k >= 4 && (!passable(x + dx[k], y) || !passable(x, y + dy[k]))) continue;
       const std::int32_t j = static_cast<std::int32_t>(g.index(nx, ny));
-      const float nd = d + (k < 4 ? cm : diag);
+      // Closer than robot_radius_m to an obstacle (a narrow door) costs more, a diagonal step past
+      // such a cell's corner too (issue 20, item 4).
+      const bool clear = g.is_drivable(nx, ny) &&
+                         (k < 4 || (g.is_drivable(x + dx[k], y) && g.is_drivable(x, y + dy[k])));
+      const float nd = d + (k < 4 ? cm : diag) * (clear ? 1.0f : tight_factor);
       if (nd < dist_[j]) {
         dist_[j] = nd;
         parent_[j] = i;
@@ -88,7 +93,11 @@ std::vector<Eigen::Vector2i> PathField::cells_to(int ix, int iy) const {
   return out;
 }
 
-bool line_is_free(const NavGrid& g, const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+bool line_is_free(const NavGrid& g, const Eigen::Vector2i& a, const Eigen::Vector2i& b,
+                  bool passable_ok) {
+  const auto free = [&](int x, int y) {
+    return passable_ok ? g.is_passable(x, y) : g.is_drivable(x, y);
+  };
   // Supercover traversal of the segment between the cell centres (Amanatides & Woo).
   int x = a.x(), y = a.y();
   const int sx = b.x() > a.x() ? 1 : -1, sy = b.y() > a.y() ? 1 : -1;
@@ -96,17 +105,17 @@ bool line_is_free(const NavGrid& g, const Eigen::Vector2i& a, const Eigen::Vecto
   double tx = ddx > 0 ? 0.5 / ddx : std::numeric_limits<double>::infinity();
   double ty = ddy > 0 ? 0.5 / ddy : std::numeric_limits<double>::infinity();
   const double stx = ddx > 0 ? 1.0 / ddx : 0, sty = ddy > 0 ? 1.0 / ddy : 0;
-  if (!g.is_drivable(x, y)) return false;
+  if (!free(x, y)) return false;
   while (x != b.x() || y != b.y()) {
     if (std::abs(tx - ty) < 1e-12) {  // through a corner: both side cells count
-      if (!g.is_drivable(x + sx, y) || !g.is_drivable(x, y + sy)) return false;
+      if (!free(x + sx, y) || !free(x, y + sy)) return false;
       x += sx, y += sy, tx += stx, ty += sty;
     } else if (tx < ty) {
       x += sx, tx += stx;
     } else {
       y += sy, ty += sty;
     }
-    if (!g.is_drivable(x, y)) return false;
+    if (!free(x, y)) return false;
   }
   return true;
 }
@@ -119,8 +128,13 @@ std::vector<Eigen::Vector2i> straight_segments(const NavGrid& g,
   std::size_t from = 0;
   while (from + 1 < path.size()) {
     std::size_t last = from + 1;  // the next path cell is always reachable along the path
+    // A line may cross cells closer to an obstacle than drivable ones only where the path
+    // itself does (a narrow door), never to cut a corner it kept clear of.
+    bool tight = !g.is_drivable(path[from].x(), path[from].y()) ||
+                 !g.is_drivable(path[from + 1].x(), path[from + 1].y());
     for (std::size_t k = from + 2; k < path.size(); ++k) {
-      if (!line_is_free(g, path[from], path[k])) break;
+      tight = tight || !g.is_drivable(path[k].x(), path[k].y());
+      if (!line_is_free(g, path[from], path[k], tight)) break;
       last = k;
     }
     out.push_back(path[last]);
@@ -152,7 +166,8 @@ PathResult plan_path(const NavGrid& g, const PathField& field, const Vec2& goal)
   }
   const auto cells = field.cells_to(c->x(), c->y());
   r.reachable = true;
-  r.length_m = field.distance(c->x(), c->y());
+  for (std::size_t i = 1; i < cells.size(); ++i)
+    r.length_m += (cells[i] - cells[i - 1]).cast<double>().norm() * g.cell_m();
   for (const auto& p : straight_segments(g, cells))
     r.waypoints.push_back(g.cell_center(p.x(), p.y()));
   for (std::size_t i = 1; i < r.waypoints.size(); ++i)

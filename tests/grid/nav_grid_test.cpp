@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "gridnbv/core/error.hpp"
@@ -248,13 +250,35 @@ TEST(NavGrid, PointsAtTheGridsEdgeGrowIt) {
   }
 }
 
-TEST(NavGrid, SixteenBytesPerCell) {
-  EXPECT_EQ(sizeof(GridCell) + sizeof(std::uint16_t), 16u);
+TEST(NavGrid, EighteenBytesPerCell) {
+  EXPECT_EQ(sizeof(GridCell) + 2 * sizeof(std::uint16_t), 18u);
   PointCloud c;
   fill(c, 0, 0, 10, 10, {0.0});
   NavGrid g;
   g.insert(c);
-  EXPECT_EQ(g.memory_bytes(), static_cast<std::size_t>(g.width()) * g.height() * 16);
+  EXPECT_EQ(g.memory_bytes(), static_cast<std::size_t>(g.width()) * g.height() * 18);
+}
+
+// Issue 20, item 4: a gap of 0.6 m stops drivable cells (0.35 m inflation) but not passable ones
+// (more than 0.28 m from both sides); 0.5 m stops both.
+TEST(NavGrid, PassableCellsKeepThePassageRadiusFromObstacles) {
+  for (const double gap : {0.6, 0.5}) {
+    PointCloud c;
+    fill(c, 0, 0, 4, 4, {0.0});
+    fill(c, 2.0, 0, 2.05, 2.0, {0.5});
+    fill(c, 2.0, 2.0 + gap, 2.05, 4.0, {0.5});
+    NavGrid g;
+    g.insert(c);
+    bool passable = false, drivable = false;
+    for (double y = 2.0; y < 2.0 + gap; y += 0.05) {
+      const auto p = at(g, 2.025, y + 0.025);
+      passable = passable || g.is_passable(p.x(), p.y());
+      drivable = drivable || g.is_drivable(p.x(), p.y());
+      EXPECT_TRUE(!g.is_drivable(p.x(), p.y()) || g.is_passable(p.x(), p.y()));
+    }
+    EXPECT_FALSE(drivable) << gap;
+    EXPECT_EQ(passable, gap > 0.5) << gap;
+  }
 }
 
 TEST(NavGrid, SaveLoadRoundTripAndBadFiles) {
@@ -264,6 +288,7 @@ TEST(NavGrid, SaveLoadRoundTripAndBadFiles) {
   fill(c, 1, 1, 1.5, 1.5, {0.5, 1.5});
   GridSettings s;
   s.robot_radius_m = 0.25;
+  s.passage_radius_m = 0.2;
   NavGrid g(s);
   g.insert(c);
   g.save(tmp.file("g.gnbv"));
@@ -272,8 +297,26 @@ TEST(NavGrid, SaveLoadRoundTripAndBadFiles) {
   ASSERT_EQ(h.cells().size(), g.cells().size());
   EXPECT_EQ(0,
             std::memcmp(h.cells().data(), g.cells().data(), g.cells().size() * sizeof(GridCell)));
+  EXPECT_EQ(h.settings().passage_radius_m, 0.2);
   for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) ASSERT_EQ(h.near_count(x, y), g.near_count(x, y));
+    for (int x = 0; x < g.width(); ++x) {
+      ASSERT_EQ(h.near_count(x, y), g.near_count(x, y));
+      ASSERT_EQ(h.tight_count(x, y), g.tight_count(x, y));
+    }
+  {  // A version 2 file (no passage settings, as checkpoints before them) loads with defaults
+    // capped at its inflation.
+    std::ifstream in(tmp.file("g.gnbv"), std::ios::binary);
+    std::string v3((std::istreambuf_iterator<char>(in)), {});
+    std::string v2 = v3.substr(0, 16 + 4 + 12 * 8) + v3.substr(16 + 4 + 14 * 8);
+    v2[15] = 2;
+    v2[16] = 12;
+    test::write_text(tmp.file("v2.gnbv"), v2);
+    const NavGrid o = NavGrid::load(tmp.file("v2.gnbv"));
+    EXPECT_EQ(o.settings().passage_radius_m, std::min(GridSettings{}.passage_radius_m, 0.25));
+    EXPECT_EQ(o.settings().passage_cost, GridSettings{}.passage_cost);
+    EXPECT_EQ(0,
+              std::memcmp(o.cells().data(), g.cells().data(), g.cells().size() * sizeof(GridCell)));
+  }
   test::write_text(tmp.file("x.gnbv"), "not a grid");
   EXPECT_THROW(NavGrid::load(tmp.file("x.gnbv")), Error);
   std::filesystem::resize_file(tmp.file("g.gnbv"),

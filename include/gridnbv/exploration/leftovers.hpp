@@ -12,7 +12,7 @@ namespace gridnbv {
 // frontier reachable (then `why_frontier_left`, the planner's reason), behind a step or cut off.
 // What the planner cannot reach says why in metres: no way over known ground, a way narrower than
 // `footprint_m` (the robot's radius and margin), or one the footprint fits through but the
-// planner's clearance (grid.robot_radius_m) does not, and where it is narrowest.
+// paths' clearance (grid.passage_radius_m) does not, and where it is narrowest.
 // The 20 largest frontiers are listed, the rest counted.
 std::vector<Leftover> explain_leftovers(const NavGrid& grid, const std::vector<GridDoor>& doors,
                                         const Pose2& robot, std::span<const Vec2> crossed_doors,

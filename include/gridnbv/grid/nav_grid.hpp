@@ -22,21 +22,27 @@ struct GridSettings {
                                      // (lintels, overhangs); above it: the ceiling (no obstacle)
   double robot_radius_m = 0.35;      // low obstacles are inflated by it (isNearObstacle): the
                                      // footprint (0.25 m) plus a margin for odometry drift
+  double passage_radius_m = 0.28;    // paths (not goals) may pass closer, keeping more than this
+                                     // (cell centre to cell centre): the footprint (0.25 m) and
+                                     // no contact wherever an obstacle lies in its cell
+  double passage_cost = 2.0;         // a metre driven closer than robot_radius_m costs this much
+                                     // more: paths keep off walls when they can
   double step_max_m = 0.05;          // ground cells differing more from a neighbour: a step
   double slope_max_deg = 10.0;       // ramps steeper than this are not drivable
   double slope_baseline_m = 0.25;    // the slope is measured over this distance (noise)
   double ground_max_height_m = 0.3;  // highest ground level above the floor (ramps, steps up)
   double grow_margin_m = 2.0;        // the grid grows by at least this beyond new points
   std::uint64_t max_cells =
-      200'000'000;  // refuse to grow beyond (3.2 GB): a wild point is an error
+      200'000'000;  // refuse to grow beyond (3.6 GB): a wild point is an error
 
   void validate() const;  // throws Error("grid", ...)
 };
 
-// 14 bytes a cell, plus 2 for the near-obstacle count kept in a plane of its own (so the
-// inflation stamps contiguous rows): 16 bytes a cell in all. Heights in millimetres; bins: one bit
-// per 5 cm of height from the floor - 0.4 m to the floor + 2.8 m, set if a point fell into it (so
-// the bands can be re-read against a ground that changes as more points arrive).
+// 14 bytes a cell, plus 2 each for the near-obstacle counts within robot_radius_m and within
+// passage_radius_m, kept in planes of their own (so the inflation stamps contiguous rows): 18
+// bytes a cell in all. Heights in millimetres; bins: one bit per 5 cm of height from the floor
+// - 0.4 m to the floor + 2.8 m, set if a point fell into it (so the bands can be re-read against
+// a ground that changes as more points arrive).
 struct __attribute__((packed)) GridCell {
   std::int16_t z_min_mm = INT16_MAX;
   std::int16_t z_max_mm = INT16_MIN;
@@ -111,6 +117,8 @@ class NavGrid {
   const std::vector<GridCell>& cells() const { return cells_; }
   // Low-obstacle and step cells within robot_radius_m of the cell.
   std::uint16_t near_count(int ix, int iy) const { return near_[index(ix, iy)]; }
+  // Low-obstacle and step cells within passage_radius_m of the cell.
+  std::uint16_t tight_count(int ix, int iy) const { return tight_[index(ix, iy)]; }
 
   bool has(int ix, int iy, GridFlag f) const {
     return contains(ix, iy) && (cell(ix, iy).flags & f);
@@ -135,11 +143,21 @@ class NavGrid {
     return (c.flags & (kGround | kStep | kInterior)) == (kGround | kInterior) &&
            near_[index(ix, iy)] == 0;
   }
+  // Where a path may pass on its way (issue 20, item 4): drivable, or ground like it that is near
+  // an obstacle but keeps more than passage_radius_m from it (a narrow door the footprint fits
+  // through).
+  bool is_passable(int ix, int iy) const {
+    if (!contains(ix, iy)) return false;
+    const GridCell& c = cell(ix, iy);
+    return (c.flags & (kGround | kStep | kInterior)) == (kGround | kInterior) &&
+           tight_[index(ix, iy)] == 0;
+  }
   double min_z(int ix, int iy) const { return cell(ix, iy).z_min_mm * 1e-3; }
   double max_z(int ix, int iy) const { return cell(ix, iy).z_max_mm * 1e-3; }
 
   std::size_t memory_bytes() const {
-    return cells_.capacity() * sizeof(GridCell) + near_.capacity() * sizeof(std::uint16_t);
+    return cells_.capacity() * sizeof(GridCell) +
+           (near_.capacity() + tight_.capacity()) * sizeof(std::uint16_t);
   }
   std::size_t count(GridFlag f) const;
 
@@ -155,13 +173,15 @@ class NavGrid {
   void classify(GridCell& c) const;
   void recheck(std::size_t i);
   void stamp_near(int ix, int iy, int delta);
+  void restamp_tight();
 
   GridSettings s_;
   int width_ = 0, height_ = 0;
   Vec2 origin_ = Vec2::Zero();
   std::vector<GridCell> cells_;
-  std::vector<std::uint16_t> near_;
-  std::vector<std::pair<int, int>> disk_;  // row offset, half-width of the inflation disk
+  std::vector<std::uint16_t> near_, tight_;
+  // Row offset and half-width of the inflation disks (robot_radius_m, passage_radius_m).
+  std::vector<std::pair<int, int>> disk_, tight_disk_;
   int slope_cells_ = 5;
   struct Bands {  // the height bands in bin units, precomputed for classify()
     float floor, ground_max, inv_bin, low, high, top;

@@ -9,7 +9,9 @@ namespace gridnbv {
 
 // Path planning on the grid (Sec. III-B): shortest paths over drivable cells, 8-connected with
 // true diagonal costs, from one start to every cell at once (Dijkstra); a path is then cut into
-// straight segments by testing direct lines for collisions.
+// straight segments by testing direct lines for collisions. Beyond the paper, a path may pass
+// closer to obstacles than drivable cells keep, down to grid.passage_radius_m, at a cost
+// (grid.passage_cost): narrow doors the footprint fits through (issue 20, item 4).
 class PathField {
  public:
   // Searches from the cell holding `start`. The start may be undrivable (the robot stands a
@@ -18,7 +20,8 @@ class PathField {
   PathField(const NavGrid& grid, const Vec2& start);
 
   bool start_in_grid() const { return start_ok_; }
-  // Path length in metres to the cell, +infinity if unreachable.
+  // Path cost to the cell in metres (its length, a metre closer than drivable cells keep
+  // counting 1 + grid.passage_cost), +infinity if unreachable.
   double distance(int ix, int iy) const;
   bool reachable(int ix, int iy) const { return std::isfinite(distance(ix, iy)); }
   // The cell path from the start to (ix, iy), start first; empty if unreachable.
@@ -35,8 +38,9 @@ class PathField {
 };
 
 // True if the straight line between the two cells' centres crosses only drivable cells (every
-// cell the line touches, corners included).
-bool line_is_free(const NavGrid& grid, const Eigen::Vector2i& a, const Eigen::Vector2i& b);
+// cell the line touches, corners included); with passable_ok, only passable ones.
+bool line_is_free(const NavGrid& grid, const Eigen::Vector2i& a, const Eigen::Vector2i& b,
+                  bool passable_ok = false);
 
 // Whether what stands on the cell's floor is known: ground, a low obstacle, a step, or nothing
 // (void). A cell holding only points above the robot (a lintel, the ceiling, the top of a box
