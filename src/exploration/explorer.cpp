@@ -111,10 +111,7 @@ double Explorer::scan(Mode mode, const ViewPlan* plan) {
                 "): odometry only");
   }
   const Pose2 est = pose_.estimate();
-  if (s_.safety.enabled) {
-    safety_.obstacles = obstacle_returns(img.cloud, robot_.T_base_sensor(), s_.grid, s_.safety);
-    safety_.at = est, safety_.valid = true;
-  }
+  if (s_.safety.enabled) keep_safety_returns(img.cloud, est);
   std::optional<PoseUpdate> update;
   if (loc) update = PoseUpdate{pose_.graph_poses(), loc->rebuild};
   const MapUpdate added = map_.add(img.cloud, est, std::move(update));
@@ -213,18 +210,41 @@ bool Explorer::go(const std::vector<Vec2>& pts, double yaw, Mode mode) {
   return true;
 }
 
-// The safety stop (safety.hpp): the leg against the latest depth image, in the robot's frame at
-// that image. Blocked: the leg is cut short of the obstacle and driven, and a new image taken.
+namespace {
+Vec2 to_base(const Pose2& at, const Vec2& p) {
+  const double c = std::cos(at.yaw), s = std::sin(at.yaw);
+  const Vec2 d = p - Vec2(at.x, at.y);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+Vec2 from_base(const Pose2& at, const Vec2& p) {
+  const double c = std::cos(at.yaw), s = std::sin(at.yaw);
+  return {c * p.x() - s * p.y() + at.x, s * p.x() + c * p.y() + at.y};
+}
+}  // namespace
+
+// The new image's obstacle returns, and the earlier ones that fall in its blind half (behind
+// it: RoSi sees ahead of its heading only), so that a leg turning away from the heading is
+// checked too. Ahead, the newest image is what counts (what moved away is gone).
+void Explorer::keep_safety_returns(const PointCloud& sensor_cloud, const Pose2& est) {
+  std::vector<Vec2> earlier = std::move(safety_.behind);
+  if (safety_.valid)
+    for (const Vec2& p : safety_.obstacles) earlier.push_back(from_base(safety_.at, p));
+  safety_.behind = returns_behind(earlier, est, Safety::kBehindKeep_m);
+  safety_.obstacles = obstacle_returns(sensor_cloud, robot_.T_base_sensor(), s_.grid, s_.safety);
+  safety_.at = est, safety_.valid = true;
+}
+
+// The safety stop (safety.hpp): the leg against the latest depth image (and behind it, the
+// earlier ones), in the robot's frame at that image. Blocked: the leg is cut short of the
+// obstacle and driven, and a new image taken.
 std::optional<Explorer::Drive> Explorer::leg_blocked(const std::vector<Vec2>& leg, Mode mode) {
   if (!s_.safety.enabled || !safety_.valid || leg.size() < 2) return std::nullopt;
   const Pose2& at = safety_.at;
-  const double c = std::cos(at.yaw), s = std::sin(at.yaw);
   std::vector<Vec2> local;  // the leg in the base frame at the image
-  for (const Vec2& p : leg) {
-    const Vec2 d = p - Vec2(at.x, at.y);
-    local.emplace_back(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
-  }
-  const SweptCheck k = check_swept_path(safety_.obstacles, local, s_.safety);
+  for (const Vec2& p : leg) local.push_back(to_base(at, p));
+  std::vector<Vec2> obstacles = safety_.obstacles;
+  for (const Vec2& p : safety_.behind) obstacles.push_back(to_base(at, p));
+  const SweptCheck k = check_swept_path(obstacles, local, s_.safety);
   if (!k.blocked) return std::nullopt;
   // The leg up to stop_short_m before the first block.
   const double go_m = k.free_m - s_.safety.stop_short_m;
@@ -239,9 +259,11 @@ std::optional<Explorer::Drive> Explorer::leg_blocked(const std::vector<Vec2>& le
     }
     done += len;
   }
-  const Vec2 obstacle(c * k.at.x() - s * k.at.y() + at.x, s * k.at.x() + c * k.at.y() + at.y);
-  safety_.last = std::to_string(k.returns) + " returns of the latest depth image at " +
-                 fmt_xy(obstacle) + " in the path, " + fmt_g(k.free_m, 3) + " m ahead";
+  safety_.last = std::to_string(k.returns) + " returns of " +
+                 (k.at.x() < 0 ? "earlier depth images, behind the latest one's view,"
+                               : "the latest depth image") +
+                 " at " + fmt_xy(from_base(at, k.at)) + " in the path, " + fmt_g(k.free_m, 3) +
+                 " m ahead";
   event(mode, EventType::kSafety, "safety stop: " + safety_.last);
   ++r_.safety_stops;
   if (cut.size() >= 2 && go_m > 0.05) {

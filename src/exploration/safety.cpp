@@ -85,4 +85,12 @@ SweptCheck check_swept_path(std::span<const Vec2> obstacles, std::span<const Vec
   return r;
 }
 
+std::vector<Vec2> returns_behind(std::span<const Vec2> earlier, const Pose2& at, double keep_m) {
+  const Vec2 o(at.x, at.y), ahead(std::cos(at.yaw), std::sin(at.yaw));
+  std::vector<Vec2> out;
+  for (const Vec2& p : earlier)
+    if ((p - o).dot(ahead) < 0 && (p - o).norm() < keep_m) out.push_back(p);
+  return out;
+}
+
 }  // namespace gridnbv

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "exploration/test_robots.hpp"
 #include "gridnbv/core/error.hpp"
@@ -90,6 +91,23 @@ TEST(Safety, TheSweptFootprintIsBlockedWhereItMeetsAnObstacle) {
   EXPECT_LT(towards.free_m, 1.0);
   s.min_points = 0;
   EXPECT_THROW(s.validate(), Error);
+}
+
+TEST(Safety, EarlierReturnsAreKeptWhereTheLatestImageIsBlind) {
+  const std::vector<Vec2> earlier = {{-1.0, 0.2}, {1.0, 0.0}, {-4.0, 0.0}, {0.2, -2.0}};
+  // Heading +x: what lies behind (x < 0) within 3 m stays, what lies ahead is the image's own.
+  const auto east = returns_behind(earlier, {0.0, 0.0, 0.0}, 3.0);
+  ASSERT_EQ(east.size(), 1u);
+  EXPECT_EQ(east[0], Vec2(-1.0, 0.2));
+  // Turned around: the points at +x are behind now.
+  const auto west = returns_behind(earlier, {0.0, 0.0, std::numbers::pi}, 3.0);
+  ASSERT_EQ(west.size(), 2u);
+  EXPECT_EQ(west[0], Vec2(1.0, 0.0));
+  EXPECT_EQ(west[1], Vec2(0.2, -2.0));
+  // Heading +y from (0, -1): only (0.2, -2) is behind.
+  const auto north = returns_behind(earlier, {0.0, -1.0, std::numbers::pi / 2}, 3.0);
+  ASSERT_EQ(north.size(), 1u);
+  EXPECT_EQ(north[0], Vec2(0.2, -2.0));
 }
 
 // A corridor 12 m x 2 m x 2.5 m with a dark pillar in its middle that returns only within 1.5 m

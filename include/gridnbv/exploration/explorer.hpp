@@ -89,6 +89,7 @@ class Explorer {
   // caller plans again); kFailed: the move failed (failed_move_ says why).
   enum class Drive { kArrived, kBlocked, kFailed };
   Drive drive(const std::vector<Vec2>& waypoints, double heading, Mode mode);
+  void keep_safety_returns(const PointCloud& sensor_cloud, const Pose2& est);
   std::optional<Drive> leg_blocked(const std::vector<Vec2>& leg, Mode mode);  // nullopt: clear
   void give_up_blocked(const ViewPlan& view, Mode mode);
   bool go(const std::vector<Vec2>& pts, double yaw, Mode mode);
@@ -129,7 +130,11 @@ class Explorer {
   bool on_the_way_ = false;       // the scan being taken cuts a drive (not a view)
   struct Safety {                 // safety.hpp: the latest image's obstacle returns
     std::vector<Vec2> obstacles;  // in the base frame at that image
-    Pose2 at;                     // the pose estimate of that image
+    // Earlier images' returns behind the latest one (its blind half: RoSi sees ahead of its
+    // heading only), in the frame of the pose estimates, within kBehindKeep_m of it.
+    std::vector<Vec2> behind;
+    static constexpr double kBehindKeep_m = 3.0;
+    Pose2 at;  // the pose estimate of that image
     bool valid = false;
     int blocked_in_a_row = 0;  // stops since the robot last arrived where it drove to
     std::string last;          // the last stop, for the events

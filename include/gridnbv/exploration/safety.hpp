@@ -43,4 +43,9 @@ struct SweptCheck {
 SweptCheck check_swept_path(std::span<const Vec2> obstacles, std::span<const Vec2> path,
                             const SafetySettings& s);
 
+// Of earlier images' returns (xy in the frame of the pose estimates), those in the blind half of
+// an image taken at `at`: behind it (RoSi sees ahead of its heading only), within keep_m. A leg
+// that turns away from the latest image's heading is checked against them too.
+std::vector<Vec2> returns_behind(std::span<const Vec2> earlier, const Pose2& at, double keep_m);
+
 }  // namespace gridnbv
