@@ -1,6 +1,7 @@
 #include "gridnbv/exploration/exploration_settings.hpp"
 
 #include "gridnbv/core/error.hpp"
+#include "gridnbv/core/format.hpp"
 
 namespace gridnbv {
 
@@ -29,9 +30,10 @@ void ExplorationSettings::validate() const {
   segmentation.validate();
   safety.validate();
   if (safety.footprint_radius_m > grid.passage_radius_m)
-    throw Error("safety",
-                "footprint_radius_m must not exceed grid.passage_radius_m (the closest a path "
-                "passes an obstacle)");
+    throw Error("safety", "footprint_radius_m (" + fmt_g(safety.footprint_radius_m) +
+                              ") must not exceed grid.passage_radius_m (" +
+                              fmt_g(grid.passage_radius_m) +
+                              "), the closest a path passes an obstacle");
   if (!(regions.floor_no_return_share >= 0 && regions.floor_no_return_share <= 1))
     throw Error("regions", "floor_no_return_share must lie in [0, 1]");
 }

@@ -47,9 +47,8 @@ void GridSettings::validate() const {
     bad("ceiling_cutoff_m must be at most 2.8 m (the height bins end there)");
   if (!(robot_radius_m >= 0 && robot_radius_m <= 5)) bad("robot_radius_m must lie in [0, 5]");
   if (!(passage_radius_m >= 0 && passage_radius_m <= robot_radius_m))
-    bad("passage_radius_m (" + fmt_g(passage_radius_m) +
-        ") must lie in [0, robot_radius_m = " + fmt_g(robot_radius_m) +
-        "]: a path cannot need more room than a goal; lower it with robot_radius_m");
+    bad("passage_radius_m (" + fmt_g(passage_radius_m) + ") must lie in [0, robot_radius_m = " +
+        fmt_g(robot_radius_m) + "]: a path cannot need more room than a goal");
   if (!(passage_cost >= 0 && passage_cost <= 1000)) bad("passage_cost must lie in [0, 1000]");
   if (!(step_max_m > 0)) bad("step_max_m must be > 0");
   if (!(slope_max_deg > 0 && slope_max_deg < 90)) bad("slope_max_deg must lie in (0, 90)");

@@ -335,6 +335,12 @@ TEST(NavGrid, ImpossibleSettingsAreRejected) {
   s = {};
   s.ceiling_cutoff_m = 3.5;
   EXPECT_THROW(NavGrid{s}, Error);
+  s = {};
+  s.passage_radius_m = 0.5;  // more than robot_radius_m
+  EXPECT_THROW(NavGrid{s}, Error);
+  s = {};
+  s.passage_cost = -1.0;
+  EXPECT_THROW(NavGrid{s}, Error);
 }
 
 }  // namespace
